@@ -17,8 +17,10 @@
 //! let result = plan(&rect, &PlanOptions::default());
 //! let best = &result.grasps[0];
 //! assert_eq!(best.kind, GraspKind::Squeeze);
-//! // Across the long sides the fingers may slip by μ·h = 0.5 · 1 on each side.
-//! assert!((best.min_width() - 0.5).abs() < 1e-12);
+//! // End to end, the fingers may sit anywhere on the short sides: μ · 2 ≥ 1.
+//! assert!((best.min_width() - 1.0).abs() < 1e-12);
+//! // Across the long sides they may slip by μ · h = 0.5 · 1.
+//! assert!((result.grasps[1].min_width() - 0.5).abs() < 1e-12);
 //! # Ok::<(), fcgrasp::PolygonError>(())
 //! ```
 
