@@ -1,20 +1,230 @@
-//! Exact branch-and-bound search over edge pairs.
+//! Exact, output-sensitive branch and bound over edge pairs.
 //!
-//! PLACEHOLDER: enumerates every pair until the pruning is implemented.
+//! The search returns exactly the ranked top-K of the exhaustive search, ties included, because
+//! every pair it skips is provably ranked after the K-th best candidate it holds at that moment.
+//!
+//! # Bounds
+//!
+//! * **Length.** Regions lie on their edges, so a pair (i, j) has smaller width ≤ min(dᵢ, dⱼ) and
+//!   larger width ≤ max(dᵢ, dⱼ). Edges are visited from longest to shortest (ties by index) and
+//!   each pair is formed when its shorter edge is visited, against the longer edges seen before;
+//!   its bound key is then (dᵢ, dⱼ, min(i, j), max(i, j), squeeze) in the ranking order of
+//!   [`Candidate::rank_cmp`]. A pair whose bound key ranks after the K-th best is skipped; the
+//!   whole search stops once the next edge is shorter than the K-th best smaller width τ.
+//! * **Criterion 1 (normal angles).** A pair can be force-closure only if the direction of **u**ⱼ
+//!   is within φᵢ + φⱼ of −**u**ᵢ (the normals are within φᵢ + φⱼ of opposite). Visited edges are
+//!   bucketed by direction angle, so only buckets within φᵢ + φ_max (+10⁻⁹ rad of slack against
+//!   rounding) of −**u**ᵢ are scanned; the closed form applies the exact criterion.
+//!
+//! # Parallelism and determinism
+//!
+//! Edges are visited in blocks of a fixed size sequence (64, 128, …, 1024). All edges of a block
+//! are solved in parallel against the threshold held when the block started, and their candidates
+//! are merged afterwards. The ranking is a total order and the block schedule does not depend on
+//! the number of threads, so the grasps *and* `pairs_evaluated` are the same for any thread count.
+//!
+//! # Cost
+//!
+//! Time O(n + V log n + E) and memory O(n), where V is the number of visited edges (those not
+//! shorter than τ) and E the number of pairs scanned in their angular windows. When edge lengths
+//! vary (scans, tessellated curves with noise) V ≪ n. The worst case is a family where all edges
+//! have the same length and the optimum uses whole edges (regular polygons, combs): nothing is
+//! shorter than τ, the length bound only cuts by index among ties, and E is a constant fraction of
+//! n²/2 (the angular window's share of the circle).
 
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use rayon::prelude::*;
+
+use crate::planar::edge_pair::PairSolution;
 use crate::planar::search::{evaluate, Candidate, KindFilter, TopK};
 use crate::polygon::Polygon;
+use crate::GraspKind;
 
-/// Same result as the exhaustive search.
-pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: f64) -> (Vec<Candidate>, u64) {
-    let n = polygon.edges().len();
-    let mut top = TopK::new(k);
-    let mut evaluated = 0;
-    for i in 0..n {
-        for j in i + 1..n {
-            evaluate(polygon, i, j, kinds, min_width, &mut top);
-            evaluated += 1;
+/// Slack added to every angular window, in radians.
+const WINDOW_SLACK: f64 = 1e-9;
+
+/// Block sizes grow from this to [`MAX_BLOCK`], doubling.
+const FIRST_BLOCK: usize = 64;
+const MAX_BLOCK: usize = 1024;
+
+/// An edge in visiting order: longest first, ties by smaller index.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ByLength {
+    length: f64,
+    index: usize,
+}
+
+impl Eq for ByLength {}
+
+impl Ord for ByLength {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // BinaryHeap pops the greatest: longer first, then smaller index.
+        self.length.total_cmp(&other.length).then(other.index.cmp(&self.index))
+    }
+}
+
+impl PartialOrd for ByLength {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// Visited edges bucketed by the direction angle of **u** in (−π, π].
+struct AngleIndex {
+    buckets: Vec<Vec<u32>>,
+}
+
+impl AngleIndex {
+    fn new(n: usize) -> AngleIndex {
+        let count = (n / 4).clamp(16, 4096);
+        AngleIndex { buckets: vec![Vec::new(); count] }
+    }
+
+    fn bucket_of(&self, angle: f64) -> usize {
+        let b = self.buckets.len();
+        let t = (angle + std::f64::consts::PI) / std::f64::consts::TAU;
+        ((t * b as f64).floor() as isize).rem_euclid(b as isize) as usize
+    }
+
+    fn insert(&mut self, angle: f64, edge: usize) {
+        let b = self.bucket_of(angle);
+        self.buckets[b].push(edge as u32);
+    }
+
+    /// Calls `f` for every edge whose bucket meets the window `centre ± half_width`.
+    fn for_each_in_window(&self, centre: f64, half_width: f64, mut f: impl FnMut(usize)) {
+        let b = self.buckets.len();
+        // A window that nearly closes the circle may start and end in one bucket: scan all.
+        if 2.0 * half_width >= std::f64::consts::TAU * (1.0 - 2.0 / b as f64) {
+            self.buckets.iter().flatten().for_each(|&e| f(e as usize));
+            return;
+        }
+        let first = self.bucket_of(centre - half_width);
+        let last = self.bucket_of(centre + half_width);
+        let span = (last + b - first) % b + 1;
+        for s in 0..span {
+            self.buckets[(first + s) % b].iter().for_each(|&e| f(e as usize));
         }
     }
+}
+
+/// Whether a pair bounded by `(min_bound, max_bound)` on edges `i < j` ranks after `kth`.
+fn bound_loses(kth: Option<&Candidate>, min_bound: f64, max_bound: f64, i: usize, j: usize) -> bool {
+    let Some(kth) = kth else { return false };
+    let bound = Candidate {
+        i,
+        j,
+        solution: PairSolution {
+            kind: GraspKind::Squeeze,
+            intervals: [(0.0, min_bound), (0.0, max_bound)],
+            unique: true,
+        },
+    };
+    bound.rank_cmp(kth) == Ordering::Greater
+}
+
+/// Same result as the exhaustive search; returns the ranked candidates and the number of pairs
+/// given to the closed form.
+pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: f64) -> (Vec<Candidate>, u64) {
+    let edges = polygon.edges();
+    let n = edges.len();
+    if k == 0 || n < 2 {
+        return (Vec::new(), 0);
+    }
+    let angle: Vec<f64> = edges.iter().map(|e| e.dir.y.atan2(e.dir.x)).collect();
+    let phi: Vec<f64> = edges.iter().map(|e| e.friction.atan()).collect();
+    let phi_max = phi.iter().copied().fold(0.0, f64::max);
+
+    let mut queue: BinaryHeap<ByLength> =
+        edges.iter().map(|e| ByLength { length: e.length, index: e.index }).collect();
+    let mut index = AngleIndex::new(n);
+    let mut top = TopK::new(k);
+    let mut evaluated = 0u64;
+    let mut block_size = FIRST_BLOCK;
+    let mut block: Vec<usize> = Vec::with_capacity(MAX_BLOCK);
+
+    loop {
+        let tau = top.threshold();
+        block.clear();
+        while block.len() < block_size {
+            match queue.peek() {
+                Some(next) if next.length >= tau => block.push(queue.pop().expect("peeked").index),
+                _ => break,
+            }
+        }
+        if block.is_empty() {
+            break;
+        }
+        let kth = top.kth().copied();
+        let (found, count) = block
+            .par_iter()
+            .enumerate()
+            .map(|(pos, &a)| {
+                let mut local = TopK::new(k);
+                let mut count = 0u64;
+                let mut visit = |b: usize| {
+                    if b == a {
+                        return;
+                    }
+                    let (i, j) = if a < b { (a, b) } else { (b, a) };
+                    // a is the shorter (or equal, later-visited) edge of the pair.
+                    if bound_loses(kth.as_ref(), edges[a].length, edges[b].length, i, j) {
+                        return;
+                    }
+                    count += 1;
+                    evaluate(polygon, i, j, kinds, min_width, &mut local);
+                };
+                let centre = angle[a] + std::f64::consts::PI;
+                let half = phi[a] + phi_max + WINDOW_SLACK;
+                index.for_each_in_window(centre, half, &mut visit);
+                // Earlier edges of the same block are not in the index yet.
+                for &b in &block[..pos] {
+                    let d = (angle[b] - centre).rem_euclid(std::f64::consts::TAU);
+                    if d.min(std::f64::consts::TAU - d) <= half {
+                        visit(b);
+                    }
+                }
+                (local, count)
+            })
+            .reduce(|| (TopK::new(k), 0), |(a, ca), (b, cb)| (a.merge(b), ca + cb));
+        top = top.merge(found);
+        evaluated += count;
+        for &a in &block {
+            index.insert(angle[a], a);
+        }
+        block_size = (block_size * 2).min(MAX_BLOCK);
+    }
     (top.into_sorted(), evaluated)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn angle_window_wraps_around_pi() {
+        let mut idx = AngleIndex::new(64);
+        idx.insert(3.1, 0);
+        idx.insert(-3.1, 1);
+        idx.insert(0.0, 2);
+        let mut seen = Vec::new();
+        idx.for_each_in_window(std::f64::consts::PI, 0.1, |e| seen.push(e));
+        seen.sort();
+        assert_eq!(seen, vec![0, 1]);
+        let mut all = Vec::new();
+        idx.for_each_in_window(0.0, 4.0, |e| all.push(e));
+        assert_eq!(all.len(), 3);
+    }
+
+    #[test]
+    fn visiting_order_is_longest_first_then_lowest_index() {
+        let mut q: BinaryHeap<ByLength> = [(1.0, 0), (2.0, 1), (2.0, 2), (0.5, 3)]
+            .into_iter()
+            .map(|(length, index)| ByLength { length, index })
+            .collect();
+        let order: Vec<usize> = std::iter::from_fn(|| q.pop().map(|e| e.index)).collect();
+        assert_eq!(order, vec![1, 2, 0, 3]);
+    }
 }

@@ -126,6 +126,15 @@ impl TopK {
         }
     }
 
+    /// The K-th best candidate, once K are held.
+    pub fn kth(&self) -> Option<&Candidate> {
+        if self.items.len() < self.k {
+            None
+        } else {
+            self.items.last()
+        }
+    }
+
     pub fn push(&mut self, c: Candidate) {
         if self.k == 0 {
             return;
