@@ -1,0 +1,427 @@
+//! The closed form and the planner against an independent LP reference solver
+//! (`support::lp`), on random edge pairs and on random non-convex polygons with holes.
+//!
+//! Run: `cargo test -p fcgrasp --test reference`.
+
+mod support;
+
+use fcgrasp::planar::{solve_edge_pair, MIN_WIDTH_REL};
+use fcgrasp::{plan, DVec2, Edge, GraspKind, Orientation, PlanOptions, Polygon, SearchMethod};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError};
+
+use support::closure::check_regions;
+use support::lp::{reference_pair, reference_segments, KindOptimum};
+use support::shapes::polygon_spec;
+
+// ---------------------------------------------------------------------------------------------
+// The reference itself, on cases with known answers.
+
+fn v(x: f64, y: f64) -> DVec2 {
+    DVec2::new(x, y)
+}
+
+fn edge(t: DVec2, h: DVec2, mu: f64) -> Edge {
+    Edge::try_from_points(t, h, mu).expect("non-degenerate test edge")
+}
+
+#[test]
+fn reference_square_sides_give_mu_times_side() {
+    for (side, mu) in [(1.0, 0.5), (3.0, 0.2), (0.01, 0.9), (2.0, 1.0)] {
+        // Counter-clockwise square: bottom (0,0)→(s,0), top (s,s)→(0,s).
+        let r = reference_segments(
+            v(0.0, 0.0),
+            v(side, 0.0),
+            mu,
+            v(side, side),
+            v(0.0, side),
+            mu,
+        );
+        let sq = r.squeeze.expect("squeeze grasp");
+        assert!(
+            (sq.min_width - mu * side).abs() < 1e-12 * side.max(1.0),
+            "{side} {mu} {sq:?}"
+        );
+        assert!(
+            (sq.max_width - mu * side).abs() < 1e-12 * side.max(1.0),
+            "{side} {mu} {sq:?}"
+        );
+        assert!(r.expand.is_none() || r.expand.unwrap().min_width < 1e-12);
+    }
+}
+
+#[test]
+fn reference_hole_walls_give_expand_only() {
+    // A clockwise hole 1 wide: left wall up (material at x < 0), right wall down (x > 1).
+    let r = reference_segments(v(0.0, 0.0), v(0.0, 2.0), 0.5, v(1.0, 2.0), v(1.0, 0.0), 0.5);
+    let ex = r.expand.expect("expand grasp");
+    assert!((ex.min_width - 0.5).abs() < 1e-12, "{ex:?}");
+    assert!(r.squeeze.is_none_or(|s| s.min_width < 1e-12), "{r:?}");
+}
+
+#[test]
+fn reference_wedge_threshold() {
+    // Adjacent edges of a 60° wedge at the origin: pinchable iff 2·atan μ > 60°, μ > tan 30°.
+    let a = v(1.0, 0.0);
+    let b = v(0.0, 0.0);
+    let c = v(0.5, 0.75f64.sqrt());
+    // Edges c→b→a have the material on the left (counter-clockwise triangle a, c, b... check):
+    // the triangle (b, a, c) is counter-clockwise, so its edges are b→a, a→c, c→b.
+    let below = reference_segments(c, b, 0.55, b, a, 0.55)
+        .best()
+        .map_or(0.0, |k| k.min_width);
+    let above = reference_segments(c, b, 0.6, b, a, 0.6)
+        .best()
+        .map_or(0.0, |k| k.min_width);
+    assert!(below < 1e-12, "{below}");
+    assert!(above > 1e-3, "{above}");
+}
+
+#[test]
+fn reference_frictionless_and_collinear_have_no_grasp() {
+    let r = reference_segments(v(0.0, 0.0), v(1.0, 0.0), 0.0, v(1.0, 1.0), v(0.0, 1.0), 0.0);
+    assert!(r.best().is_none_or(|k| k.min_width < 1e-12), "{r:?}");
+    let r = reference_segments(v(0.0, 0.0), v(1.0, 0.0), 0.8, v(3.0, 0.0), v(2.0, 0.0), 0.8);
+    assert!(r.best().is_none_or(|k| k.min_width < 1e-12), "{r:?}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Edge pairs: closed form against the LP.
+
+/// Scale of a pair: the diagonal of the bounding box of its four end points.
+fn pair_scale(e1: &Edge, e2: &Edge) -> f64 {
+    let lo = e1.tail.min(e1.head).min(e2.tail).min(e2.head);
+    let hi = e1.tail.max(e1.head).max(e2.tail).max(e2.head);
+    (hi - lo).length()
+}
+
+/// Existence within this band above the reporting threshold may go either way.
+const BAND_REL: f64 = 3e-9;
+/// Width agreement, relative to the pair's (or object's) scale.
+const WIDTH_REL: f64 = 1e-9;
+
+/// Compares `solve_edge_pair` with the LP on one pair; returns the branch taken, for statistics.
+fn compare_pair(e1: &Edge, e2: &Edge) -> Result<Option<GraspKind>, TestCaseError> {
+    let scale = pair_scale(e1, e2);
+    let tol = MIN_WIDTH_REL * scale;
+    let closed = solve_edge_pair(e1, e2, tol);
+    let reference = reference_pair(e1, e2);
+    let exists = |k: Option<KindOptimum>| k.filter(|k| k.min_width > tol);
+    // A non-crossing pair admits at most one kind (ERRATA §5).
+    if let (Some(a), Some(b)) = (exists(reference.squeeze), exists(reference.expand)) {
+        prop_assert!(
+            a.min_width.min(b.min_width) <= tol + BAND_REL * scale,
+            "both kinds exist on a non-crossing pair: {a:?} {b:?}"
+        );
+    }
+    let best = reference.best().filter(|k| k.min_width > tol);
+    match (closed, best) {
+        (None, None) => Ok(None),
+        (Some(c), None) => {
+            let s = reference.best().map_or(0.0, |k| k.min_width);
+            prop_assert!(
+                c.min_width() <= tol + BAND_REL * scale && s >= -BAND_REL * scale,
+                "closed form finds {c:?}, LP finds none (s* = {s:e}), scale {scale:e}"
+            );
+            Ok(None)
+        }
+        (None, Some(r)) => {
+            prop_assert!(
+                r.min_width <= tol + BAND_REL * scale,
+                "LP finds {r:?}, closed form none; scale {scale:e}"
+            );
+            Ok(None)
+        }
+        (Some(c), Some(r)) => {
+            prop_assert_eq!(c.kind, r.kind, "kinds differ: closed {:?}, LP {:?}", c, r);
+            let (dmin, dmax) = (
+                (c.min_width() - r.min_width).abs(),
+                (c.max_width() - r.max_width).abs(),
+            );
+            prop_assert!(
+                dmin <= WIDTH_REL * scale && dmax <= WIDTH_REL * scale,
+                "widths differ: closed ({:e}, {:e}) {c:?}, LP ({:e}, {:e}) {r:?}; diff ({dmin:e}, {dmax:e}), scale {scale:e}",
+                c.min_width(),
+                c.max_width(),
+                r.min_width,
+                r.max_width
+            );
+            let [(a0, a1), (b0, b1)] = c.intervals;
+            let regions = check_regions(
+                c.kind,
+                e1,
+                (e1.at(a0), e1.at(a1)),
+                e2,
+                (e2.at(b0), e2.at(b1)),
+                1e-9 * scale,
+            );
+            prop_assert!(
+                regions.is_ok(),
+                "closed-form regions {c:?} fail: {}",
+                regions.unwrap_err()
+            );
+            Ok(Some(c.kind))
+        }
+    }
+}
+
+/// Whether the segments cross properly or overlap along a piece of positive length (touching
+/// at a point, as in T-junctions and shared vertices, is allowed).
+fn segments_cross(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> bool {
+    let sign = |x: Orientation| match x {
+        Orientation::CounterClockwise => 1,
+        Orientation::Clockwise => -1,
+        Orientation::Collinear => 0,
+    };
+    let o = |p, q, r| sign(Orientation::of(p, q, r));
+    let (o1, o2, o3, o4) = (o(a, b, c), o(a, b, d), o(c, d, a), o(c, d, b));
+    if o1 * o2 < 0 && o3 * o4 < 0 {
+        return true;
+    }
+    if o1 == 0 && o2 == 0 {
+        let u = b - a;
+        let (t0, t1) = ((c - a).dot(u), (d - a).dot(u));
+        return t0.max(t1) > 0.0 && t0.min(t1) < u.length_squared();
+    }
+    false
+}
+
+#[derive(Clone, Debug)]
+struct PairCase {
+    e1: (DVec2, DVec2, f64),
+    e2: (DVec2, DVec2, f64),
+}
+
+impl PairCase {
+    fn edges(&self) -> Option<(Edge, Edge)> {
+        let (t1, h1, m1) = self.e1;
+        let (t2, h2, m2) = self.e2;
+        if segments_cross(t1, h1, t2, h2) {
+            return None;
+        }
+        Some((
+            Edge::try_from_points(t1, h1, m1)?,
+            Edge::try_from_points(t2, h2, m2)?,
+        ))
+    }
+}
+
+fn mu() -> impl Strategy<Value = f64> {
+    prop_oneof![0.05f64..1.2, Just(0.05), Just(0.9), Just(1.2)]
+}
+
+fn point() -> impl Strategy<Value = DVec2> {
+    (-1.0f64..1.0, -1.0f64..1.0).prop_map(|(x, y)| v(x, y))
+}
+
+/// A placement: scale 10^[−3, 3], rotation, translation up to 10 × scale.
+fn placement() -> impl Strategy<Value = (f64, f64, DVec2)> {
+    (-3.0f64..3.0, 0.0f64..std::f64::consts::TAU, point()).prop_map(|(l, r, t)| {
+        let s = 10f64.powf(l);
+        (s, r, t * 10.0 * s)
+    })
+}
+
+fn place((s, r, t): (f64, f64, DVec2), p: DVec2) -> DVec2 {
+    t + s * DVec2::from_angle(r).rotate(p)
+}
+
+fn oriented(a: DVec2, b: DVec2, flip: bool) -> (DVec2, DVec2) {
+    if flip {
+        (b, a)
+    } else {
+        (a, b)
+    }
+}
+
+/// Two random segments.
+fn generic_pair() -> impl Strategy<Value = PairCase> {
+    (point(), point(), mu(), point(), point(), mu(), placement()).prop_map(
+        |(a, b, m1, c, d, m2, pl)| PairCase {
+            e1: (place(pl, a), place(pl, b), m1),
+            e2: (place(pl, c), place(pl, d), m2),
+        },
+    )
+}
+
+/// A unit-size segment and one 10⁻⁴ to 1 times as long, somewhere near it.
+fn lopsided_pair() -> impl Strategy<Value = PairCase> {
+    (
+        point(),
+        point(),
+        mu(),
+        point(),
+        0.0f64..std::f64::consts::TAU,
+        -4.0f64..0.0,
+        mu(),
+        placement(),
+    )
+        .prop_map(|(a, b, m1, c, angle, log_len, m2, pl)| {
+            let d = c + 10f64.powf(log_len) * DVec2::from_angle(angle);
+            PairCase {
+                e1: (place(pl, a), place(pl, b), m1),
+                e2: (place(pl, c), place(pl, d), m2),
+            }
+        })
+}
+
+/// Anti-parallel (or, when `same`, parallel) pairs rotated by `tilt` (0 for exactly parallel).
+fn parallel_pair() -> impl Strategy<Value = PairCase> {
+    (
+        0.05f64..1.0,
+        0.05f64..1.0,
+        -1.0f64..1.0,
+        prop_oneof![0.01f64..1.0, -1.0f64..-0.01, Just(0.5), Just(-0.5)],
+        prop_oneof![4 => Just(0.0), 1 => Just(1e-10), 1 => Just(-1e-9), 1 => Just(3e-7), 1 => Just(-1e-5), 1 => Just(1e-3)],
+        any::<bool>(),
+        prop_oneof![5 => Just(false), 1 => Just(true)],
+        mu(),
+        mu(),
+        placement(),
+    )
+        .prop_map(|(l1, l2, shift, h, tilt, flip, same, m1, m2, pl)| {
+            // e1 along +x from (0, 0); e2 at height h, running −x (anti-parallel) or +x.
+            let (a, b) = (v(0.0, 0.0), v(l1, 0.0));
+            let mid = v(shift, h);
+            let half = DVec2::from_angle(tilt).rotate(v(0.5 * l2, 0.0));
+            let (c, d) = if same { (mid - half, mid + half) } else { (mid + half, mid - half) };
+            let (a, b) = oriented(a, b, flip);
+            let (c, d) = oriented(c, d, flip);
+            PairCase { e1: (place(pl, a), place(pl, b), m1), e2: (place(pl, c), place(pl, d), m2) }
+        })
+}
+
+/// Consecutive edges a→b→c of a ring (shared vertex b), in either order and direction.
+fn adjacent_pair() -> impl Strategy<Value = PairCase> {
+    (
+        point(),
+        point(),
+        point(),
+        any::<bool>(),
+        any::<bool>(),
+        mu(),
+        mu(),
+        placement(),
+    )
+        .prop_map(|(a, b, c, swap, flip, m1, m2, pl)| {
+            let (a, b, c) = (place(pl, a), place(pl, b), place(pl, c));
+            let (first, second) = if flip {
+                ((c, b), (b, a))
+            } else {
+                ((a, b), (b, c))
+            };
+            let (e1, e2) = ((first.0, first.1, m1), (second.0, second.1, m2));
+            if swap {
+                PairCase { e1: e2, e2: e1 }
+            } else {
+                PairCase { e1, e2 }
+            }
+        })
+}
+
+/// T-like pairs: one end of e2 on (or a hair off) the interior of e1.
+fn t_pair() -> impl Strategy<Value = PairCase> {
+    (
+        0.1f64..1.0,
+        0.02f64..0.98,
+        prop_oneof![Just(0.0), Just(1e-12), Just(1e-9), Just(1e-6), Just(1e-3)],
+        0.0f64..std::f64::consts::PI,
+        0.1f64..1.0,
+        any::<bool>(),
+        any::<bool>(),
+        any::<bool>(),
+        mu(),
+        mu(),
+        placement(),
+    )
+        .prop_map(|(l1, t, gap, angle, l2, side, flip1, flip2, m1, m2, pl)| {
+            let sgn = if side { 1.0 } else { -1.0 };
+            let (a, b) = (v(0.0, 0.0), v(l1, 0.0));
+            let x = v(t * l1, sgn * gap);
+            let y = x + l2 * v(angle.cos(), sgn * angle.sin().max(1e-3));
+            let (a, b) = oriented(a, b, flip1);
+            let (c, d) = oriented(x, y, flip2);
+            PairCase {
+                e1: (place(pl, a), place(pl, b), m1),
+                e2: (place(pl, c), place(pl, d), m2),
+            }
+        })
+}
+
+fn config(cases: u32) -> Config {
+    Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+/// Counts of the outcomes of one property run.
+#[derive(Debug, Default)]
+struct Outcomes {
+    skipped_crossing: usize,
+    none: usize,
+    squeeze: usize,
+    expand: usize,
+}
+
+/// Runs `compare_pair` on `cases` pairs from `strategy` and returns what happened.
+fn run_pairs(name: &str, strategy: impl Strategy<Value = PairCase>, cases: u32) -> Outcomes {
+    use std::cell::RefCell;
+    let outcomes = RefCell::new(Outcomes::default());
+    let mut runner = proptest::test_runner::TestRunner::new(config(cases));
+    let result = runner.run(&strategy, |case| {
+        let Some((e1, e2)) = case.edges() else {
+            outcomes.borrow_mut().skipped_crossing += 1;
+            return Ok(());
+        };
+        let kind = compare_pair(&e1, &e2)?;
+        let mut o = outcomes.borrow_mut();
+        match kind {
+            None => o.none += 1,
+            Some(GraspKind::Squeeze) => o.squeeze += 1,
+            Some(GraspKind::Expand) => o.expand += 1,
+        }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{name}: {e}");
+    }
+    let o = outcomes.into_inner();
+    eprintln!("{name}: {o:?}");
+    o
+}
+
+#[test]
+fn closed_form_matches_lp_on_generic_pairs() {
+    let o = run_pairs("generic", generic_pair(), 20000);
+    // The sample must exercise both kinds and the no-grasp branches.
+    assert!(
+        o.squeeze > 1500 && o.expand > 1500 && o.none > 1500,
+        "{o:?}"
+    );
+}
+
+#[test]
+fn closed_form_matches_lp_on_pairs_of_very_different_lengths() {
+    let o = run_pairs("lopsided", lopsided_pair(), 5000);
+    assert!(o.squeeze > 500 && o.expand > 500 && o.none > 500, "{o:?}");
+}
+
+#[test]
+fn closed_form_matches_lp_on_parallel_and_near_parallel_pairs() {
+    let o = run_pairs("parallel", parallel_pair(), 6000);
+    assert!(o.squeeze > 300 && o.expand > 300 && o.none > 100, "{o:?}");
+}
+
+#[test]
+fn closed_form_matches_lp_on_adjacent_pairs() {
+    let o = run_pairs("adjacent", adjacent_pair(), 6000);
+    assert!(o.squeeze > 200 && o.none > 200, "{o:?}");
+}
+
+#[test]
+fn closed_form_matches_lp_on_t_like_pairs() {
+    let o = run_pairs("t-like", t_pair(), 6000);
+    assert!(o.squeeze > 200 && o.expand > 200 && o.none > 200, "{o:?}");
+}

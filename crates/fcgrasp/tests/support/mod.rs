@@ -1,0 +1,7 @@
+//! Shared test code: an independent LP reference solver, an independent force-closure check and
+//! random shape generators. Nothing here calls the closed form or `fcgrasp::verify`.
+#![allow(dead_code)]
+
+pub mod closure;
+pub mod lp;
+pub mod shapes;
