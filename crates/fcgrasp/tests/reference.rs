@@ -425,3 +425,143 @@ fn closed_form_matches_lp_on_t_like_pairs() {
     let o = run_pairs("t-like", t_pair(), 6000);
     assert!(o.squeeze > 200 && o.expand > 200 && o.none > 200, "{o:?}");
 }
+
+// ---------------------------------------------------------------------------------------------
+// Whole polygons: the planner (both search methods) against the LP over every edge pair.
+
+/// The LP's optimum for every edge pair i < j and kind with s* > 0.
+struct PolygonReference {
+    /// (i, j, optimum) for every pair and kind the LP finds a region pair of positive width on.
+    entries: Vec<(usize, usize, KindOptimum)>,
+}
+
+impl PolygonReference {
+    fn new(polygon: &Polygon) -> PolygonReference {
+        let edges = polygon.edges();
+        let mut entries = Vec::new();
+        for i in 0..edges.len() {
+            for j in i + 1..edges.len() {
+                let r = reference_pair(&edges[i], &edges[j]);
+                for k in [r.squeeze, r.expand].into_iter().flatten() {
+                    if k.min_width > 0.0 {
+                        entries.push((i, j, k));
+                    }
+                }
+            }
+        }
+        PolygonReference { entries }
+    }
+
+    fn find(&self, i: usize, j: usize, kind: GraspKind) -> Option<KindOptimum> {
+        self.entries.iter().find(|(a, b, k)| (*a, *b, k.kind) == (i, j, kind)).map(|e| e.2)
+    }
+}
+
+/// Checks one plan against the reference: completeness per pair and kind, widths, ranking,
+/// force closure of every returned region pair by the independent check.
+fn check_plan(polygon: &Polygon, reference: &PolygonReference, method: SearchMethod) -> Result<usize, TestCaseError> {
+    let scale = polygon.scale();
+    let tol = MIN_WIDTH_REL * scale;
+    let edges = polygon.edges();
+    let n = edges.len();
+    let options = PlanOptions { top_k: n * n, method, ..PlanOptions::default() };
+    let result = plan(polygon, &options);
+    prop_assert_eq!(result.stats.rejected_by_verification, 0, "{:?}: verification rejected grasps", method);
+    // Correctness: each grasp is force-closure by the independent check and matches the LP.
+    for g in &result.grasps {
+        let [c0, c1] = g.contacts;
+        prop_assert!(c0.edge < c1.edge, "contacts not in planning-index order: {g:?}");
+        let (ei, ej) = (&edges[c0.edge], &edges[c1.edge]);
+        prop_assert_eq!((c0.ring, c1.ring), (ei.ring, ej.ring));
+        prop_assert_eq!((c0.friction, c1.friction), (ei.friction, ej.friction));
+        let regions = check_regions(g.kind, ei, (c0.start, c0.end), ej, (c1.start, c1.end), 1e-9 * scale);
+        prop_assert!(regions.is_ok(), "{method:?}: grasp {g:?} fails the independent check: {}", regions.unwrap_err());
+        match reference.find(c0.edge, c1.edge, g.kind) {
+            Some(r) => {
+                let (dmin, dmax) = ((g.min_width() - r.min_width).abs(), (g.max_width() - r.max_width).abs());
+                prop_assert!(
+                    dmin <= WIDTH_REL * scale && dmax <= WIDTH_REL * scale,
+                    "{method:?}: pair ({}, {}) widths ({:e}, {:e}) vs LP ({:e}, {:e}), scale {scale:e}",
+                    c0.edge,
+                    c1.edge,
+                    g.min_width(),
+                    g.max_width(),
+                    r.min_width,
+                    r.max_width
+                );
+            }
+            None => prop_assert!(
+                g.min_width() <= tol + BAND_REL * scale,
+                "{method:?}: grasp {g:?} on a pair and kind where the LP finds nothing"
+            ),
+        }
+    }
+    // Completeness: every pair and kind with s* > tol (clear of the band) is reported.
+    for &(i, j, r) in &reference.entries {
+        let found = result.grasps.iter().any(|g| (g.contacts[0].edge, g.contacts[1].edge, g.kind) == (i, j, r.kind));
+        if r.min_width > tol + BAND_REL * scale {
+            prop_assert!(found, "{method:?}: misses pair ({i}, {j}) {r:?}; scale {scale:e}");
+        }
+    }
+    // Ranking: the k-th smaller width equals the LP's k-th largest smaller width.
+    let mut lp_mins: Vec<f64> = reference.entries.iter().map(|e| e.2.min_width).filter(|&w| w > tol).collect();
+    lp_mins.sort_by(|a, b| b.total_cmp(a));
+    let planner_mins: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
+    for w in planner_mins.windows(2) {
+        prop_assert!(w[0] >= w[1], "{method:?}: grasps not ranked by smaller width: {planner_mins:?}");
+    }
+    for (k, (a, b)) in planner_mins.iter().zip(&lp_mins).enumerate() {
+        prop_assert!((a - b).abs() <= WIDTH_REL * scale, "{method:?}: rank {k}: {a:e} vs LP {b:e}");
+    }
+    if let Some(best) = result.grasps.first() {
+        // The best grasp's larger width is the best among the LP's near-ties at the top.
+        let top = lp_mins[0];
+        let max_at_top = reference
+            .entries
+            .iter()
+            .filter(|e| e.2.min_width >= top - WIDTH_REL * scale)
+            .map(|e| e.2.max_width)
+            .fold(f64::NEG_INFINITY, f64::max);
+        prop_assert!(best.max_width() <= max_at_top + WIDTH_REL * scale, "{method:?}: best {best:?} vs LP {max_at_top:e}");
+    } else {
+        prop_assert!(lp_mins.iter().all(|&w| w <= tol + BAND_REL * scale), "{method:?}: no grasp, LP finds {lp_mins:?}");
+    }
+    Ok(result.grasps.len())
+}
+
+#[test]
+fn planner_matches_lp_on_random_polygons_with_holes() {
+    use std::cell::Cell;
+    let (polygons, grasps, edges) = (Cell::new(0usize), Cell::new(0usize), Cell::new(0usize));
+    let (with_holes, expands) = (Cell::new(0usize), Cell::new(0usize));
+    let mut runner = proptest::test_runner::TestRunner::new(config(256));
+    let result = runner.run(&polygon_spec(20), |spec| {
+        let polygon = spec.polygon();
+        let reference = PolygonReference::new(&polygon);
+        let found = check_plan(&polygon, &reference, SearchMethod::Exhaustive)?;
+        check_plan(&polygon, &reference, SearchMethod::Pruned)?;
+        // Both methods rank identically (the ranking is a total order).
+        let top = PlanOptions { top_k: 10, ..PlanOptions::default() };
+        let a = plan(&polygon, &PlanOptions { method: SearchMethod::Exhaustive, ..top }).grasps;
+        let b = plan(&polygon, &PlanOptions { method: SearchMethod::Pruned, ..top }).grasps;
+        prop_assert_eq!(a, b);
+        polygons.set(polygons.get() + 1);
+        with_holes.set(with_holes.get() + usize::from(polygon.rings().len() > 1));
+        expands.set(expands.get() + reference.entries.iter().filter(|e| e.2.kind == GraspKind::Expand).count());
+        grasps.set(grasps.get() + found);
+        edges.set(edges.get() + polygon.edges().len());
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    eprintln!(
+        "polygons: {} ({} with holes), planning edges: {}, grasps compared: {}, LP expand optima: {}",
+        polygons.get(),
+        with_holes.get(),
+        edges.get(),
+        grasps.get(),
+        expands.get()
+    );
+    assert!(grasps.get() > 2000 && with_holes.get() > 100 && expands.get() > 200, "too small a sample");
+}
