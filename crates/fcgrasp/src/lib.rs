@@ -31,6 +31,8 @@ pub mod grasp;
 pub mod orientation;
 pub mod planar;
 pub mod polygon;
+pub mod shapes;
+pub mod spatial;
 pub(crate) mod validate;
 pub mod verify;
 
