@@ -1,1 +1,34 @@
-fn main() {}
+//! `fcgrasp`: the command-line front end of the fcgrasp library.
+//!
+//! ```text
+//! fcgrasp plan part.json [--friction MU] [--top K] [--kind squeeze|expand|all]
+//!                        [--format text|json] [--svg OUT.svg] [--exhaustive] [--threads N]
+//! fcgrasp demo
+//! ```
+//!
+//! Exit status: 0 on success (also when no force-closure grasp exists), 1 for bad input or a
+//! failed write, 2 for bad usage.
+
+mod args;
+mod commands;
+mod demo;
+mod error;
+mod input;
+mod output;
+mod svg;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    let cli = args::Cli::parse();
+    match commands::run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fcgrasp: error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,162 @@
+//! The commands: read input, call the library, write the reports.
+
+use std::fs;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+
+use fcgrasp::{plan, Plan, PlanOptions, Polygon};
+
+use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
+use crate::demo;
+use crate::error::{CliError, InputError};
+use crate::input::parse_polygon;
+use crate::output::{plan_json, plan_text};
+use crate::svg::{render, SvgOptions};
+
+/// Runs one command.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Plan(args) => plan_file(&args),
+        Command::Demo(args) => run_demo(&args),
+    }
+}
+
+/// Reads and validates a polygon file, printing its notes to standard error.
+pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliError> {
+    let bytes = fs::read(path).map_err(|source| CliError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let input_error = |source: InputError| CliError::Input {
+        path: path.to_path_buf(),
+        source,
+    };
+    let text = String::from_utf8(bytes).map_err(|e| {
+        input_error(InputError::Shape(format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )))
+    })?;
+    let input = parse_polygon(&text).map_err(input_error)?;
+    if let (Some(_), Some(mu)) = (&input.friction, cli_mu) {
+        note(
+            path,
+            &format!("the file gives friction; --friction {mu} is not used"),
+        );
+    }
+    let polygon = input
+        .into_polygon(cli_mu.unwrap_or(DEFAULT_MU))
+        .map_err(input_error)?;
+    for n in polygon.notes() {
+        note(path, &n.to_string());
+    }
+    Ok(polygon)
+}
+
+fn note(path: &Path, message: &str) {
+    eprintln!("fcgrasp: note: {}: {message}", path.display());
+}
+
+/// Plans with the library, in a pool of `--threads` threads if given.
+pub fn run_search(polygon: &Polygon, search: &SearchArgs, top: u32) -> Result<Plan, CliError> {
+    let options: PlanOptions = search.plan_options(top);
+    let result = match search.threads {
+        None => plan(polygon, &options),
+        Some(n) => {
+            let threads = n as usize;
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .map_err(|e| CliError::ThreadPool {
+                    threads,
+                    message: e.to_string(),
+                })?;
+            pool.install(|| plan(polygon, &options))
+        }
+    };
+    if result.stats.rejected_by_verification > 0 {
+        eprintln!(
+            "fcgrasp: warning: {} grasps failed the independent force-closure check and were dropped (this is a bug)",
+            result.stats.rejected_by_verification
+        );
+    }
+    Ok(result)
+}
+
+fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
+    let polygon = load_polygon(&args.file, args.friction)?;
+    let result = run_search(&polygon, &args.search, args.top)?;
+    let title = args.file.display().to_string();
+    report(&title, &polygon, &result, args.search.format)?;
+    if let Some(svg) = &args.svg {
+        let picture = render(
+            &polygon,
+            &result.grasps,
+            &SvgOptions {
+                title: &title,
+                ..SvgOptions::default()
+            },
+        );
+        write_file(svg, &picture)?;
+    }
+    Ok(())
+}
+
+fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
+    let polygon = demo::polygon();
+    let result = run_search(&polygon, &args.search, args.top)?;
+    let title = demo::TITLE;
+    report(title, &polygon, &result, args.search.format)?;
+    let labels = demo::labels();
+    let story = demo::story(&polygon, &result.grasps);
+    let notes: Vec<&str> = story.notes.iter().map(String::as_str).collect();
+    let options = SvgOptions {
+        title,
+        labels: &labels,
+        outlines: &story.outlines,
+        notes: &notes,
+    };
+    write_file(&args.svg, &render(&polygon, &result.grasps, &options))?;
+    if args.search.format == FormatArg::Text {
+        let mut stdout = std::io::stdout().lock();
+        let text = format!(
+            "{}\npicture: {}\n",
+            story.notes.join(" "),
+            args.svg.display()
+        );
+        stdout
+            .write_all(text.as_bytes())
+            .map_err(CliError::Stdout)?;
+    }
+    Ok(())
+}
+
+fn report(
+    title: &str,
+    polygon: &Polygon,
+    result: &Plan,
+    format: FormatArg,
+) -> Result<(), CliError> {
+    let text = match format {
+        FormatArg::Text => plan_text(title, result),
+        FormatArg::Json => {
+            let doc = plan_json(result, polygon.notes());
+            let mut s = serde_json::to_string_pretty(&doc)
+                .expect("plain structs of numbers and strings serialise");
+            s.push('\n');
+            s
+        }
+    };
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(CliError::Stdout)
+}
+
+fn write_file(path: &PathBuf, contents: &str) -> Result<(), CliError> {
+    fs::write(path, contents).map_err(|source| CliError::Write {
+        path: path.clone(),
+        source,
+    })
+}

@@ -1,0 +1,99 @@
+//! Errors of the command-line tool.
+//!
+//! Every error names the file it concerns and is printed as one line,
+//! `fcgrasp: error: FILE: problem`, followed by exit status 1. Usage errors (unknown options,
+//! values that do not parse) are clap's and exit with status 2.
+
+use std::io;
+use std::path::PathBuf;
+
+use fcgrasp::PolygonError;
+use thiserror::Error;
+
+/// What is wrong with the contents of a polygon file.
+#[derive(Debug, Error)]
+pub enum InputError {
+    /// The file holds nothing but white space.
+    #[error("the file is empty (expected a JSON object with an \"outer\" ring)")]
+    Empty,
+    /// The text is not JSON; serde_json's message carries the line and column.
+    #[error("invalid JSON: {message}")]
+    Json { message: String },
+    /// The JSON is well formed but does not have the shape of a polygon file.
+    #[error("{0}")]
+    Shape(String),
+    /// The polygon itself was rejected by the library (ring, vertex or edge in the message).
+    #[error("{0}")]
+    Polygon(#[from] PolygonError),
+}
+
+impl InputError {
+    /// Wraps a serde_json syntax error (its message ends with the line and column).
+    pub fn from_json(err: &serde_json::Error) -> InputError {
+        InputError::Json {
+            message: err.to_string(),
+        }
+    }
+}
+
+/// Any failure of a command; all exit with status 1.
+#[derive(Debug, Error)]
+pub enum CliError {
+    #[error("{}: {}", path.display(), describe_io(source))]
+    Read { path: PathBuf, source: io::Error },
+    #[error("{}: {source}", path.display())]
+    Input { path: PathBuf, source: InputError },
+    #[error("{}: cannot write: {}", path.display(), describe_io(source))]
+    Write { path: PathBuf, source: io::Error },
+    #[error("cannot start a pool of {threads} threads: {message}")]
+    ThreadPool { threads: usize, message: String },
+    #[error("cannot write to standard output: {0}")]
+    Stdout(io::Error),
+}
+
+impl CliError {
+    /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head`), which
+    /// ends the program quietly rather than with a message.
+    pub fn is_broken_pipe(&self) -> bool {
+        matches!(self, CliError::Stdout(e) if e.kind() == io::ErrorKind::BrokenPipe)
+    }
+}
+
+fn describe_io(err: &io::Error) -> String {
+    match err.kind() {
+        io::ErrorKind::NotFound => "no such file".to_string(),
+        io::ErrorKind::PermissionDenied => "permission denied".to_string(),
+        io::ErrorKind::IsADirectory => "is a directory, not a file".to_string(),
+        _ => err.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_file_first() {
+        let err = CliError::Read {
+            path: PathBuf::from("part.json"),
+            source: io::Error::from(io::ErrorKind::NotFound),
+        };
+        assert_eq!(err.to_string(), "part.json: no such file");
+        let err = CliError::Input {
+            path: PathBuf::from("part.json"),
+            source: InputError::Polygon(PolygonError::NonFiniteCoordinate { ring: 1, vertex: 3 }),
+        };
+        assert_eq!(
+            err.to_string(),
+            "part.json: ring 1, vertex 3: coordinate is not finite"
+        );
+    }
+
+    #[test]
+    fn json_errors_keep_line_and_column() {
+        let err = serde_json::from_str::<serde_json::Value>("{\n  \"outer\": [1,]\n}").unwrap_err();
+        let msg = InputError::from_json(&err).to_string();
+        assert!(msg.starts_with("invalid JSON: "), "{msg}");
+        assert!(msg.ends_with("at line 2 column 15"), "{msg}");
+    }
+}

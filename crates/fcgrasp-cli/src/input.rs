@@ -1,0 +1,360 @@
+//! The JSON polygon file format.
+//!
+//! ```json
+//! {
+//!   "outer": [[0, 0], [4, 0], [4, 3], [0, 3]],
+//!   "holes": [[[1, 1], [2, 1], [2, 2], [1, 2]]],
+//!   "friction": 0.3
+//! }
+//! ```
+//!
+//! * `outer` (required): the outer ring, a list of `[x, y]` points in either orientation.
+//! * `holes` (optional): a list of rings in the same form. Ring 0 is `outer`, ring r ≥ 1 is
+//!   `holes[r − 1]`; error messages use these ring numbers.
+//! * `friction` (optional): one coefficient μ ≥ 0 for every edge, or
+//!   `{"outer": [μ per edge], "holes": [[μ per edge], …]}` where edge k of a ring runs from its
+//!   vertex k to vertex k + 1 (wrapping around). Without it the command line's `--friction`
+//!   applies.
+//!
+//! Other top-level fields are ignored, so files may carry names or comments. `null` counts as
+//! absent for the optional fields. Wrong types are reported with the field, ring and vertex.
+
+use fcgrasp::{DVec2, Friction, Polygon};
+use serde_json::Value;
+
+use crate::error::InputError;
+
+/// The contents of a polygon file, before validation by [`Polygon::try_new`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolygonInput {
+    pub outer: Vec<DVec2>,
+    pub holes: Vec<Vec<DVec2>>,
+    /// `None` when the file gives no friction.
+    pub friction: Option<Friction>,
+}
+
+impl PolygonInput {
+    /// Validates the polygon with `default_mu` where the file gives no friction.
+    pub fn into_polygon(self, default_mu: f64) -> Result<Polygon, InputError> {
+        let friction = self.friction.unwrap_or(Friction::Uniform(default_mu));
+        Ok(Polygon::try_new(self.outer, self.holes, friction)?)
+    }
+}
+
+/// Parses the text of a polygon file.
+pub fn parse_polygon(text: &str) -> Result<PolygonInput, InputError> {
+    if text.trim().is_empty() {
+        return Err(InputError::Empty);
+    }
+    let value: Value = serde_json::from_str(text).map_err(|e| InputError::from_json(&e))?;
+    let Value::Object(fields) = &value else {
+        return Err(shape(format!(
+            "expected a JSON object with an \"outer\" ring, found {}",
+            describe(&value)
+        )));
+    };
+    let outer = match fields.get("outer") {
+        None | Some(Value::Null) => {
+            return Err(shape(
+                "missing field \"outer\" (the outer ring, a list of [x, y] points)".into(),
+            ))
+        }
+        Some(v) => parse_ring(v, 0)?,
+    };
+    let holes = match fields.get("holes") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(Value::Array(rings)) => rings
+            .iter()
+            .enumerate()
+            .map(|(h, ring)| parse_ring(ring, h + 1))
+            .collect::<Result<_, _>>()?,
+        Some(other) => {
+            return Err(shape(format!(
+                "\"holes\": expected a list of rings (each a list of [x, y] points), found {}",
+                describe(other)
+            )))
+        }
+    };
+    let friction = match fields.get("friction") {
+        None | Some(Value::Null) => None,
+        Some(v) => Some(parse_friction(v)?),
+    };
+    Ok(PolygonInput {
+        outer,
+        holes,
+        friction,
+    })
+}
+
+fn shape(message: String) -> InputError {
+    InputError::Shape(message)
+}
+
+/// `ring 0 ("outer")` or `ring 2 (holes[1])`.
+fn ring_name(ring: usize) -> String {
+    if ring == 0 {
+        "ring 0 (\"outer\")".to_string()
+    } else {
+        format!("ring {ring} (holes[{}])", ring - 1)
+    }
+}
+
+fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, InputError> {
+    let Value::Array(points) = value else {
+        return Err(shape(format!(
+            "{}: expected a list of [x, y] points, found {}",
+            ring_name(ring),
+            describe(value)
+        )));
+    };
+    points
+        .iter()
+        .enumerate()
+        .map(|(vertex, point)| {
+            let coords = match point {
+                Value::Array(c) if c.len() == 2 => c,
+                other => {
+                    return Err(shape(format!(
+                        "{}, vertex {vertex}: expected a point [x, y], found {}",
+                        ring_name(ring),
+                        describe(other)
+                    )))
+                }
+            };
+            let coord = |i: usize| {
+                as_number(&coords[i]).ok_or_else(|| {
+                    shape(format!(
+                        "{}, vertex {vertex}: {} coordinate must be a number, found {}",
+                        ring_name(ring),
+                        ["x", "y"][i],
+                        describe(&coords[i])
+                    ))
+                })
+            };
+            Ok(DVec2::new(coord(0)?, coord(1)?))
+        })
+        .collect()
+}
+
+const FRICTION_FORMS: &str =
+    "a number or an object {\"outer\": [μ per edge], \"holes\": [[μ per edge], ...]}";
+
+fn parse_friction(value: &Value) -> Result<Friction, InputError> {
+    match value {
+        Value::Number(n) => {
+            let mu = number(value, || "\"friction\"".to_string())?;
+            if mu.is_finite() && mu >= 0.0 {
+                Ok(Friction::Uniform(mu))
+            } else {
+                Err(shape(format!(
+                    "\"friction\": {n} must be a finite, non-negative number"
+                )))
+            }
+        }
+        Value::Object(fields) => {
+            let outer = match fields.get("outer") {
+                Some(v) => parse_mu_list(v, 0)?,
+                None => {
+                    return Err(shape(format!(
+                        "\"friction\": the per-edge form needs \"outer\": [μ per edge] (expected {FRICTION_FORMS})"
+                    )))
+                }
+            };
+            let holes = match fields.get("holes") {
+                None | Some(Value::Null) => Vec::new(),
+                Some(Value::Array(lists)) => lists
+                    .iter()
+                    .enumerate()
+                    .map(|(h, list)| parse_mu_list(list, h + 1))
+                    .collect::<Result<_, _>>()?,
+                Some(other) => {
+                    return Err(shape(format!(
+                    "\"friction\".\"holes\": expected a list with one list of μ per hole, found {}",
+                    describe(other)
+                )))
+                }
+            };
+            Ok(Friction::PerEdge { outer, holes })
+        }
+        other => Err(shape(format!(
+            "\"friction\": expected {FRICTION_FORMS}, found {}",
+            describe(other)
+        ))),
+    }
+}
+
+fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, InputError> {
+    let field = if ring == 0 {
+        "\"friction\".\"outer\"".to_string()
+    } else {
+        format!("\"friction\".\"holes\"[{}]", ring - 1)
+    };
+    let Value::Array(items) = value else {
+        return Err(shape(format!(
+            "{field}: expected a list with one friction coefficient per edge of ring {ring}, found {}",
+            describe(value)
+        )));
+    };
+    items
+        .iter()
+        .enumerate()
+        .map(|(edge, item)| number(item, || format!("friction of ring {ring}, edge {edge}")))
+        .collect()
+}
+
+/// The value of a JSON number as an f64; numbers beyond the f64 range (e.g. `1e999`) become
+/// ±∞, which the polygon check then reports with its ring and vertex or edge.
+fn as_number(value: &Value) -> Option<f64> {
+    match value {
+        Value::Number(n) => Some(
+            n.as_f64()
+                .unwrap_or_else(|| n.to_string().parse().unwrap_or(f64::NAN)),
+        ),
+        _ => None,
+    }
+}
+
+fn number(value: &Value, what: impl Fn() -> String) -> Result<f64, InputError> {
+    as_number(value).ok_or_else(|| {
+        shape(format!(
+            "{}: expected a number, found {}",
+            what(),
+            describe(value)
+        ))
+    })
+}
+
+/// A short description of a JSON value for error messages.
+fn describe(value: &Value) -> String {
+    match value {
+        Value::Null => "null".to_string(),
+        Value::Bool(b) => format!("the boolean {b}"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) if s.chars().count() <= 20 => format!("the string {s:?}"),
+        Value::String(_) => "a string".to_string(),
+        Value::Array(items) => match items.len() {
+            0 => "an empty list".to_string(),
+            1 => "a list of 1 value".to_string(),
+            n => format!("a list of {n} values"),
+        },
+        Value::Object(_) => "an object".to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(text: &str) -> String {
+        parse_polygon(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn full_file_with_per_edge_friction() {
+        let text = r#"{"name": "plate", "outer": [[0,0],[4,0],[4,3],[0,3]],
+            "holes": [[[1,1],[1,2],[2,2]]],
+            "friction": {"outer": [0.1, 0.2, 0.3, 0.4], "holes": [[0.5, 0.6, 0.7]]}}"#;
+        let input = parse_polygon(text).unwrap();
+        assert_eq!(input.outer.len(), 4);
+        assert_eq!(input.outer[2], DVec2::new(4.0, 3.0));
+        assert_eq!(
+            input.holes,
+            vec![vec![
+                DVec2::new(1.0, 1.0),
+                DVec2::new(1.0, 2.0),
+                DVec2::new(2.0, 2.0)
+            ]]
+        );
+        assert_eq!(
+            input.friction,
+            Some(Friction::PerEdge {
+                outer: vec![0.1, 0.2, 0.3, 0.4],
+                holes: vec![vec![0.5, 0.6, 0.7]]
+            })
+        );
+        let polygon = input.into_polygon(0.9).unwrap();
+        assert_eq!(polygon.rings().len(), 2);
+    }
+
+    #[test]
+    fn optional_fields_may_be_absent_or_null() {
+        let input =
+            parse_polygon(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": null, "friction": null}"#)
+                .unwrap();
+        assert!(input.holes.is_empty());
+        assert_eq!(input.friction, None);
+        let polygon = input.into_polygon(0.25).unwrap();
+        assert!(polygon.edges().iter().all(|e| e.friction == 0.25));
+    }
+
+    #[test]
+    fn shape_errors_name_the_place() {
+        assert_eq!(
+            err("  \n"),
+            "the file is empty (expected a JSON object with an \"outer\" ring)"
+        );
+        assert!(err("[1, 2]").contains("expected a JSON object"));
+        assert!(err(r#"{"holes": []}"#).starts_with("missing field \"outer\""));
+        assert_eq!(
+            err(r#"{"outer": "square"}"#),
+            "ring 0 (\"outer\"): expected a list of [x, y] points, found the string \"square\""
+        );
+        assert_eq!(
+            err(r#"{"outer": [[0,0],[1,0,2],[0,1]]}"#),
+            "ring 0 (\"outer\"), vertex 1: expected a point [x, y], found a list of 3 values"
+        );
+        assert_eq!(
+            err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0,0],[1,"a"]]]}"#),
+            "ring 1 (holes[0]), vertex 1: y coordinate must be a number, found the string \"a\""
+        );
+        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": {}}"#)
+            .starts_with("\"holes\": expected a list of rings"));
+        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": "high"}"#)
+            .starts_with("\"friction\": expected a number or an object"));
+        assert_eq!(
+            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [0.1, true, 0.1]}}"#),
+            "friction of ring 0, edge 1: expected a number, found the boolean true"
+        );
+        assert!(
+            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"holes": []}}"#)
+                .contains("needs \"outer\"")
+        );
+    }
+
+    #[test]
+    fn numbers_beyond_f64_become_infinite_and_are_rejected_by_the_polygon_check() {
+        let input = parse_polygon(
+            r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0.1,0.1],[0.2,0.1],[0.1,-1e999]]]}"#,
+        )
+        .unwrap();
+        assert_eq!(input.holes[0][2].y, f64::NEG_INFINITY);
+        assert_eq!(
+            input.into_polygon(0.5).unwrap_err().to_string(),
+            "ring 1, vertex 2: coordinate is not finite"
+        );
+        assert_eq!(
+            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": 1e999}"#),
+            "\"friction\": 1e+999 must be a finite, non-negative number"
+        );
+        assert_eq!(
+            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": -0.5}"#),
+            "\"friction\": -0.5 must be a finite, non-negative number"
+        );
+    }
+
+    #[test]
+    fn json_syntax_errors_carry_line_and_column() {
+        let msg = err("{\"outer\": [[0,0],\n [1,0]");
+        assert!(msg.starts_with("invalid JSON: "), "{msg}");
+        assert!(msg.contains("line 2 column"), "{msg}");
+    }
+
+    #[test]
+    fn polygon_errors_pass_through() {
+        let input = parse_polygon(r#"{"outer": [[0,0],[1,1],[2,2]]}"#).unwrap();
+        assert_eq!(
+            input.into_polygon(0.5).unwrap_err().to_string(),
+            "ring 0: zero area (all vertices are collinear)"
+        );
+    }
+}

@@ -1,0 +1,915 @@
+//! Pictures of a polygon and its grasps, as hand-written SVG.
+//!
+//! What is drawn (world y axis up; the SVG is flipped so that it looks like a plot):
+//! * the object, the outer ring filled and the holes cut out (`fill-rule="evenodd"`);
+//! * for every reported grasp, numbered from 1 (the best): its two contact regions as thick
+//!   segments, the contact points (region midpoints), the grasp axis between them and the
+//!   friction cones of both edges at the contact points: wedges of half-angle φ = atan μ around
+//!   the inward normal **n**, opening into the material, which is where a fingertip force may
+//!   point without slipping (for squeeze and expand alike: it is the edge's cone);
+//! * for the best grasp, most prominently: arrows for the finger forces and its grasp
+//!   generating cone (GGC, see [`GraspCone`]);
+//! * a legend with μ, the kinds and widths of all grasps and a key to the symbols.
+
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+use fcgrasp::{DVec2, Edge, Grasp, GraspKind, Polygon};
+
+use crate::output::{fmt_num, NO_GRASP};
+
+/// A text placed at a world point (e.g. a vertex name).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    pub at: DVec2,
+    pub text: String,
+}
+
+/// A closed outline drawn dotted over the object, with a name at its centre (e.g. the
+/// triangles of Nguyen's construction in the demo).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outline {
+    pub points: Vec<DVec2>,
+    pub name: String,
+}
+
+/// What to draw besides the object and its grasps.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SvgOptions<'a> {
+    pub title: &'a str,
+    pub labels: &'a [Label],
+    pub outlines: &'a [Outline],
+    /// Extra lines for the legend, below the title.
+    pub notes: &'a [&'a str],
+}
+
+/// The grasp generating cone of a grasp: the double cone v + (D ∪ −D), where D is the set of
+/// directions **q** − **p** from a contact **p** in region 0 to a contact **q** in region 1 that
+/// are force-closure,
+///
+/// D = C₀ ∩ −C₁ (squeeze) or D = −C₀ ∩ C₁ (expand),
+///
+/// with C_i the friction cone of edge i. D is the angular interval from `lo` to `hi`
+/// (counter-clockwise). The apex v is placed so that region 0 lies in v − D and region 1 in
+/// v + D; then every segment from region 0 to region 1 has a force-closure direction. For an
+/// optimal pair the regions end on the cone: a boundary line passes through a region end point
+/// of each region wherever that end point is not an end of its edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraspCone {
+    pub apex: DVec2,
+    /// Unit direction of the clockwise boundary ray of D.
+    pub lo: DVec2,
+    /// Unit direction of the counter-clockwise boundary ray of D.
+    pub hi: DVec2,
+}
+
+fn unit_at(angle: f64) -> DVec2 {
+    DVec2::new(angle.cos(), angle.sin())
+}
+
+fn angle_of(v: DVec2) -> f64 {
+    v.y.atan2(v.x)
+}
+
+/// Wraps an angle to (−π, π].
+fn wrap(a: f64) -> f64 {
+    let mut a = a % (2.0 * PI);
+    if a > PI {
+        a -= 2.0 * PI;
+    } else if a <= -PI {
+        a += 2.0 * PI;
+    }
+    a
+}
+
+/// The boundary rays (clockwise one first) of the cone D of force-closure directions **q** − **p**
+/// from edge `e0` to edge `e1` for a grasp of `kind`, or `None` when D has no interior.
+pub fn direction_cone(kind: GraspKind, e0: &Edge, e1: &Edge) -> Option<(DVec2, DVec2)> {
+    // Axes of the two cones of directions q − p, and their half-angles.
+    let (axis0, axis1) = match kind {
+        GraspKind::Squeeze => (e0.normal(), -e1.normal()),
+        GraspKind::Expand => (-e0.normal(), e1.normal()),
+    };
+    let (phi0, phi1) = (e0.friction.atan(), e1.friction.atan());
+    let a = angle_of(axis0);
+    let delta = wrap(angle_of(axis1) - a);
+    let lo = (-phi0).max(delta - phi1);
+    let hi = phi0.min(delta + phi1);
+    (hi - lo > 1e-12).then(|| (unit_at(a + lo), unit_at(a + hi)))
+}
+
+impl GraspCone {
+    /// The GGC of `grasp` on `polygon`, or `None` when D has no interior (then there would be
+    /// no force-closure grasp, so this does not happen for a reported grasp).
+    pub fn of(polygon: &Polygon, grasp: &Grasp) -> Option<GraspCone> {
+        let [c0, c1] = grasp.contacts;
+        let e0 = polygon.edges().get(c0.edge)?;
+        let e1 = polygon.edges().get(c1.edge)?;
+        let (w_lo, w_hi) = direction_cone(grasp.kind, e0, e1)?;
+        // Inward normals of the two boundary lines of D.
+        let (m_lo, m_hi) = (w_lo.perp(), -w_hi.perp());
+        let ends0 = [c0.start, c0.end];
+        let ends1 = [c1.start, c1.end];
+        // m·p ≤ m·v ≤ m·q for all end points p of region 0 and q of region 1; take the middle
+        // of that interval (a single value when the regions end on the cone).
+        let level = |m: DVec2| {
+            let below = ends0
+                .iter()
+                .map(|p| m.dot(*p))
+                .fold(f64::NEG_INFINITY, f64::max);
+            let above = ends1
+                .iter()
+                .map(|q| m.dot(*q))
+                .fold(f64::INFINITY, f64::min);
+            0.5 * (below + above)
+        };
+        let (l_lo, l_hi) = (level(m_lo), level(m_hi));
+        let det = m_lo.perp_dot(m_hi);
+        if det.abs() < 1e-15 {
+            return None;
+        }
+        // Cramer's rule for m_lo·v = l_lo, m_hi·v = l_hi.
+        let apex = DVec2::new(l_lo * m_hi.y - l_hi * m_lo.y, m_lo.x * l_hi - m_hi.x * l_lo) / det;
+        apex.is_finite().then_some(GraspCone {
+            apex,
+            lo: w_lo,
+            hi: w_hi,
+        })
+    }
+
+    #[cfg(test)]
+    /// Whether direction **w** lies in the closed cone D (with slack `tol` relative to |**w**|).
+    pub fn contains_direction(&self, w: DVec2, tol: f64) -> bool {
+        let slack = tol * w.length();
+        self.lo.perp().dot(w) >= -slack && -self.hi.perp().dot(w) >= -slack
+    }
+}
+
+/// World to picture coordinates: uniform scale, y flipped.
+#[derive(Clone, Copy, Debug)]
+struct View {
+    lo: DVec2,
+    hi: DVec2,
+    scale: f64,
+    origin: DVec2,
+}
+
+impl View {
+    fn px(&self, p: DVec2) -> DVec2 {
+        DVec2::new(
+            self.origin.x + (p.x - self.lo.x) * self.scale,
+            self.origin.y + (self.hi.y - p.y) * self.scale,
+        )
+    }
+
+    /// A world direction as a picture direction (unit length kept).
+    fn dir(&self, d: DVec2) -> DVec2 {
+        DVec2::new(d.x, -d.y)
+    }
+}
+
+const DRAW_MAX: f64 = 660.0;
+const LEGEND_W: f64 = 360.0;
+const BEST: &str = "#d62728";
+const OTHERS: [&str; 9] = [
+    "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f",
+    "#bcbd22",
+];
+const MARGIN_PX: f64 = 72.0;
+const CONE_PX: f64 = 42.0;
+const ARROW_PX: f64 = 54.0;
+
+fn color(rank: usize) -> &'static str {
+    if rank == 0 {
+        BEST
+    } else {
+        OTHERS[(rank - 1) % OTHERS.len()]
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn f(x: f64) -> String {
+    format!("{x:.2}")
+}
+
+fn pt(p: DVec2) -> String {
+    format!("{:.2},{:.2}", p.x, p.y)
+}
+
+/// The SVG document for `grasps` (best first) on `polygon`.
+pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> String {
+    let outer = polygon.rings()[0].points();
+    let (mut lo, mut hi) = (outer[0], outer[0]);
+    for p in outer {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
+    }
+    // A margin in picture units leaves room for the arrows and labels outside the object.
+    let size = (hi - lo).max(DVec2::splat((hi - lo).max_element() * 0.05));
+    let inner = DRAW_MAX - 2.0 * MARGIN_PX;
+    let scale = (inner / size.x).min(inner / size.y);
+    let margin = MARGIN_PX / scale;
+    let (lo, hi) = (lo - DVec2::splat(margin), hi + DVec2::splat(margin));
+    let span = hi - lo;
+    let view = View {
+        lo,
+        hi,
+        scale,
+        origin: DVec2::ZERO,
+    };
+    let (draw_w, draw_h) = (span.x * scale, span.y * scale);
+
+    let mut legend = String::new();
+    let legend_h = write_legend(&mut legend, polygon, grasps, options, draw_w + 16.0);
+    let width = draw_w + 16.0 + LEGEND_W;
+    let height = draw_h.max(legend_h);
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">"##,
+        w = f(width),
+        h = f(height)
+    );
+    let _ = writeln!(s, "<title>{}</title>", escape(options.title));
+    let _ = writeln!(
+        s,
+        r##"<rect x="0" y="0" width="{}" height="{}" fill="white"/>"##,
+        f(width),
+        f(height)
+    );
+    let _ = writeln!(
+        s,
+        r##"<defs><clipPath id="drawing"><rect x="0" y="0" width="{}" height="{}"/></clipPath></defs>"##,
+        f(draw_w),
+        f(draw_h)
+    );
+
+    // The grasp generating cone of the best grasp, under everything else.
+    if let Some(best) = grasps.first() {
+        if let Some(cone) = GraspCone::of(polygon, best) {
+            write_grasp_cone(&mut s, &view, &cone, best, polygon.scale());
+        }
+    }
+
+    // The object.
+    let mut d = String::new();
+    for ring in polygon.rings() {
+        for (k, p) in ring.points().iter().enumerate() {
+            let _ = write!(d, "{}{} ", if k == 0 { "M" } else { "L" }, pt(view.px(*p)));
+        }
+        d.push_str("Z ");
+    }
+    let _ = writeln!(
+        s,
+        r##"<path class="object" d="{}" fill="#cfd8e3" fill-opacity="0.9" fill-rule="evenodd" stroke="#2b3a4a" stroke-width="1.6" stroke-linejoin="round"/>"##,
+        d.trim_end()
+    );
+
+    for outline in options.outlines {
+        let points: Vec<String> = outline.points.iter().map(|p| pt(view.px(*p))).collect();
+        let _ = writeln!(
+            s,
+            r##"<polygon class="outline" points="{}" fill="#2b3a4a" fill-opacity="0.06" stroke="#2b3a4a" stroke-width="1.4" stroke-dasharray="2 3"/>"##,
+            points.join(" ")
+        );
+        let centre =
+            outline.points.iter().copied().sum::<DVec2>() / outline.points.len().max(1) as f64;
+        let c = view.px(centre);
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" font-size="15" font-style="italic" fill="#2b3a4a" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
+            f(c.x),
+            f(c.y),
+            escape(&outline.name)
+        );
+    }
+
+    // Grasps, worst first so that the best is on top.
+    for (rank, grasp) in grasps.iter().enumerate().rev() {
+        write_grasp(&mut s, &view, polygon, grasp, rank);
+    }
+
+    for label in options.labels {
+        let p = view.px(label.at);
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" font-size="17" font-weight="bold" fill="#2b3a4a" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="4" paint-order="stroke">{}</text>"##,
+            f(p.x),
+            f(p.y),
+            escape(&label.text)
+        );
+    }
+
+    s.push_str(&legend);
+    s.push_str("</svg>\n");
+    s
+}
+
+fn write_grasp_cone(s: &mut String, view: &View, cone: &GraspCone, grasp: &Grasp, scale: f64) {
+    let ends = [
+        grasp.contacts[0].start,
+        grasp.contacts[0].end,
+        grasp.contacts[1].start,
+        grasp.contacts[1].end,
+    ];
+    let reach = ends
+        .iter()
+        .map(|p| (*p - cone.apex).length())
+        .fold(0.0, f64::max);
+    let cos_half = (0.5 * (1.0 + cone.lo.dot(cone.hi))).sqrt().max(1e-3);
+    // Far enough to pass the regions, bounded so that a nearly parallel cone stays drawable.
+    let r = (1.3 * reach / cos_half + 0.05 * scale).min(1e3 * scale);
+    let a = cone.apex;
+    let _ = writeln!(s, r##"<g class="grasp-cone" clip-path="url(#drawing)">"##);
+    for sign in [1.0, -1.0] {
+        let _ = writeln!(
+            s,
+            r##"<polygon points="{} {} {}" fill="{BEST}" fill-opacity="0.10" stroke="none"/>"##,
+            pt(view.px(a)),
+            pt(view.px(a + sign * r * cone.lo)),
+            pt(view.px(a + sign * r * cone.hi))
+        );
+    }
+    for w in [cone.lo, cone.hi] {
+        let _ = writeln!(
+            s,
+            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-opacity="0.55" stroke-width="1.2" stroke-dasharray="7 5"/>"##,
+            f(view.px(a - r * w).x),
+            f(view.px(a - r * w).y),
+            f(view.px(a + r * w).x),
+            f(view.px(a + r * w).y)
+        );
+    }
+    let _ = writeln!(s, "</g>");
+}
+
+/// A wedge from `apex` (picture coordinates) around unit direction `axis` with half-angle `half`.
+fn wedge(apex: DVec2, axis: DVec2, half: f64, radius: f64) -> String {
+    let a = angle_of(axis);
+    let steps = 12;
+    let mut points = vec![pt(apex)];
+    for i in 0..=steps {
+        let t = a - half + 2.0 * half * (i as f64) / (steps as f64);
+        points.push(pt(apex + radius * unit_at(t)));
+    }
+    points.join(" ")
+}
+
+fn write_grasp(s: &mut String, view: &View, polygon: &Polygon, grasp: &Grasp, rank: usize) {
+    let best = rank == 0;
+    let col = color(rank);
+    let points = grasp.points();
+    let _ = writeln!(s, r##"<g class="grasp" id="grasp-{}">"##, rank + 1);
+
+    // Friction cones at the contact points, opening into the material.
+    for c in &grasp.contacts {
+        let Some(edge) = polygon.edges().get(c.edge) else {
+            continue;
+        };
+        let apex = view.px(c.midpoint());
+        let axis = view.dir(edge.normal());
+        let half = c.friction.atan();
+        let (fill_op, stroke_op) = if best { (0.32, 0.9) } else { (0.16, 0.5) };
+        if half > 1e-3 {
+            let _ = writeln!(
+                s,
+                r##"<polygon class="friction-cone" points="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="1"/>"##,
+                wedge(apex, axis, half, CONE_PX)
+            );
+        } else {
+            // μ = 0: the cone is the normal ray.
+            let tip = apex + CONE_PX * axis;
+            let _ = writeln!(
+                s,
+                r##"<line class="friction-cone" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="1.5"/>"##,
+                f(apex.x),
+                f(apex.y),
+                f(tip.x),
+                f(tip.y)
+            );
+        }
+    }
+
+    // The grasp axis.
+    let (p, q) = (view.px(points[0]), view.px(points[1]));
+    let (axis_w, dash) = if best {
+        ("2.2", "")
+    } else {
+        ("1.2", r##" stroke-dasharray="5 4""##)
+    };
+    let _ = writeln!(
+        s,
+        r##"<line class="axis" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{axis_w}"{dash} stroke-opacity="{}"/>"##,
+        f(p.x),
+        f(p.y),
+        f(q.x),
+        f(q.y),
+        if best { "0.95" } else { "0.7" }
+    );
+
+    // The regions.
+    for c in &grasp.contacts {
+        let (a, b) = (view.px(c.start), view.px(c.end));
+        let _ = writeln!(
+            s,
+            r##"<line class="region" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}" stroke-opacity="{}" stroke-linecap="butt"/>"##,
+            f(a.x),
+            f(a.y),
+            f(b.x),
+            f(b.y),
+            if best { 9 } else { 6 },
+            if best { "1" } else { "0.8" }
+        );
+        // End ticks, so that the region's extent is visible even on a short edge.
+        if let Some(edge) = polygon.edges().get(c.edge) {
+            let n = view.dir(edge.normal());
+            let tick = if best { 9.0 } else { 6.0 };
+            for e in [a, b] {
+                let (t0, t1) = (e - tick * n, e + tick * n);
+                let _ = writeln!(
+                    s,
+                    r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="1.6"/>"##,
+                    f(t0.x),
+                    f(t0.y),
+                    f(t1.x),
+                    f(t1.y)
+                );
+            }
+        }
+    }
+
+    // Finger forces: arrows from the free side onto the contact points, along the axis
+    // (squeeze: towards the other finger; expand: away from it, so the fingers sit between).
+    let (ink, arrow_px, thick, head_len, head_w) = if best {
+        ("#111", ARROW_PX, 2.6, 12.0, 5.5)
+    } else {
+        (col, 0.6 * ARROW_PX, 1.6, 8.0, 4.0)
+    };
+    for (k, c) in grasp.contacts.iter().enumerate() {
+        let here = view.px(c.midpoint());
+        let other = view.px(points[1 - k]);
+        let toward = (other - here).normalize_or_zero();
+        let force = match grasp.kind {
+            GraspKind::Squeeze => toward,
+            GraspKind::Expand => -toward,
+        };
+        if force == DVec2::ZERO {
+            continue;
+        }
+        // Between expanding fingers the arrows must not cross.
+        let length = match grasp.kind {
+            GraspKind::Squeeze => arrow_px,
+            GraspKind::Expand => arrow_px.min(0.45 * (other - here).length()),
+        };
+        let tip = here - 6.0 * force;
+        let tail = here - length * force;
+        if length <= 6.0 + head_len {
+            continue;
+        }
+        let side = force.perp();
+        let base = tip - head_len * force;
+        let _ = writeln!(
+            s,
+            r##"<line class="finger" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{ink}" stroke-width="{thick}"/>"##,
+            f(tail.x),
+            f(tail.y),
+            f(base.x + 0.2 * head_len * force.x),
+            f(base.y + 0.2 * head_len * force.y)
+        );
+        let _ = writeln!(
+            s,
+            r##"<polygon class="finger" points="{} {} {}" fill="{ink}"/>"##,
+            pt(tip),
+            pt(base + head_w * side),
+            pt(base - head_w * side)
+        );
+    }
+
+    // Contact points and numbers.
+    for (k, c) in grasp.contacts.iter().enumerate() {
+        let m = view.px(c.midpoint());
+        let r = if best { 5.0 } else { 3.5 };
+        let _ = writeln!(
+            s,
+            r##"<circle class="contact" cx="{}" cy="{}" r="{r}" fill="white" stroke="{col}" stroke-width="2"/>"##,
+            f(m.x),
+            f(m.y)
+        );
+        if let Some(edge) = polygon.edges().get(c.edge) {
+            // On the free side of the edge, beside the finger's arrow (on the side of the edge
+            // direction the arrow does not lean to).
+            let out = -view.dir(edge.normal());
+            let along = view.dir(edge.dir);
+            let arrow = view.px(points[k]) - view.px(points[1 - k]);
+            let arrow = match grasp.kind {
+                GraspKind::Squeeze => arrow,
+                GraspKind::Expand => -arrow,
+            };
+            let lean = if arrow.dot(along) > 0.0 { -1.0 } else { 1.0 };
+            let at = m + 15.0 * out + lean * (if best { 17.0 } else { 13.0 }) * along;
+            let _ = writeln!(
+                s,
+                r##"<text class="rank" x="{}" y="{}" font-size="{}" font-weight="bold" fill="{col}" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
+                f(at.x),
+                f(at.y),
+                if best { 16 } else { 12 },
+                rank + 1
+            );
+        }
+    }
+    let _ = writeln!(s, "</g>");
+}
+
+/// Splits `text` into lines of at most `width` characters, at spaces where possible.
+fn wrap_words(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut current = String::new();
+    for word in text.split(' ') {
+        let mut word: Vec<char> = word.chars().collect();
+        while word.len() > width {
+            if !current.is_empty() {
+                lines.push(std::mem::take(&mut current));
+            }
+            lines.push(word.drain(..width).collect());
+        }
+        let word: String = word.into_iter().collect();
+        if !current.is_empty() && current.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut current));
+        }
+        if !current.is_empty() {
+            current.push(' ');
+        }
+        current.push_str(&word);
+    }
+    if !current.is_empty() || lines.is_empty() {
+        lines.push(current);
+    }
+    lines
+}
+
+/// Friction summary: `μ = 0.5` or `μ = 0.2 to 0.8 (per edge)`.
+fn friction_summary(polygon: &Polygon) -> String {
+    let (lo, hi) = polygon
+        .edges()
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), e| {
+            (lo.min(e.friction), hi.max(e.friction))
+        });
+    if lo == hi {
+        format!(
+            "friction μ = {} (cone half-angle {}°)",
+            fmt_num(lo),
+            fmt_num((lo.atan().to_degrees() * 10.0).round() / 10.0)
+        )
+    } else {
+        format!("friction μ = {} to {} (per edge)", fmt_num(lo), fmt_num(hi))
+    }
+}
+
+/// Writes the legend at x = `x0`; returns its height.
+fn write_legend(
+    s: &mut String,
+    polygon: &Polygon,
+    grasps: &[Grasp],
+    options: &SvgOptions,
+    x0: f64,
+) -> f64 {
+    let mut y = 30.0;
+    let line = 21.0;
+    let text = |s: &mut String, x: f64, y: f64, size: u32, weight: &str, fill: &str, body: &str| {
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
+            f(x),
+            f(y),
+            escape(body)
+        );
+    };
+    let _ = writeln!(s, r##"<g class="legend">"##);
+    for part in wrap_words(options.title, 36) {
+        text(s, x0, y, 16, "bold", "#111", &part);
+        y += line;
+    }
+    text(s, x0, y, 13, "normal", "#333", &friction_summary(polygon));
+    y += line;
+    for part in options.notes.iter().flat_map(|note| wrap_words(note, 48)) {
+        text(s, x0, y, 12, "normal", "#333", &part);
+        y += line * 0.85;
+    }
+    y += line * 0.4;
+    if grasps.is_empty() {
+        for part in NO_GRASP.split(" for ") {
+            text(s, x0, y, 14, "bold", BEST, part);
+            y += line;
+        }
+    } else {
+        text(
+            s,
+            x0,
+            y,
+            13,
+            "bold",
+            "#111",
+            "grasps, best first (region widths)",
+        );
+        y += line;
+        for (rank, g) in grasps.iter().enumerate() {
+            let col = color(rank);
+            let _ = writeln!(
+                s,
+                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}"/>"##,
+                f(x0),
+                f(y - 5.0),
+                f(x0 + 22.0),
+                f(y - 5.0),
+                if rank == 0 { 8 } else { 5 }
+            );
+            let body = format!(
+                "{}  {}  {} / {}{}",
+                rank + 1,
+                g.kind,
+                fmt_num(g.min_width()),
+                fmt_num(g.max_width()),
+                if g.unique { "" } else { "  (not unique)" }
+            );
+            text(
+                s,
+                x0 + 30.0,
+                y,
+                13,
+                if rank == 0 { "bold" } else { "normal" },
+                "#111",
+                &body,
+            );
+            y += line;
+        }
+    }
+    y += line * 0.6;
+    let key: [(&str, &str); 9] = [
+        ("region", "contact region: a fingertip anywhere on it"),
+        ("finger", "finger force (black: grasp 1)"),
+        ("cone", "friction cone (half-angle atan μ)"),
+        ("axis", "grasp axis between the contact points"),
+        ("ggc", "grasp generating cone of grasp 1"),
+        ("", "squeeze: fingers press towards each other"),
+        ("", "expand: fingers press apart (e.g. in a hole)"),
+        ("", "not unique: on parallel edges both regions may"),
+        ("", "    shift together by the same amount"),
+    ];
+    for (symbol, body) in key {
+        let (a, b) = (DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0));
+        match symbol {
+            "region" => {
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-width="8"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x),
+                    f(b.y)
+                );
+            }
+            "finger" => {
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#111" stroke-width="2.6"/><polygon points="{} {} {}" fill="#111"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x - 8.0),
+                    f(b.y),
+                    pt(b),
+                    pt(b + DVec2::new(-11.0, 5.0)),
+                    pt(b + DVec2::new(-11.0, -5.0))
+                );
+            }
+            "cone" => {
+                let _ = writeln!(
+                    s,
+                    r##"<polygon points="{}" fill="{BEST}" fill-opacity="0.32" stroke="{BEST}" stroke-width="1"/>"##,
+                    wedge(DVec2::new(x0 + 2.0, y - 5.0), DVec2::X, 0.45, 22.0)
+                );
+            }
+            "axis" => {
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-width="2.2"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x),
+                    f(b.y)
+                );
+            }
+            "ggc" => {
+                let _ = writeln!(
+                    s,
+                    r##"<polygon points="{} {} {} {} {} {}" fill="{BEST}" fill-opacity="0.12" stroke="{BEST}" stroke-opacity="0.55" stroke-dasharray="4 3"/>"##,
+                    pt(DVec2::new(x0, y - 12.0)),
+                    pt(DVec2::new(x0 + 22.0, y + 2.0)),
+                    pt(DVec2::new(x0 + 22.0, y - 12.0)),
+                    pt(DVec2::new(x0, y + 2.0)),
+                    pt(DVec2::new(x0, y - 12.0)),
+                    pt(DVec2::new(x0, y - 12.0)),
+                );
+            }
+            _ => {}
+        }
+        text(s, x0 + 30.0, y, 12, "normal", "#333", body);
+        y += line;
+    }
+    let _ = writeln!(s, "</g>");
+    y + 10.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fcgrasp::verify::is_force_closure_closed;
+    use fcgrasp::{plan, PlanOptions};
+
+    fn square() -> Polygon {
+        Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
+            .unwrap()
+    }
+
+    fn frame() -> Polygon {
+        // A 6 × 4 plate with a 2 × 2 hole: squeeze and expand grasps.
+        Polygon::try_from_arrays(
+            &[[0.0, 0.0], [6.0, 0.0], [6.0, 4.0], [0.0, 4.0]],
+            &[vec![[2.0, 1.0], [4.0, 1.0], [4.0, 3.0], [2.0, 3.0]]],
+            0.4,
+        )
+        .unwrap()
+    }
+
+    /// The apex separates the regions and every end-point pair has its direction in D.
+    fn check_cone(polygon: &Polygon, grasp: &Grasp) {
+        let cone = GraspCone::of(polygon, grasp).expect("a reported grasp has a cone");
+        let tol = 1e-9;
+        let [c0, c1] = grasp.contacts;
+        for p in [c0.start, c0.midpoint(), c0.end] {
+            assert!(
+                cone.contains_direction(cone.apex - p, tol),
+                "region 0 not in v − D"
+            );
+        }
+        for q in [c1.start, c1.midpoint(), c1.end] {
+            assert!(
+                cone.contains_direction(q - cone.apex, tol),
+                "region 1 not in v + D"
+            );
+        }
+        // D contains exactly the force-closure directions: its boundary rays are closed-FC.
+        let e0 = polygon.edges()[c0.edge];
+        let e1 = polygon.edges()[c1.edge];
+        let p = c0.midpoint();
+        for w in [cone.lo, cone.hi, (cone.lo + cone.hi).normalize()] {
+            assert!(is_force_closure_closed(
+                grasp.kind,
+                p,
+                &e0.cone(),
+                p + w,
+                &e1.cone(),
+                1e-9
+            ));
+        }
+        // Slightly outside D is not force closure.
+        let rot = |v: DVec2, a: f64| {
+            DVec2::new(v.x * a.cos() - v.y * a.sin(), v.x * a.sin() + v.y * a.cos())
+        };
+        for w in [rot(cone.lo, -1e-3), rot(cone.hi, 1e-3)] {
+            assert!(!is_force_closure_closed(
+                grasp.kind,
+                p,
+                &e0.cone(),
+                p + w,
+                &e1.cone(),
+                1e-9
+            ));
+        }
+    }
+
+    #[test]
+    fn grasp_cone_of_square_passes_through_the_region_ends() {
+        let sq = square();
+        let result = plan(&sq, &PlanOptions::default());
+        assert_eq!(result.grasps.len(), 2);
+        for g in &result.grasps {
+            check_cone(&sq, g);
+            let cone = GraspCone::of(&sq, g).unwrap();
+            // The regions are as wide as the cone allows, so each boundary line meets a region
+            // end point of both regions.
+            let ends = [
+                g.contacts[0].start,
+                g.contacts[0].end,
+                g.contacts[1].start,
+                g.contacts[1].end,
+            ];
+            for w in [cone.lo, cone.hi] {
+                let on_line = ends
+                    .iter()
+                    .filter(|e| w.perp_dot(**e - cone.apex).abs() < 1e-9)
+                    .count();
+                assert_eq!(on_line, 2, "{g:?}");
+            }
+            // Half-opening of D is atan μ for opposite sides with equal μ.
+            assert!((cone.lo.angle_to(cone.hi).abs() - 2.0 * 0.25f64.atan()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn grasp_cones_of_squeeze_and_expand() {
+        let fr = frame();
+        let result = plan(
+            &fr,
+            &PlanOptions {
+                top_k: 30,
+                ..PlanOptions::default()
+            },
+        );
+        assert!(result.grasps.iter().any(|g| g.kind == GraspKind::Expand));
+        assert!(result.grasps.iter().any(|g| g.kind == GraspKind::Squeeze));
+        for g in &result.grasps {
+            check_cone(&fr, g);
+        }
+    }
+
+    #[test]
+    fn picture_contains_object_regions_cones_and_legend() {
+        let fr = frame();
+        let result = plan(
+            &fr,
+            &PlanOptions {
+                top_k: 4,
+                ..PlanOptions::default()
+            },
+        );
+        let svg = render(
+            &fr,
+            &result.grasps,
+            &SvgOptions {
+                title: "frame & <hole>",
+                ..SvgOptions::default()
+            },
+        );
+        assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+        assert!(svg.trim_end().ends_with("</svg>"));
+        assert!(svg.contains("fill-rule=\"evenodd\""));
+        assert_eq!(svg.matches("class=\"region\"").count(), 8);
+        assert_eq!(svg.matches("class=\"friction-cone\"").count(), 8);
+        assert_eq!(svg.matches("class=\"grasp-cone\"").count(), 1);
+        assert!(svg.contains("frame &amp; &lt;hole&gt;"));
+        assert!(svg.contains("friction μ = 0.4"));
+        // The object path has both rings, each closed.
+        let object = svg
+            .lines()
+            .find(|l| l.contains("class=\"object\""))
+            .unwrap();
+        assert_eq!(object.matches('M').count(), 2);
+        assert_eq!(object.matches('Z').count(), 2);
+    }
+
+    #[test]
+    fn picture_of_nothing_says_so() {
+        let tri =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[], 0.0).unwrap();
+        let svg = render(
+            &tri,
+            &[],
+            &SvgOptions {
+                title: "t",
+                ..SvgOptions::default()
+            },
+        );
+        assert!(svg.contains("no force-closure grasp exists"));
+        assert!(!svg.contains("class=\"region\""));
+    }
+
+    #[test]
+    fn legend_lines_wrap() {
+        assert_eq!(wrap_words("a bb ccc", 4), vec!["a bb", "ccc"]);
+        assert_eq!(wrap_words("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
+        assert_eq!(wrap_words("", 4), vec![""]);
+        assert_eq!(wrap_words("μμμ μ", 5), vec!["μμμ μ"]);
+    }
+
+    #[test]
+    fn y_axis_points_up() {
+        let sq = square();
+        let view = View {
+            lo: DVec2::ZERO,
+            hi: DVec2::new(2.0, 2.0),
+            scale: 10.0,
+            origin: DVec2::ZERO,
+        };
+        assert_eq!(view.px(DVec2::new(0.0, 2.0)), DVec2::new(0.0, 0.0));
+        assert_eq!(view.px(DVec2::new(2.0, 0.0)), DVec2::new(20.0, 20.0));
+        let _ = sq;
+    }
+}
