@@ -32,7 +32,6 @@ pub mod orientation;
 pub mod planar;
 pub mod polygon;
 pub mod shapes;
-pub mod shapes;
 pub mod spatial;
 pub(crate) mod validate;
 pub mod verify;
