@@ -2,6 +2,9 @@
 
 use glam::DVec2;
 
+use crate::planar::quality::GraspQuality;
+use crate::planar::reach::Reach;
+
 /// How the two fingers load the object (paper, Criterion 2 and Fig. 10).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum GraspKind {
@@ -71,6 +74,10 @@ pub struct Grasp {
     /// False when other region pairs with the same widths exist (parallel edges, footnote 2 of
     /// the paper); the reported pair is then the centred one.
     pub unique: bool,
+    /// Quality measures of the centre grasp.
+    pub quality: GraspQuality,
+    /// Whether the fingers can reach the contacts (see [`crate::planar::reach`]).
+    pub reach: Reach,
 }
 
 impl Grasp {

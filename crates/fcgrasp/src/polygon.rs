@@ -110,6 +110,7 @@ pub struct Polygon {
     scale: f64,
     centroid: DVec2,
     area: f64,
+    max_radius: f64,
 }
 
 impl Polygon {
@@ -188,7 +189,8 @@ impl Polygon {
             });
         let scale = (hi - lo).length();
         let (area, centroid) = area_centroid(&rings);
-        Ok(Polygon { rings, edges, notes, scale, centroid, area })
+        let max_radius = rings[0].points.iter().map(|p| (*p - centroid).length()).fold(0.0, f64::max);
+        Ok(Polygon { rings, edges, notes, scale, centroid, area, max_radius })
     }
 
     /// Convenience constructor from `[x, y]` arrays with one friction coefficient.
@@ -229,6 +231,12 @@ impl Polygon {
     /// Area of the material (outer ring minus holes).
     pub fn area(&self) -> f64 {
         self.area
+    }
+
+    /// Largest distance from the centroid to a vertex: the default characteristic length that
+    /// makes torques commensurate with forces in the quality measures.
+    pub fn max_radius(&self) -> f64 {
+        self.max_radius
     }
 
     /// The input edge index (within the edge's ring) of the point at distance `t` from the tail

@@ -38,8 +38,7 @@ use std::collections::BinaryHeap;
 use rayon::prelude::*;
 
 use crate::planar::edge_pair::PairSolution;
-use crate::planar::search::{evaluate, Candidate, KindFilter, TopK};
-use crate::polygon::Polygon;
+use crate::planar::search::{evaluate, Candidate, Ranking, SearchContext, TopK};
 use crate::GraspKind;
 
 /// Slack added to every angular window, in radians.
@@ -121,14 +120,18 @@ fn bound_loses(kth: Option<&Candidate>, min_bound: f64, max_bound: f64, i: usize
             intervals: [(0.0, min_bound), (0.0, max_bound)],
             unique: true,
         },
+        score: 0.0,
     };
     bound.rank_cmp(kth) == Ordering::Greater
 }
 
 /// Same result as the exhaustive search; returns the ranked candidates and the number of pairs
 /// given to the closed form.
-pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: f64) -> (Vec<Candidate>, u64) {
-    let edges = polygon.edges();
+pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
+    let edges = ctx.polygon.edges();
+    // The length bounds only hold for the width ranking; other rankings scan every pair that the
+    // angular index admits.
+    let bounded = ctx.rank == Ranking::Width;
     let n = edges.len();
     if k == 0 || n < 2 {
         return (Vec::new(), 0);
@@ -146,7 +149,7 @@ pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: 
     let mut block: Vec<usize> = Vec::with_capacity(MAX_BLOCK);
 
     loop {
-        let tau = top.threshold();
+        let tau = if bounded { top.threshold() } else { f64::NEG_INFINITY };
         block.clear();
         while block.len() < block_size {
             match queue.peek() {
@@ -157,7 +160,7 @@ pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: 
         if block.is_empty() {
             break;
         }
-        let kth = top.kth().copied();
+        let kth = if bounded { top.kth().copied() } else { None };
         let (found, count) = block
             .par_iter()
             .enumerate()
@@ -174,7 +177,7 @@ pub(crate) fn search(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: 
                         return;
                     }
                     count += 1;
-                    evaluate(polygon, i, j, kinds, min_width, &mut local);
+                    evaluate(ctx, i, j, &mut local);
                 };
                 let centre = angle[a] + std::f64::consts::PI;
                 let half = phi[a] + phi_max + WINDOW_SLACK;

@@ -6,7 +6,11 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::grasp::{ContactRegion, Grasp, GraspKind};
+use crate::gripper::Gripper;
+use crate::planar::aperture::trim_factor;
 use crate::planar::edge_pair::{solve_edge_pair, PairSolution};
+use crate::planar::quality::{grasp_quality, GraspQuality};
+use crate::planar::reach::{check_reach, Reach};
 use crate::polygon::Polygon;
 use crate::verify::verify_grasp;
 
@@ -44,18 +48,46 @@ pub enum SearchMethod {
     Exhaustive,
 }
 
+/// The order in which grasps are ranked. Every order breaks ties by (smaller width, larger
+/// width, edge indices, kind), and the top-K is exact under each, not a re-sort of another
+/// order's top-K.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Ranking {
+    /// The paper's order: larger smaller-width first, then larger larger-width.
+    #[default]
+    Width,
+    /// Larger Ferrari–Canny ε of the centre grasp first.
+    Epsilon,
+    /// Smaller friction coefficient required by the centre grasp first.
+    MuRequired,
+    /// Smaller distance from the centroid to the grasp axis first.
+    AxisOffset,
+}
+
 /// Options of [`plan`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanOptions {
     /// How many grasps to return, best first.
     pub top_k: usize,
     pub kinds: KindFilter,
     pub method: SearchMethod,
+    pub rank: Ranking,
+    /// Aperture limits (regions are trimmed to them) and finger radius (for reachability).
+    pub gripper: Gripper,
+    /// Keep only grasps the fingers can reach.
+    pub reachable_only: bool,
 }
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        PlanOptions { top_k: 10, kinds: KindFilter::All, method: SearchMethod::Pruned }
+        PlanOptions {
+            top_k: 10,
+            kinds: KindFilter::All,
+            method: SearchMethod::Pruned,
+            rank: Ranking::Width,
+            gripper: Gripper::default(),
+            reachable_only: false,
+        }
     }
 }
 
@@ -88,16 +120,19 @@ pub(crate) struct Candidate {
     pub i: usize,
     pub j: usize,
     pub solution: PairSolution,
+    /// Primary key of a non-width [`Ranking`], larger is better; 0 under [`Ranking::Width`].
+    pub score: f64,
 }
 
 impl Candidate {
-    /// Ranking: larger smaller-width first, then larger larger-width, then lower edge indices,
-    /// then squeeze before expand. A total order, so results do not depend on visiting order.
+    /// Ranking: larger score first, then larger smaller-width, then larger larger-width, then
+    /// lower edge indices, then squeeze before expand. A total order, so results do not depend on
+    /// visiting order.
     pub fn rank_cmp(&self, other: &Candidate) -> Ordering {
         other
-            .solution
-            .min_width()
-            .total_cmp(&self.solution.min_width())
+            .score
+            .total_cmp(&self.score)
+            .then(other.solution.min_width().total_cmp(&self.solution.min_width()))
             .then(other.solution.max_width().total_cmp(&self.solution.max_width()))
             .then(self.i.cmp(&other.i))
             .then(self.j.cmp(&other.j))
@@ -135,15 +170,16 @@ impl TopK {
         }
     }
 
+    /// Whether `c` would enter the list.
+    pub fn accepts(&self, c: &Candidate) -> bool {
+        self.k > 0 && self.kth().is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
+    }
+
     pub fn push(&mut self, c: Candidate) {
-        if self.k == 0 {
+        if !self.accepts(&c) {
             return;
         }
         if self.items.len() == self.k {
-            let worst = self.items.last().expect("k > 0");
-            if c.rank_cmp(worst) != Ordering::Less {
-                return;
-            }
             self.items.pop();
         }
         let at = self.items.partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
@@ -162,23 +198,39 @@ impl TopK {
     }
 }
 
+/// What every pair evaluation needs.
+pub(crate) struct SearchContext<'a> {
+    pub polygon: &'a Polygon,
+    pub kinds: KindFilter,
+    pub min_width: f64,
+    pub rank: Ranking,
+    pub gripper: Gripper,
+    pub reachable_only: bool,
+}
+
 /// Plans the best force-closure grasps of `polygon`.
 ///
-/// Every grasp is re-checked by [`verify_grasp`] before it is returned.
+/// Every grasp is re-checked by [`verify_grasp`] before it is returned, and carries its quality
+/// measures and reachability verdict.
 pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
     let start = Instant::now();
     let n = polygon.edges().len();
-    let min_width = MIN_WIDTH_REL * polygon.scale();
-    // Ask for a few extra so that a (never expected) verification rejection cannot shorten the list.
-    let want = options.top_k;
+    let ctx = SearchContext {
+        polygon,
+        kinds: options.kinds,
+        min_width: MIN_WIDTH_REL * polygon.scale(),
+        rank: options.rank,
+        gripper: options.gripper,
+        reachable_only: options.reachable_only,
+    };
     let (top, evaluated) = match options.method {
-        SearchMethod::Exhaustive => exhaustive(polygon, want, options.kinds, min_width),
-        SearchMethod::Pruned => crate::planar::pruned::search(polygon, want, options.kinds, min_width),
+        SearchMethod::Exhaustive => exhaustive(&ctx, options.top_k),
+        SearchMethod::Pruned => crate::planar::pruned::search(&ctx, options.top_k),
     };
     let mut rejected = 0;
     let grasps = top
         .into_iter()
-        .map(|c| to_grasp(polygon, &c))
+        .map(|c| to_grasp(&ctx, &c, true))
         .filter(|g| {
             let ok = verify_grasp(polygon, g).is_ok();
             rejected += usize::from(!ok);
@@ -197,28 +249,80 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
     }
 }
 
-/// Solves one pair and offers it to `top` if it passes the kind filter.
+/// Solves one pair (i < j), applies the kind filter, the aperture trim, the ranking score and,
+/// for candidates that would enter `top`, the reachability filter; then offers it to `top`.
 #[inline]
-pub(crate) fn evaluate(polygon: &Polygon, i: usize, j: usize, kinds: KindFilter, min_width: f64, top: &mut TopK) {
-    let edges = polygon.edges();
-    if let Some(solution) = solve_edge_pair(&edges[i], &edges[j], min_width) {
-        if kinds.admits(solution.kind) {
-            top.push(Candidate { i, j, solution });
+pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) {
+    let edges = ctx.polygon.edges();
+    let Some(mut solution) = solve_edge_pair(&edges[i], &edges[j], ctx.min_width) else { return };
+    if !ctx.kinds.admits(solution.kind) {
+        return;
+    }
+    if ctx.gripper.limits_aperture() {
+        let seg = |e: usize, (a, b): (f64, f64)| (edges[e].at(a), edges[e].at(b));
+        let Some(lambda) = trim_factor(
+            seg(i, solution.intervals[0]),
+            seg(j, solution.intervals[1]),
+            ctx.gripper.min_aperture,
+            ctx.gripper.max_aperture,
+        ) else {
+            return;
+        };
+        if lambda < 1.0 {
+            solution.intervals = solution.intervals.map(|(a, b)| {
+                let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+                (c - lambda * h, c + lambda * h)
+            });
+            if solution.min_width() <= ctx.min_width {
+                return;
+            }
         }
     }
+    let mut candidate = Candidate { i, j, solution, score: 0.0 };
+    if ctx.rank != Ranking::Width {
+        let q = centre_quality(ctx, &candidate);
+        candidate.score = match ctx.rank {
+            Ranking::Width => 0.0,
+            Ranking::Epsilon => q.epsilon,
+            Ranking::MuRequired => -q.mu_required,
+            Ranking::AxisOffset => -q.axis_offset,
+        };
+    }
+    if !top.accepts(&candidate) {
+        return;
+    }
+    if ctx.reachable_only && !check_reach(ctx.polygon, &ctx.gripper, &to_grasp(ctx, &candidate, false)).is_reachable() {
+        return;
+    }
+    top.push(candidate);
+}
+
+fn centre_quality(ctx: &SearchContext, c: &Candidate) -> GraspQuality {
+    let edges = ctx.polygon.edges();
+    let mid = |(a, b): (f64, f64)| 0.5 * (a + b);
+    let (ei, ej) = (&edges[c.i], &edges[c.j]);
+    grasp_quality(
+        c.solution.kind,
+        ei.at(mid(c.solution.intervals[0])),
+        ei,
+        ej.at(mid(c.solution.intervals[1])),
+        ej,
+        ctx.polygon.centroid(),
+        ctx.polygon.max_radius(),
+    )
 }
 
 /// Every pair i < j, in parallel over i; the result is independent of the thread count because
 /// the ranking is a total order.
-fn exhaustive(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: f64) -> (Vec<Candidate>, u64) {
-    let n = polygon.edges().len();
+fn exhaustive(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
+    let n = ctx.polygon.edges().len();
     let top = (0..n)
         .into_par_iter()
         .fold(
             || TopK::new(k),
             |mut top, i| {
                 for j in i + 1..n {
-                    evaluate(polygon, i, j, kinds, min_width, &mut top);
+                    evaluate(ctx, i, j, &mut top);
                 }
                 top
             },
@@ -228,8 +332,10 @@ fn exhaustive(polygon: &Polygon, k: usize, kinds: KindFilter, min_width: f64) ->
     (top.into_sorted(), pairs)
 }
 
-/// Turns a solved pair into world-space contact regions in the input's terms.
-pub(crate) fn to_grasp(polygon: &Polygon, c: &Candidate) -> Grasp {
+/// Turns a solved pair into world-space contact regions in the input's terms, with quality
+/// measures and (when `with_reach`) the reachability verdict.
+pub(crate) fn to_grasp(ctx: &SearchContext, c: &Candidate, with_reach: bool) -> Grasp {
+    let polygon = ctx.polygon;
     let edges = polygon.edges();
     let region = |edge_index: usize, (a, b): (f64, f64)| {
         let edge = &edges[edge_index];
@@ -245,9 +351,15 @@ pub(crate) fn to_grasp(polygon: &Polygon, c: &Candidate) -> Grasp {
             friction: edge.friction,
         }
     };
-    Grasp {
+    let mut grasp = Grasp {
         kind: c.solution.kind,
         contacts: [region(c.i, c.solution.intervals[0]), region(c.j, c.solution.intervals[1])],
         unique: c.solution.unique,
+        quality: centre_quality(ctx, c),
+        reach: Reach::Reachable,
+    };
+    if with_reach {
+        grasp.reach = check_reach(polygon, &ctx.gripper, &grasp);
     }
+    grasp
 }

@@ -1,0 +1,151 @@
+//! Whether disk fingers can reach a grasp without hitting the object.
+//!
+//! Fingers are disks of radius r ≥ 0. A finger touching edge e at **c** has its centre at
+//! **c** − r**n** (outside the material, **n** the inward normal), lifted off by a further
+//! δ = 10⁻⁹·scale so that touching at the contact itself is not a collision.
+//!
+//! * **Squeeze:** with **a** the unit push direction (from **c** towards the partner contact),
+//!   the finger closes along the grasp axis from the open position, half the opening A/2 from the
+//!   grasp midpoint, to its contact: the centre sweeps **E** − s**a**, s ∈ [0, L],
+//!   **E** = **c** − (r + δ)**n**, L = max(0, A/2 − |**c** − **m**|). A is the gripper's
+//!   max-aperture, or twice the object's bounding-box diagonal when unset (so the fingers start
+//!   clear of the object).
+//! * **Expand:** both fingers start together at the midpoint **m** of the contacts and move apart:
+//!   the centre sweeps [**m**, **E**].
+//!
+//! The sweep collides with an edge when the centre path crosses it or passes within r of it. A
+//! grasp is reachable when every sweep is free: both fingers at the grasp point (the region
+//! midpoints), and each finger at both ends of its region with the partner at its midpoint.
+
+use glam::DVec2;
+
+use crate::grasp::{Grasp, GraspKind};
+use crate::gripper::Gripper;
+use crate::polygon::Polygon;
+use crate::segment::{point_segment_closest, segment_closest, segments_intersect};
+
+/// What first blocks a finger's approach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Obstacle {
+    /// Which finger (0 or 1, as in `Grasp::contacts`).
+    pub finger: usize,
+    /// Ring of the obstacle edge.
+    pub ring: usize,
+    /// Input edge (within `ring`) that is hit.
+    pub edge: usize,
+    /// The point of the obstacle edge nearest the finger's path.
+    pub point: DVec2,
+}
+
+/// Verdict of the approach check.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Reach {
+    Reachable,
+    Blocked(Obstacle),
+}
+
+impl Reach {
+    pub fn is_reachable(&self) -> bool {
+        matches!(self, Reach::Reachable)
+    }
+}
+
+/// A straight sweep of a finger centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sweep {
+    pub finger: usize,
+    pub from: DVec2,
+    pub to: DVec2,
+}
+
+/// The centre path of finger `finger` touching edge `edge` at `c`, with the partner contact at
+/// `partner`.
+pub fn finger_sweep(polygon: &Polygon, gripper: &Gripper, kind: GraspKind, finger: usize, edge: usize, c: DVec2, partner: DVec2) -> Sweep {
+    let e = &polygon.edges()[edge];
+    let lift = 1e-9 * polygon.scale();
+    let end = c - (gripper.finger_radius + lift) * e.normal();
+    let mid = (c + partner) * 0.5;
+    let from = match kind {
+        GraspKind::Expand => mid,
+        GraspKind::Squeeze => {
+            let axis = partner - c;
+            let a = axis.normalize_or_zero();
+            let open = gripper.max_aperture.unwrap_or(2.0 * polygon.scale());
+            let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
+            end - travel * a
+        }
+    };
+    Sweep { finger, from, to: end }
+}
+
+/// The sweeps checked for a grasp: both fingers at the grasp point, then each finger at both
+/// ends of its region (partner at its midpoint).
+pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<Sweep> {
+    let [m0, m1] = grasp.points();
+    let c = &grasp.contacts;
+    let mut out = vec![
+        finger_sweep(polygon, gripper, grasp.kind, 0, c[0].edge, m0, m1),
+        finger_sweep(polygon, gripper, grasp.kind, 1, c[1].edge, m1, m0),
+    ];
+    for p in [c[0].start, c[0].end] {
+        out.push(finger_sweep(polygon, gripper, grasp.kind, 0, c[0].edge, p, m1));
+    }
+    for q in [c[1].start, c[1].end] {
+        out.push(finger_sweep(polygon, gripper, grasp.kind, 1, c[1].edge, q, m0));
+    }
+    out
+}
+
+/// Checks every sweep of [`grasp_sweeps`] against every edge of the polygon. Reports the obstacle
+/// met first along the first blocked sweep (in the order of [`grasp_sweeps`]).
+pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach {
+    let r = gripper.finger_radius;
+    for sweep in grasp_sweeps(polygon, gripper, grasp) {
+        let lo = sweep.from.min(sweep.to) - DVec2::splat(r);
+        let hi = sweep.from.max(sweep.to) + DVec2::splat(r);
+        let mut first: Option<(f64, usize, DVec2)> = None;
+        for edge in polygon.edges() {
+            // Bounding-box rejection before the exact tests.
+            let (elo, ehi) = (edge.tail.min(edge.head), edge.tail.max(edge.head));
+            if ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y {
+                continue;
+            }
+            let hit = segments_intersect(sweep.from, sweep.to, edge.tail, edge.head);
+            let (dist, t) = segment_closest(sweep.from, sweep.to, edge.tail, edge.head);
+            if hit || dist < r {
+                let x = sweep.from + t * (sweep.to - sweep.from);
+                let (_, s) = point_segment_closest(x, edge.tail, edge.head);
+                if first.is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
+                    first = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
+                }
+            }
+        }
+        if let Some((_, e, point)) = first {
+            let edge = &polygon.edges()[e];
+            let ring = polygon.rings()[edge.ring].was_reversed();
+            let param = edge.param_of(point);
+            return Reach::Blocked(Obstacle {
+                finger: sweep.finger,
+                ring: edge.ring,
+                edge: polygon.input_edge_at(edge, param, ring),
+                point,
+            });
+        }
+    }
+    Reach::Reachable
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planar::{plan, PlanOptions};
+
+    #[test]
+    fn point_fingers_reach_a_square_from_outside() {
+        let sq = Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], &[], 0.5).unwrap();
+        let g = plan(&sq, &PlanOptions::default()).grasps[0];
+        assert_eq!(check_reach(&sq, &Gripper::default(), &g), Reach::Reachable);
+        let big = Gripper { finger_radius: 0.3, ..Gripper::default() };
+        assert_eq!(check_reach(&sq, &big, &g), Reach::Reachable);
+    }
+}

@@ -1,0 +1,93 @@
+//! Segment predicates and distances.
+
+use glam::DVec2;
+
+use crate::orientation::Orientation;
+
+/// Whether the closed segments [**p**, **q**] and [**r**, **s**] share a point, decided exactly.
+pub fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
+    use Orientation::Collinear as C;
+    let o1 = Orientation::of(p, q, r);
+    let o2 = Orientation::of(p, q, s);
+    let o3 = Orientation::of(r, s, p);
+    let o4 = Orientation::of(r, s, q);
+    let within = |a: DVec2, b: DVec2, c: DVec2| {
+        c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
+    };
+    (o1 != o2 && o3 != o4 && o1 != C && o2 != C && o3 != C && o4 != C)
+        || (o1 == C && within(p, q, r))
+        || (o2 == C && within(p, q, s))
+        || (o3 == C && within(r, s, p))
+        || (o4 == C && within(r, s, q))
+}
+
+/// Distance from **p** to the segment [**a**, **b**], with the parameter t ∈ [0, 1] of the closest
+/// point **a** + t(**b** − **a**).
+pub fn point_segment_closest(p: DVec2, a: DVec2, b: DVec2) -> (f64, f64) {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    let t = if len2 > 0.0 { ((p - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    ((a + t * ab - p).length(), t)
+}
+
+/// Distance from **p** to the segment [**a**, **b**].
+pub fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    point_segment_closest(p, a, b).0
+}
+
+/// Distance between segments [**a**, **b**] and [**c**, **d**] (0 when they intersect), with the
+/// parameter along [**a**, **b**] of a closest point.
+pub fn segment_closest(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> (f64, f64) {
+    if segments_intersect(a, b, c, d) {
+        // Parameter of the crossing along [a, b] (or of the nearest end for collinear overlap).
+        let ab = b - a;
+        let denom = ab.perp_dot(d - c);
+        let t = if denom != 0.0 { ((c - a).perp_dot(d - c) / denom).clamp(0.0, 1.0) } else {
+            let len2 = ab.length_squared().max(f64::MIN_POSITIVE);
+            ((c - a).dot(ab) / len2).min((d - a).dot(ab) / len2).clamp(0.0, 1.0)
+        };
+        return (0.0, t);
+    }
+    let (da, _) = point_segment_closest(a, c, d);
+    let (db, _) = point_segment_closest(b, c, d);
+    let (dc, tc) = point_segment_closest(c, a, b);
+    let (dd, td) = point_segment_closest(d, a, b);
+    [(da, 0.0), (db, 1.0), (dc, tc), (dd, td)]
+        .into_iter()
+        .min_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)))
+        .expect("four candidates")
+}
+
+/// Distance between segments [**a**, **b**] and [**c**, **d**] (0 when they intersect).
+pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
+    segment_closest(a, b, c, d).0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn intersections() {
+        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)));
+        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(1.0, 5.0))); // T
+        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(3.0, 0.0))); // overlap
+        assert!(segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(1.0, 1.0))); // shared end
+        assert!(!segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.5, 0.0), v(3.0, 0.0)));
+        assert!(!segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1e-300), v(1.0, 1e-300)));
+    }
+
+    #[test]
+    fn distances() {
+        assert_eq!(point_segment_distance(v(0.0, 1.0), v(-1.0, 0.0), v(1.0, 0.0)), 1.0);
+        assert_eq!(point_segment_distance(v(3.0, 0.0), v(-1.0, 0.0), v(1.0, 0.0)), 2.0);
+        assert_eq!(segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)), 0.0);
+        assert_eq!(segment_closest(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)).1, 0.5);
+        assert_eq!(segment_distance(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 2.0), v(1.0, 2.0)), 2.0);
+        assert_eq!(segment_closest(v(0.0, 0.0), v(4.0, 0.0), v(3.0, 1.0), v(3.0, 5.0)), (1.0, 0.75));
+    }
+}
