@@ -1,0 +1,117 @@
+//! Convex polygons in a plane: clipping, splitting by a line, diameter.
+//!
+//! Polygons are vertex loops in counter-clockwise order (positive signed area
+//! A = ½ Σ **p**ᵢ × **p**ᵢ₊₁, with the 2-D cross product **a** × **b** = a_x b_y − a_y b_x).
+
+use glam::DVec2;
+
+/// Twice the signed area (positive for counter-clockwise loops).
+pub fn signed_area2(poly: &[DVec2]) -> f64 {
+    let n = poly.len();
+    (0..n).map(|i| poly[i].perp_dot(poly[(i + 1) % n])).sum()
+}
+
+/// Keeps the part of `poly` where `f(p) ≥ 0`, for an affine function `f` (Sutherland–Hodgman
+/// step). The result is convex if `poly` is.
+pub fn clip_half_plane(poly: &[DVec2], f: impl Fn(DVec2) -> f64) -> Vec<DVec2> {
+    let n = poly.len();
+    let mut out = Vec::with_capacity(n + 1);
+    if n == 0 {
+        return out;
+    }
+    let vals: Vec<f64> = poly.iter().map(|&p| f(p)).collect();
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let (p, q, fp, fq) = (poly[i], poly[j], vals[i], vals[j]);
+        if fp >= 0.0 {
+            out.push(p);
+        }
+        if (fp > 0.0 && fq < 0.0) || (fp < 0.0 && fq > 0.0) {
+            let t = fp / (fp - fq);
+            out.push(p + (q - p) * t);
+        }
+    }
+    out
+}
+
+/// The intersection of `subject` (convex, either orientation) with the convex counter-clockwise
+/// polygon `clip`.
+pub fn intersect_convex(subject: &[DVec2], clip: &[DVec2]) -> Vec<DVec2> {
+    let mut poly = subject.to_vec();
+    let n = clip.len();
+    for i in 0..n {
+        if poly.is_empty() {
+            break;
+        }
+        let (a, b) = (clip[i], clip[(i + 1) % n]);
+        let d = b - a;
+        poly = clip_half_plane(&poly, |p| d.perp_dot(p - a));
+    }
+    poly
+}
+
+/// The two vertices farthest apart (the polygon's diameter, its longest chord), as indices, or
+/// `None` for an empty polygon. O(n²), fine for the small pieces of a mesh face.
+pub fn diameter(poly: &[DVec2]) -> Option<(usize, usize, f64)> {
+    let mut best: Option<(usize, usize, f64)> = None;
+    for i in 0..poly.len() {
+        for j in i + 1..poly.len() {
+            let d2 = poly[i].distance_squared(poly[j]);
+            if best.is_none_or(|b| d2 > b.2) {
+                best = Some((i, j, d2));
+            }
+        }
+    }
+    best.map(|(i, j, d2)| (i, j, d2.sqrt()))
+}
+
+/// Whether `p` lies in the closed convex counter-clockwise polygon, with slack `tol` (distance).
+pub fn contains(poly: &[DVec2], p: DVec2, tol: f64) -> bool {
+    let n = poly.len();
+    (0..n).all(|i| {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let d = b - a;
+        let len = d.length();
+        len == 0.0 || d.perp_dot(p - a) >= -tol * len
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(c: DVec2, h: f64) -> Vec<DVec2> {
+        vec![
+            c + DVec2::new(-h, -h),
+            c + DVec2::new(h, -h),
+            c + DVec2::new(h, h),
+            c + DVec2::new(-h, h),
+        ]
+    }
+
+    #[test]
+    fn intersection_of_offset_squares() {
+        let a = square(DVec2::ZERO, 1.0);
+        let b = square(DVec2::new(1.0, 1.0), 1.0);
+        let i = intersect_convex(&b, &a);
+        assert!((signed_area2(&i) - 2.0).abs() < 1e-12);
+        let (_, _, d) = diameter(&i).unwrap();
+        assert!((d - 2f64.sqrt()).abs() < 1e-12);
+        // Clockwise subject gives the same region.
+        let mut bc = b.clone();
+        bc.reverse();
+        assert!((signed_area2(&intersect_convex(&bc, &a)).abs() - 2.0).abs() < 1e-12);
+        assert!(intersect_convex(&square(DVec2::new(5.0, 0.0), 1.0), &a).is_empty());
+    }
+
+    #[test]
+    fn half_plane_split() {
+        let a = square(DVec2::ZERO, 1.0);
+        let left = clip_half_plane(&a, |p| -p.x);
+        let right = clip_half_plane(&a, |p| p.x);
+        assert!((signed_area2(&left) - 4.0).abs() < 1e-12);
+        assert!((signed_area2(&right) - 4.0).abs() < 1e-12);
+        assert!(contains(&a, DVec2::new(1.0, 0.3), 0.0));
+        assert!(!contains(&a, DVec2::new(1.0 + 1e-9, 0.3), 0.0));
+    }
+}

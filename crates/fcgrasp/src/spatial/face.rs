@@ -1,0 +1,428 @@
+//! Planar faces of a mesh and their convex pieces.
+//!
+//! # Coplanar merge
+//!
+//! A flood fill from each not yet assigned triangle (in index order, so the numbering is
+//! deterministic) adds a neighbour across a shared edge when it has the same friction, its
+//! normal agrees with the seed's (**n**·**n**ₛ ≥ cos 10⁻³), and all its corners lie within
+//! `coplanar_rel`·scale of the *seed* plane (measuring against the seed, not the growing face,
+//! keeps curved surfaces from drifting into one face). The face's plane is then refitted: the
+//! area-weighted mean normal **n** and offset d = mean **n**·**v** over its corners; its
+//! points are the corners projected onto that plane.
+//!
+//! # Convex pieces
+//!
+//! A face may be non-convex or have holes. It is represented by "a set of maximal convexes that
+//! spans the face" (paper, Sec. VII), built Hertel–Mehlhorn style: start with one piece per
+//! triangle and visit the face's interior edges from the longest to the shortest; remove an edge
+//! (merge the two pieces on its sides) when the union is still convex, i.e. the turn at both
+//! ends of the edge is not clockwise. Every piece stays convex; none can be grown by a single
+//! merge across one of its edges. (Hertel–Mehlhorn's bound — at most four times the minimum
+//! number of convex pieces — holds for decompositions of a polygon by diagonals; the pieces here
+//! are unions of the input triangles, so no Steiner points are added.) A turn counts as not
+//! clockwise when its sine is ≥ −10⁻¹⁰, so pieces may be reflex by at most 10⁻¹⁰ rad.
+
+use glam::{DVec2, DVec3};
+
+use crate::spatial::convex::{diameter, signed_area2};
+use crate::spatial::mesh::TriangleMesh;
+
+/// Friction of the triangles of a mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MeshFriction {
+    Uniform(f64),
+    /// One coefficient per input triangle.
+    PerTriangle(Vec<f64>),
+}
+
+/// Options of [`FaceSet::build`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct FaceOptions {
+    /// Distance tolerance of the coplanar merge, relative to the mesh scale.
+    pub coplanar_rel: f64,
+    pub friction: MeshFriction,
+}
+
+impl Default for FaceOptions {
+    fn default() -> Self {
+        FaceOptions {
+            coplanar_rel: 1e-6,
+            friction: MeshFriction::Uniform(0.5),
+        }
+    }
+}
+
+/// Why faces could not be built.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum FaceError {
+    #[error("{found} friction coefficients for {expected} triangles")]
+    FrictionCount { expected: usize, found: usize },
+    #[error("triangle {triangle}: friction coefficient {value} must be finite and non-negative")]
+    InvalidFriction { triangle: usize, value: f64 },
+}
+
+/// An orthonormal frame of a plane: **e**₁, **e**₂ in the plane, **n** = **e**₁ × **e**₂ its
+/// outward normal, and an origin **o** on it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlaneFrame {
+    pub origin: DVec3,
+    pub e1: DVec3,
+    pub e2: DVec3,
+    pub normal: DVec3,
+}
+
+impl PlaneFrame {
+    /// A frame of the plane through `origin` with unit normal `normal`, **e**₁ along the
+    /// projection of `hint`.
+    pub fn new(origin: DVec3, normal: DVec3, hint: DVec3) -> PlaneFrame {
+        let mut e1 = hint - hint.dot(normal) * normal;
+        if e1.length_squared() < 1e-24 {
+            e1 = normal.any_orthonormal_vector();
+        }
+        let e1 = e1.normalize();
+        PlaneFrame {
+            origin,
+            e1,
+            e2: normal.cross(e1),
+            normal,
+        }
+    }
+
+    /// Coordinates of the orthogonal projection of `p` onto the plane.
+    pub fn to_plane(&self, p: DVec3) -> DVec2 {
+        let d = p - self.origin;
+        DVec2::new(d.dot(self.e1), d.dot(self.e2))
+    }
+
+    /// The point of the plane with coordinates `q`.
+    pub fn to_space(&self, q: DVec2) -> DVec3 {
+        self.origin + q.x * self.e1 + q.y * self.e2
+    }
+
+    /// Plane offset d with **n**·**x** = d on the plane.
+    pub fn offset(&self) -> f64 {
+        self.normal.dot(self.origin)
+    }
+}
+
+/// A maximal set of edge-connected coplanar triangles of equal friction.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanarFace {
+    pub shell: usize,
+    /// Input triangle indices, ascending.
+    pub triangles: Vec<usize>,
+    /// The fitted plane; `frame.normal` is the outward unit normal.
+    pub frame: PlaneFrame,
+    pub friction: f64,
+    pub area: f64,
+    /// Indices into [`FaceSet::pieces`].
+    pub pieces: std::ops::Range<usize>,
+}
+
+/// A convex piece of a planar face: the unit of grasp search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConvexPiece {
+    pub face: usize,
+    pub shell: usize,
+    /// Input triangle indices, ascending.
+    pub triangles: Vec<usize>,
+    /// Counter-clockwise outline in the face's frame (seen from outside).
+    pub outline: Vec<DVec2>,
+    /// Longest chord (an upper bound on any contact region in it).
+    pub diameter: f64,
+    /// Centroid of the outline's vertices, in space.
+    pub center: DVec3,
+}
+
+/// The planar faces and convex pieces of a mesh.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FaceSet {
+    pub faces: Vec<PlanarFace>,
+    pub pieces: Vec<ConvexPiece>,
+    /// `triangle_face[t]`: face of input triangle t.
+    pub triangle_face: Vec<usize>,
+    /// Mesh scale (bounding-box diagonal).
+    pub scale: f64,
+}
+
+impl FaceSet {
+    /// Merges coplanar triangles of `mesh` into faces and splits each into convex pieces.
+    pub fn build(mesh: &TriangleMesh, options: &FaceOptions) -> Result<FaceSet, FaceError> {
+        let n = mesh.triangles().len();
+        let friction: Vec<f64> = match &options.friction {
+            MeshFriction::Uniform(mu) => vec![*mu; n],
+            MeshFriction::PerTriangle(v) => {
+                if v.len() != n {
+                    return Err(FaceError::FrictionCount {
+                        expected: n,
+                        found: v.len(),
+                    });
+                }
+                v.clone()
+            }
+        };
+        if let Some(triangle) = friction.iter().position(|m| !(m.is_finite() && *m >= 0.0)) {
+            return Err(FaceError::InvalidFriction {
+                triangle,
+                value: friction[triangle],
+            });
+        }
+        let tol = options.coplanar_rel * mesh.scale();
+        let cos_tol = (1e-3f64).cos();
+        let normals: Vec<DVec3> = (0..n).map(|t| mesh.normal(t)).collect();
+        let mut triangle_face = vec![usize::MAX; n];
+        let mut faces = Vec::new();
+        let mut pieces = Vec::new();
+        let mut stack = Vec::new();
+        for seed in 0..n {
+            if triangle_face[seed] != usize::MAX {
+                continue;
+            }
+            let f = faces.len();
+            let ns = normals[seed];
+            let ds = ns.dot(mesh.corners(seed)[0]);
+            let mut tris = vec![seed];
+            triangle_face[seed] = f;
+            stack.push(seed);
+            while let Some(t) = stack.pop() {
+                for u in mesh.neighbours(t).into_iter().flatten() {
+                    if triangle_face[u] != usize::MAX
+                        || friction[u] != friction[seed]
+                        || normals[u].dot(ns) < cos_tol
+                        || mesh
+                            .corners(u)
+                            .iter()
+                            .any(|c| (ns.dot(*c) - ds).abs() > tol)
+                    {
+                        continue;
+                    }
+                    triangle_face[u] = f;
+                    tris.push(u);
+                    stack.push(u);
+                }
+            }
+            tris.sort_unstable();
+            let mut normal_sum = DVec3::ZERO;
+            let mut area = 0.0;
+            for &t in &tris {
+                let [a, b, c] = mesh.corners(t);
+                normal_sum += 0.5 * (b - a).cross(c - a);
+                area += mesh.area(t);
+            }
+            let normal = if normal_sum.length() > 0.0 {
+                normal_sum.normalize()
+            } else {
+                ns
+            };
+            let mut offset = 0.0;
+            let mut count = 0.0;
+            let mut centre = DVec3::ZERO;
+            for &t in &tris {
+                for c in mesh.corners(t) {
+                    offset += normal.dot(c);
+                    centre += c;
+                    count += 1.0;
+                }
+            }
+            offset /= count;
+            centre /= count;
+            let origin = centre - (normal.dot(centre) - offset) * normal;
+            let [a, b, _] = mesh.corners(seed);
+            let frame = PlaneFrame::new(origin, normal, b - a);
+            let first_piece = pieces.len();
+            for piece_tris in convex_pieces(mesh, &tris, &triangle_face, f, &frame) {
+                pieces.push(make_piece(mesh, f, piece_tris, &frame));
+            }
+            faces.push(PlanarFace {
+                shell: mesh.shell_of(seed),
+                triangles: tris,
+                frame,
+                friction: friction[seed],
+                area,
+                pieces: first_piece..pieces.len(),
+            });
+        }
+        Ok(FaceSet {
+            faces,
+            pieces,
+            triangle_face,
+            scale: mesh.scale(),
+        })
+    }
+}
+
+/// (triangles, outline as mesh vertex ids) of each convex piece of a face.
+fn convex_pieces(
+    mesh: &TriangleMesh,
+    tris: &[usize],
+    triangle_face: &[usize],
+    f: usize,
+    frame: &PlaneFrame,
+) -> Vec<(Vec<usize>, Vec<usize>)> {
+    let local: std::collections::HashMap<usize, usize> =
+        tris.iter().enumerate().map(|(i, &t)| (t, i)).collect();
+    let coord = |v: usize| frame.to_plane(mesh.positions()[v]);
+    // Loops per piece (indexed by its root triangle's local index).
+    let mut loops: Vec<Option<Vec<usize>>> = tris
+        .iter()
+        .map(|&t| {
+            let mut l = mesh.triangles()[t].to_vec();
+            if signed_area2(&l.iter().map(|&v| coord(v)).collect::<Vec<_>>()) < 0.0 {
+                l.reverse();
+            }
+            Some(l)
+        })
+        .collect();
+    let mut parent: Vec<usize> = (0..tris.len()).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    // Interior edges of the face, longest first.
+    let mut interior: Vec<(f64, usize, usize, usize, usize)> = Vec::new();
+    for (i, &t) in tris.iter().enumerate() {
+        let tri = mesh.triangles()[t];
+        for (k, nb) in mesh.neighbours(t).into_iter().enumerate() {
+            let Some(u) = nb else { continue };
+            if triangle_face[u] != f || u < t {
+                continue;
+            }
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            let len = mesh.positions()[a].distance(mesh.positions()[b]);
+            interior.push((len, i, local[&u], a, b));
+        }
+    }
+    interior.sort_by(|x, y| y.0.total_cmp(&x.0).then((x.1, x.2).cmp(&(y.1, y.2))));
+    let turn_ok = |p: usize, q: usize, r: usize| {
+        let (a, b, c) = (coord(p), coord(q), coord(r));
+        let (u, v) = (b - a, c - b);
+        u.perp_dot(v) >= -1e-10 * u.length() * v.length()
+    };
+    for &(_, i, j, a, b) in &interior {
+        let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+        if ri == rj {
+            continue;
+        }
+        let (pl, ql) = (loops[ri].clone().unwrap(), loops[rj].clone().unwrap());
+        let (pl, ql) = (&pl[..], &ql[..]);
+        // The edge is a→b or b→a in one loop and the reverse in the other.
+        let pos = |l: &[usize], x: usize, y: usize| {
+            (0..l.len()).find(|&k| l[k] == x && l[(k + 1) % l.len()] == y)
+        };
+        let (p_loop, q_loop, x, y) = match (pos(pl, a, b), pos(ql, b, a)) {
+            (Some(_), Some(_)) => (pl, ql, a, b),
+            _ => match (pos(pl, b, a), pos(ql, a, b)) {
+                (Some(_), Some(_)) => (pl, ql, b, a),
+                _ => continue,
+            },
+        };
+        let ip = pos(p_loop, x, y).unwrap();
+        let iq = pos(q_loop, y, x).unwrap();
+        let (np, nq) = (p_loop.len(), q_loop.len());
+        // Union: P from y round to x, then Q strictly between x and y.
+        let mut merged: Vec<usize> = (0..np).map(|k| p_loop[(ip + 1 + k) % np]).collect();
+        merged.extend((0..nq - 2).map(|k| q_loop[(iq + 2 + k) % nq]));
+        let m = merged.len();
+        let at = |v: usize| merged.iter().position(|&w| w == v).unwrap();
+        let (kx, ky) = (at(x), at(y));
+        if !turn_ok(merged[(kx + m - 1) % m], x, merged[(kx + 1) % m])
+            || !turn_ok(merged[(ky + m - 1) % m], y, merged[(ky + 1) % m])
+        {
+            continue;
+        }
+        let (keep, drop) = (ri.min(rj), ri.max(rj));
+        parent[drop] = keep;
+        loops[drop] = None;
+        loops[keep] = Some(merged);
+    }
+    let mut groups: Vec<Vec<usize>> = vec![Vec::new(); tris.len()];
+    for i in 0..tris.len() {
+        let r = find(&mut parent, i);
+        groups[r].push(tris[i]);
+    }
+    let mut out = Vec::new();
+    for i in 0..tris.len() {
+        if find(&mut parent, i) == i {
+            if let Some(l) = loops[i].take() {
+                out.push((std::mem::take(&mut groups[i]), l));
+            }
+        }
+    }
+    out
+}
+
+fn make_piece(
+    mesh: &TriangleMesh,
+    face: usize,
+    (mut triangles, ids): (Vec<usize>, Vec<usize>),
+    frame: &PlaneFrame,
+) -> ConvexPiece {
+    triangles.sort_unstable();
+    let outline: Vec<DVec2> = ids
+        .iter()
+        .map(|&v| frame.to_plane(mesh.positions()[v]))
+        .collect();
+    let diameter = diameter(&outline).map_or(0.0, |d| d.2);
+    let c2 = outline.iter().copied().sum::<DVec2>() / outline.len() as f64;
+    ConvexPiece {
+        face,
+        shell: mesh.shell_of(triangles[0]),
+        triangles,
+        outline,
+        diameter,
+        center: frame.to_space(c2),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::mesh::{tests::cube, MeshOptions};
+
+    #[test]
+    fn cube_has_six_square_faces() {
+        let (p, t) = cube();
+        let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
+        let fs = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        assert_eq!(fs.faces.len(), 6);
+        assert_eq!(fs.pieces.len(), 6);
+        for piece in &fs.pieces {
+            assert_eq!(piece.triangles.len(), 2);
+            assert_eq!(piece.outline.len(), 4);
+            assert!((piece.diameter - 2f64.sqrt()).abs() < 1e-12);
+            assert!(signed_area2(&piece.outline) > 0.0);
+        }
+    }
+
+    #[test]
+    fn l_shaped_face_splits_into_two_convex_pieces() {
+        // L-shaped prism: the L (6 vertices) extruded along z.
+        let l = [
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ]
+        .map(|[x, y]| DVec2::new(x, y));
+        let (p, t) = crate::spatial::shapes::extrude(&l, 1.0);
+        let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
+        let fs = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        assert_eq!(fs.faces.len(), 8);
+        let cap = fs.faces.iter().find(|f| f.frame.normal.z > 0.5).unwrap();
+        assert_eq!(cap.triangles.len(), 4);
+        assert_eq!(cap.pieces.len(), 2);
+        for piece in &fs.pieces[cap.pieces.clone()] {
+            let o = &piece.outline;
+            let m = o.len();
+            for k in 0..m {
+                let (a, b, c) = (o[k], o[(k + 1) % m], o[(k + 2) % m]);
+                assert!((b - a).perp_dot(c - b) >= -1e-12, "reflex vertex in {o:?}");
+            }
+        }
+    }
+}
