@@ -59,6 +59,7 @@ impl SearchArgs {
             } else {
                 SearchMethod::Pruned
             },
+            ..PlanOptions::default()
         }
     }
 }
@@ -68,7 +69,7 @@ pub struct PlanArgs {
     /// Polygon file (.json).
     pub file: PathBuf,
     /// Friction coefficient μ of every edge, used where the file gives none [default: 0.5].
-    #[arg(long, value_name = "MU", value_parser = parse_mu)]
+    #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
     pub friction: Option<f64>,
     /// Also draw the object and the grasps to this SVG file.
     #[arg(long, value_name = "OUT.svg")]
