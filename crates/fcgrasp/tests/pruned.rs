@@ -1,12 +1,16 @@
 //! The pruned search returns exactly the exhaustive search's ranked top-K, ties included, for any
 //! thread count.
 
-use fcgrasp::{plan, DVec2, Friction, KindFilter, Plan, PlanOptions, Polygon, SearchMethod};
+use fcgrasp::{plan, DVec2, Friction, Gripper, KindFilter, Plan, PlanOptions, Polygon, Ranking, SearchMethod};
 use proptest::prelude::*;
 
 fn run(poly: &Polygon, k: usize, kinds: KindFilter, method: SearchMethod, threads: usize) -> Plan {
+    run_with(poly, PlanOptions { top_k: k, kinds, method, ..PlanOptions::default() }, threads)
+}
+
+fn run_with(poly: &Polygon, options: PlanOptions, threads: usize) -> Plan {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-    pool.install(|| plan(poly, &PlanOptions { top_k: k, kinds, method }))
+    pool.install(|| plan(poly, &options))
 }
 
 /// Asserts grasp-for-grasp equality (kind, edges, widths to 1e-12 relative, region ends).
@@ -95,6 +99,28 @@ proptest! {
     #[test]
     fn pruned_equals_exhaustive_on_random_polygons(poly in random_polygon()) {
         check_all(&poly, &[1, 5, 50]);
+    }
+
+    /// Under every ranking and with gripper limits, the pruned search is still exact.
+    #[test]
+    fn pruned_equals_exhaustive_under_rankings_and_gripper_limits(
+        poly in random_polygon(),
+        rank in prop_oneof![Just(Ranking::Width), Just(Ranking::Epsilon), Just(Ranking::MuRequired), Just(Ranking::AxisOffset)],
+        max_ap in prop::option::of(0.5f64..2.5),
+        min_ap in prop::option::of(0.0f64..0.5),
+        radius in prop_oneof![Just(0.0), 0.0f64..0.1],
+        reachable_only in any::<bool>(),
+        k in prop_oneof![Just(1usize), Just(5), Just(50)],
+    ) {
+        let gripper = Gripper::try_new(max_ap, min_ap, Some(radius)).unwrap();
+        let opts = PlanOptions { top_k: k, rank, gripper, reachable_only, ..PlanOptions::default() };
+        let reference = run_with(&poly, PlanOptions { method: SearchMethod::Exhaustive, ..opts }, 2);
+        let one = run_with(&poly, opts, 1);
+        let two = run_with(&poly, opts, 2);
+        prop_assert_eq!(&reference.grasps, &one.grasps);
+        prop_assert_eq!(&reference.grasps, &two.grasps);
+        prop_assert_eq!(one.stats.pairs_evaluated, two.stats.pairs_evaluated);
+        prop_assert_eq!(reference.stats.rejected_by_verification, 0);
     }
 }
 
