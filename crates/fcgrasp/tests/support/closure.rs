@@ -34,7 +34,10 @@ pub fn strictly_force_closure(kind: GraspKind, ei: &Edge, p: DVec2, ej: &Edge, q
     w.length() > 0.0 && mi > 0.0 && mj > 0.0 && ni > 0.0 && nj > 0.0
 }
 
-/// Force closure in the closed cones, with slack `rel`·|**w**|.
+/// Force closure in the closed cones, with slack `rel`·|**w**| plus the rounding of the
+/// coordinates themselves (64 ε·max(|**p**|, |**q**|, |tails|)): end points computed in floating
+/// point sit on the cone boundary only up to the spacing of f64 at their magnitude, which matters
+/// when |**w**| is tiny (thin walls, narrow slots) or the object is far from the origin.
 pub fn closed_force_closure(
     kind: GraspKind,
     ei: &Edge,
@@ -44,7 +47,11 @@ pub fn closed_force_closure(
     rel: f64,
 ) -> bool {
     let w = direction(kind, p, q);
-    let slack = rel * w.length();
+    let magnitude = [p, q, ei.tail, ej.tail]
+        .iter()
+        .map(|x| x.abs().max_element())
+        .fold(0.0, f64::max);
+    let slack = rel * w.length() + 64.0 * f64::EPSILON * magnitude;
     let (mi, ni) = cone_margin(ei, w);
     let (mj, nj) = cone_margin(ej, -w);
     w.length() > 0.0 && mi >= -slack && mj >= -slack && ni >= -slack && nj >= -slack

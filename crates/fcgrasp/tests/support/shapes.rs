@@ -137,8 +137,18 @@ impl PolygonSpec {
     }
 
     pub fn polygon(&self) -> Polygon {
+        self.polygon_mapped(|p| p)
+    }
+
+    /// The polygon with every input vertex mapped by `map` (e.g. a rigid motion or a mirror),
+    /// keeping each input edge's friction.
+    pub fn polygon_mapped(&self, map: impl Fn(DVec2) -> DVec2) -> Polygon {
         let specs: Vec<&StarRing> = std::iter::once(&self.outer).chain(&self.holes).collect();
-        let mut rings = self.rings();
+        let mut rings: Vec<Vec<DVec2>> = self
+            .rings()
+            .into_iter()
+            .map(|r| r.into_iter().map(&map).collect())
+            .collect();
         let mut friction = Vec::new();
         for (ring, spec) in rings.iter_mut().zip(&specs) {
             if spec.reversed {
