@@ -1,0 +1,374 @@
+//! Closed-form answers on simple shapes, and invariance of the planner under rigid motions,
+//! mirroring and scaling.
+//!
+//! Run: `cargo test -p fcgrasp --test invariance`.
+
+mod support;
+
+use std::f64::consts::PI;
+
+use fcgrasp::{plan, DVec2, Grasp, GraspKind, Plan, PlanOptions, Polygon, SearchMethod};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError, TestRunner};
+
+use support::closure::check_regions;
+use support::lp::reference_pair;
+use support::shapes::polygon_spec;
+
+fn v(x: f64, y: f64) -> DVec2 {
+    DVec2::new(x, y)
+}
+
+fn plan_all(poly: &Polygon, method: SearchMethod) -> Plan {
+    let n = poly.edges().len();
+    let result = plan(
+        poly,
+        &PlanOptions {
+            top_k: n * n,
+            method,
+            ..PlanOptions::default()
+        },
+    );
+    assert_eq!(result.stats.rejected_by_verification, 0);
+    for g in &result.grasps {
+        let c = &g.contacts;
+        let (ei, ej) = (&poly.edges()[c[0].edge], &poly.edges()[c[1].edge]);
+        check_regions(
+            g.kind,
+            ei,
+            (c[0].start, c[0].end),
+            ej,
+            (c[1].start, c[1].end),
+            1e-9 * poly.scale(),
+        )
+        .unwrap_or_else(|e| panic!("{g:?}: {e}"));
+    }
+    result
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+// ---------------------------------------------------------------------------------------------
+// Closed-form answers.
+
+#[test]
+fn square_of_side_s_gives_min_width_mu_s() {
+    for s in [1e-3, 0.5, 1.0, 7.0, 2e4] {
+        for mu in [0.05, 0.2, 0.5, 0.8, 1.0] {
+            let sq = Polygon::try_from_arrays(&[[0.0, 0.0], [s, 0.0], [s, s], [0.0, s]], &[], mu)
+                .unwrap();
+            for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+                let result = plan_all(&sq, method);
+                // Two parallel pairs, both μ·s; adjacent sides (90° wedges) need μ > 1.
+                assert_eq!(
+                    result.grasps.len(),
+                    2,
+                    "s = {s}, μ = {mu}: {:?}",
+                    result.grasps
+                );
+                for g in &result.grasps {
+                    assert_eq!(g.kind, GraspKind::Squeeze);
+                    assert!(
+                        close(g.min_width(), mu * s, 1e-12 * s),
+                        "s = {s}, μ = {mu}: {g:?}"
+                    );
+                    assert!(
+                        close(g.max_width(), mu * s, 1e-12 * s),
+                        "s = {s}, μ = {mu}: {g:?}"
+                    );
+                    // A common slide keeps the widths unless the regions are the whole sides.
+                    assert_eq!(g.unique, mu >= 1.0, "{g:?}");
+                    // Centred on the sides.
+                    for c in &g.contacts {
+                        let m = c.midpoint();
+                        assert!(
+                            close(m.x, 0.5 * s, 1e-12 * s) || close(m.y, 0.5 * s, 1e-12 * s),
+                            "{g:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn rectangle_widths() {
+    // w × h, w > h: across the long sides min(w, μh); across the short sides min(h, μw).
+    for (w, h, mu) in [
+        (2.0, 1.0, 0.5),
+        (5.0, 1.0, 0.1),
+        (3.0, 2.0, 0.9),
+        (10.0, 0.1, 1.0),
+    ] {
+        let rect =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], &[], mu).unwrap();
+        let result = plan_all(&rect, SearchMethod::Pruned);
+        let mut widths: Vec<f64> = result.grasps.iter().map(Grasp::min_width).collect();
+        let mut expected = vec![(mu * h).min(w), (mu * w).min(h)];
+        widths.sort_by(f64::total_cmp);
+        expected.sort_by(f64::total_cmp);
+        assert_eq!(widths.len(), 2, "{w} × {h}, μ = {mu}: {:?}", result.grasps);
+        for (a, b) in widths.iter().zip(&expected) {
+            assert!(
+                close(*a, *b, 1e-12),
+                "{w} × {h}, μ = {mu}: {widths:?} vs {expected:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn regular_polygons() {
+    // Circumradius 1. Opposite sides of an even n-gon are parallel at distance D = 2 cos(π/n),
+    // side length L = 2 sin(π/n): width min(L, μD). Sides k apart meet at exterior angle 2πk/n;
+    // they are pinchable only if that angle exceeds π − 2 atan μ (Criterion 1). Everything else is
+    // checked against the LP.
+    for n in [3usize, 4, 5, 6, 7, 8, 12, 17] {
+        for mu in [0.1, 0.4, 0.7, 1.1] {
+            let pts: Vec<[f64; 2]> = (0..n)
+                .map(|k| {
+                    let t = 2.0 * PI * k as f64 / n as f64 + 0.3;
+                    [t.cos(), t.sin()]
+                })
+                .collect();
+            let poly = Polygon::try_from_arrays(&pts, &[], mu).unwrap();
+            let result = plan_all(&poly, SearchMethod::Pruned);
+            let (side, dist) = (2.0 * (PI / n as f64).sin(), 2.0 * (PI / n as f64).cos());
+            for g in &result.grasps {
+                let (i, j) = (g.contacts[0].edge, g.contacts[1].edge);
+                let k = (j - i).min(n - (j - i));
+                let turn = 2.0 * PI * k as f64 / n as f64;
+                assert!(
+                    turn > PI - 2.0 * mu.atan() - 1e-12,
+                    "n = {n}, μ = {mu}: sides {k} apart pinched"
+                );
+                if n % 2 == 0 && k == n / 2 {
+                    assert!(
+                        close(g.min_width(), side.min(mu * dist), 1e-12),
+                        "n = {n}, μ = {mu}: {g:?}"
+                    );
+                    assert_eq!(g.unique, mu * dist > side, "n = {n}, μ = {mu}: {g:?}");
+                }
+                let lp = reference_pair(&poly.edges()[i], &poly.edges()[j])
+                    .get(g.kind)
+                    .unwrap();
+                assert!(
+                    close(g.min_width(), lp.min_width, 1e-9)
+                        && close(g.max_width(), lp.max_width, 1e-9)
+                );
+            }
+            if n % 2 == 0 {
+                assert!(
+                    result.grasps.len() >= n / 2,
+                    "n = {n}, μ = {mu}: every opposite pair grasps"
+                );
+            }
+            // Every pinchable pair of sides is reported, by symmetry with the same widths.
+            let pinchable = (1..=n / 2)
+                .filter(|&k| 2.0 * PI * k as f64 / n as f64 > PI - 2.0 * mu.atan() + 1e-9);
+            let expected: usize = pinchable.map(|k| if 2 * k == n { n / 2 } else { n }).sum();
+            assert_eq!(result.grasps.len(), expected, "n = {n}, μ = {mu}");
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Invariance under similarity transforms.
+
+/// The grasps with smaller width above `floor`, as (kind, min, max, regions as unordered pairs of
+/// unordered end points).
+fn robust_grasps(result: &Plan, floor: f64) -> Vec<&Grasp> {
+    result
+        .grasps
+        .iter()
+        .filter(|g| g.min_width() > floor)
+        .collect()
+}
+
+fn same_segment(a: (DVec2, DVec2), b: (DVec2, DVec2), tol: f64) -> bool {
+    let near = |x: DVec2, y: DVec2| (x - y).length() <= tol;
+    (near(a.0, b.0) && near(a.1, b.1)) || (near(a.0, b.1) && near(a.1, b.0))
+}
+
+/// Every robust grasp of `original`, mapped by `map` (widths × `factor`), is a robust grasp of
+/// `moved`, and conversely.
+fn assert_transformed(
+    original: &Polygon,
+    moved: &Polygon,
+    map: &dyn Fn(DVec2) -> DVec2,
+    factor: f64,
+    what: &str,
+) -> Result<(), TestCaseError> {
+    for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+        let (a, b) = (plan_all(original, method), plan_all(moved, method));
+        let tol = 1e-9 * moved.scale();
+        let (ga, gb) = (
+            robust_grasps(&a, 1e-8 * original.scale()),
+            robust_grasps(&b, 1e-8 * moved.scale()),
+        );
+        let slack = |list: &[&Grasp], scale: f64| {
+            list.iter().filter(|g| g.min_width() < 2e-8 * scale).count()
+        };
+        prop_assert!(
+            ga.len().abs_diff(gb.len()) <= slack(&ga, original.scale()) + slack(&gb, moved.scale()),
+            "{what} ({method:?}): {} grasps become {}",
+            ga.len(),
+            gb.len()
+        );
+        // Ranked widths agree.
+        for (k, (x, y)) in a
+            .grasps
+            .iter()
+            .zip(&b.grasps)
+            .take(ga.len().min(gb.len()))
+            .enumerate()
+        {
+            prop_assert!(
+                close(factor * x.min_width(), y.min_width(), tol),
+                "{what} ({method:?}): rank {k} min width {} × {factor} vs {}",
+                x.min_width(),
+                y.min_width()
+            );
+        }
+        for g in &ga {
+            if g.min_width() < 2e-8 * original.scale() {
+                continue;
+            }
+            let image = [0, 1].map(|c| (map(g.contacts[c].start), map(g.contacts[c].end)));
+            let found = gb.iter().any(|h| {
+                h.kind == g.kind
+                    && close(h.min_width(), factor * g.min_width(), tol)
+                    && close(h.max_width(), factor * g.max_width(), tol)
+                    && ((same_segment(image[0], (h.contacts[0].start, h.contacts[0].end), tol)
+                        && same_segment(image[1], (h.contacts[1].start, h.contacts[1].end), tol))
+                        || (same_segment(image[0], (h.contacts[1].start, h.contacts[1].end), tol)
+                            && same_segment(
+                                image[1],
+                                (h.contacts[0].start, h.contacts[0].end),
+                                tol,
+                            )))
+            });
+            prop_assert!(
+                found,
+                "{what} ({method:?}): grasp {g:?} has no image among {gb:?}"
+            );
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn grasps_move_with_rotation_translation_mirroring_and_scaling() {
+    use std::cell::Cell;
+    let compared = Cell::new(0usize);
+    let mut runner = TestRunner::new(Config {
+        cases: 64,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let transforms = (
+        0.0f64..2.0 * PI,
+        -50.0f64..50.0,
+        -50.0f64..50.0,
+        -3.0f64..3.0,
+    );
+    let result = runner.run(
+        &(polygon_spec(14), transforms),
+        |(spec, (angle, tx, ty, log_c))| {
+            let original = spec.polygon();
+            let shift = v(tx, ty) * original.scale();
+            let rot = DVec2::from_angle(angle);
+            let c = 10f64.powf(log_c);
+            let rigid = move |p: DVec2| rot.rotate(p) + shift;
+            let mirror = move |p: DVec2| v(-p.x, p.y) + shift;
+            let mirror_rot = move |p: DVec2| rot.rotate(v(p.x, -p.y));
+            let scaled = move |p: DVec2| c * p;
+            assert_transformed(
+                &original,
+                &spec.polygon_mapped(rigid),
+                &rigid,
+                1.0,
+                "rotation + translation",
+            )?;
+            assert_transformed(
+                &original,
+                &spec.polygon_mapped(mirror),
+                &mirror,
+                1.0,
+                "mirror + translation",
+            )?;
+            assert_transformed(
+                &original,
+                &spec.polygon_mapped(mirror_rot),
+                &mirror_rot,
+                1.0,
+                "mirror + rotation",
+            )?;
+            assert_transformed(
+                &original,
+                &spec.polygon_mapped(scaled),
+                &scaled,
+                c,
+                "scaling",
+            )?;
+            compared.set(compared.get() + plan_all(&original, SearchMethod::Pruned).grasps.len());
+            Ok(())
+        },
+    );
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    assert!(
+        compared.get() > 300,
+        "too few grasps compared: {}",
+        compared.get()
+    );
+}
+
+#[test]
+fn mirrored_input_is_reoriented() {
+    // A clockwise-given outer ring and counter-clockwise hole (mirror images) plan like the
+    // originals.
+    let outer = [v(0.0, 0.0), v(4.0, 0.0), v(4.0, 3.0), v(0.0, 3.0)];
+    let hole = vec![v(1.0, 1.0), v(1.0, 2.0), v(3.0, 2.0), v(3.0, 1.0)];
+    let a = Polygon::try_new(
+        outer.to_vec(),
+        vec![hole.clone()],
+        fcgrasp::Friction::Uniform(0.6),
+    )
+    .unwrap();
+    let flip = |p: &DVec2| v(-p.x, p.y);
+    let b = Polygon::try_new(
+        outer.iter().map(flip).collect(),
+        vec![hole.iter().map(flip).collect()],
+        fcgrasp::Friction::Uniform(0.6),
+    )
+    .unwrap();
+    assert!(b
+        .notes()
+        .iter()
+        .any(|n| matches!(n, fcgrasp::PolygonNote::Reoriented { ring: 0 })));
+    assert!(b
+        .notes()
+        .iter()
+        .any(|n| matches!(n, fcgrasp::PolygonNote::Reoriented { ring: 1 })));
+    let (pa, pb) = (
+        plan_all(&a, SearchMethod::Pruned),
+        plan_all(&b, SearchMethod::Pruned),
+    );
+    assert_eq!(pa.grasps.len(), pb.grasps.len());
+    assert!(
+        pa.grasps.iter().any(|g| g.kind == GraspKind::Expand),
+        "hole walls give expand grasps"
+    );
+    for (x, y) in pa.grasps.iter().zip(&pb.grasps) {
+        assert_eq!(x.kind, y.kind);
+        assert!(
+            close(x.min_width(), y.min_width(), 1e-12)
+                && close(x.max_width(), y.max_width(), 1e-12)
+        );
+    }
+}
