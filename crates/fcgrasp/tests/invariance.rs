@@ -265,7 +265,7 @@ fn grasps_move_with_rotation_translation_mirroring_and_scaling() {
     use std::cell::Cell;
     let compared = Cell::new(0usize);
     let mut runner = TestRunner::new(Config {
-        cases: 64,
+        cases: 256,
         failure_persistence: None,
         ..Config::default()
     });
