@@ -6,6 +6,8 @@ pub mod face;
 pub mod face_pair;
 pub mod grasp;
 pub mod mesh;
+pub mod normal_index;
+pub mod search;
 pub mod shapes;
 pub mod verify;
 pub mod weld;
@@ -17,4 +19,5 @@ pub use face::{
 pub use face_pair::{criterion_1, solve_piece_pair, solve_segment_pair, PieceGrasp};
 pub use grasp::{SpatialContact, SpatialGrasp};
 pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh};
+pub use search::{plan_faces, plan_mesh, SpatialPlan, SpatialPlanOptions, SpatialStats};
 pub use verify::{verify_spatial_grasp, SpatialVerificationFailure};

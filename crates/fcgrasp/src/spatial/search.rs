@@ -1,0 +1,354 @@
+//! Object-level search over pairs of convex face pieces.
+//!
+//! Pairs are formed only within a shell. Both methods return the same ranked grasps:
+//!
+//! * [`SearchMethod::Exhaustive`]: every pair of pieces on different faces of a shell, in
+//!   parallel (the reference).
+//! * [`SearchMethod::Pruned`]: pieces are visited by decreasing diameter. For piece a, partners
+//!   come from a [`NormalIndex`] query: normals within φ_a + φ_max of −**n**_a (Criterion 1 can
+//!   hold for no other), and only partners after a in that order, so each pair is met once,
+//!   bounded by the partner's diameter (every region is a sub-segment of a chord of both
+//!   pieces, so min width ≤ min(diam a, diam b)). A partner whose bound is below the K-th best
+//!   smaller width so far is skipped, and the search stops at the first piece whose own
+//!   diameter is below it. Bounds equal to the threshold are still evaluated (ties are broken by
+//!   the larger width and the indices), so the result is exactly that of the exhaustive search.
+//!
+//! Ranking (a total order, so the result does not depend on visiting order or thread count):
+//! larger smaller width, larger larger width, lower first piece, lower second piece, squeeze
+//! before expand. Every grasp is re-checked by [`verify_spatial_grasp`] before it is returned.
+
+use std::cmp::Ordering;
+use std::time::{Duration, Instant};
+
+use rayon::prelude::*;
+
+use crate::planar::{KindFilter, SearchMethod, MIN_WIDTH_REL};
+use crate::spatial::face::{FaceOptions, FaceSet};
+use crate::spatial::face_pair::{solve_piece_pair, PairCounters, PieceGrasp};
+use crate::spatial::grasp::{SpatialContact, SpatialGrasp};
+use crate::spatial::mesh::TriangleMesh;
+use crate::spatial::normal_index::NormalIndex;
+use crate::spatial::verify::verify_spatial_grasp;
+
+/// Distance tolerance of the face-pair criteria, relative to the mesh scale.
+pub const DISTANCE_REL: f64 = 1e-9;
+
+/// Options of [`plan_faces`] and [`plan_mesh`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SpatialPlanOptions {
+    /// How many grasps to return, best first (over all shells together).
+    pub top_k: usize,
+    pub kinds: KindFilter,
+    pub method: SearchMethod,
+}
+
+impl Default for SpatialPlanOptions {
+    fn default() -> Self {
+        SpatialPlanOptions {
+            top_k: 10,
+            kinds: KindFilter::All,
+            method: SearchMethod::Pruned,
+        }
+    }
+}
+
+/// Counters of one spatial search.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SpatialStats {
+    pub shells: usize,
+    pub faces: usize,
+    pub pieces: usize,
+    /// Unordered pairs of pieces within a shell: Σ n_s(n_s − 1)/2.
+    pub piece_pairs: u64,
+    /// Pairs on which the face-pair construction was run.
+    pub pairs_evaluated: u64,
+    /// Segment pairs handed to the planar closed form.
+    pub segment_pairs: u64,
+    /// Results shrunk after the rounding check.
+    pub shrunk: u64,
+    /// Grasps dropped because the independent check rejected them (a bug if ever non-zero).
+    pub rejected_by_verification: usize,
+    pub elapsed: Duration,
+}
+
+/// The result of a spatial search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpatialPlan {
+    /// Best first, at most `top_k`.
+    pub grasps: Vec<SpatialGrasp>,
+    pub stats: SpatialStats,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    a: usize,
+    b: usize,
+    grasp: PieceGrasp,
+}
+
+impl Candidate {
+    fn rank_cmp(&self, other: &Candidate) -> Ordering {
+        other
+            .grasp
+            .min_width()
+            .total_cmp(&self.grasp.min_width())
+            .then(other.grasp.max_width().total_cmp(&self.grasp.max_width()))
+            .then(self.a.cmp(&other.a))
+            .then(self.b.cmp(&other.b))
+            .then(self.grasp.kind.cmp(&other.grasp.kind))
+    }
+}
+
+#[derive(Clone, Debug)]
+struct TopK {
+    k: usize,
+    items: Vec<Candidate>,
+}
+
+impl TopK {
+    fn new(k: usize) -> TopK {
+        TopK {
+            k,
+            items: Vec::new(),
+        }
+    }
+
+    /// The K-th best smaller width, or −∞ while fewer than K are held.
+    fn threshold(&self) -> f64 {
+        if self.items.len() < self.k {
+            f64::NEG_INFINITY
+        } else {
+            self.items
+                .last()
+                .map_or(f64::NEG_INFINITY, |c| c.grasp.min_width())
+        }
+    }
+
+    fn push(&mut self, c: Candidate) {
+        if self.k == 0 {
+            return;
+        }
+        if self.items.len() == self.k {
+            if c.rank_cmp(self.items.last().expect("k > 0")) != Ordering::Less {
+                return;
+            }
+            self.items.pop();
+        }
+        let at = self
+            .items
+            .partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
+        self.items.insert(at, c);
+    }
+
+    fn merge(mut self, other: TopK) -> TopK {
+        for c in other.items {
+            self.push(c);
+        }
+        self
+    }
+}
+
+#[derive(Clone, Copy, Default)]
+struct Tally {
+    evaluated: u64,
+    segment_pairs: u64,
+    shrunk: u64,
+}
+
+impl Tally {
+    fn add(mut self, o: Tally) -> Tally {
+        self.evaluated += o.evaluated;
+        self.segment_pairs += o.segment_pairs;
+        self.shrunk += o.shrunk;
+        self
+    }
+}
+
+fn evaluate(
+    faces: &FaceSet,
+    a: usize,
+    b: usize,
+    kinds: KindFilter,
+    top: &mut TopK,
+    tally: &mut Tally,
+) {
+    let (a, b) = (a.min(b), a.max(b));
+    let (pa, pb) = (&faces.pieces[a], &faces.pieces[b]);
+    let min_width = MIN_WIDTH_REL * faces.scale;
+    let tol = DISTANCE_REL * faces.scale;
+    let mut counters = PairCounters::default();
+    let found = solve_piece_pair(
+        pa,
+        &faces.faces[pa.face],
+        pb,
+        &faces.faces[pb.face],
+        min_width,
+        tol,
+        &mut counters,
+    );
+    tally.evaluated += 1;
+    tally.segment_pairs += u64::from(counters.segment_pairs);
+    tally.shrunk += u64::from(counters.shrunk);
+    for grasp in found.into_iter().flatten() {
+        if kinds.admits(grasp.kind) {
+            top.push(Candidate { a, b, grasp });
+        }
+    }
+}
+
+/// Plans the best force-closure grasps on the faces of a mesh.
+pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan {
+    let start = Instant::now();
+    let n = faces.pieces.len();
+    let mut by_shell: Vec<Vec<usize>> = Vec::new();
+    for (i, p) in faces.pieces.iter().enumerate() {
+        if by_shell.len() <= p.shell {
+            by_shell.resize(p.shell + 1, Vec::new());
+        }
+        by_shell[p.shell].push(i);
+    }
+    let piece_pairs = by_shell
+        .iter()
+        .map(|s| (s.len() as u64) * (s.len() as u64).saturating_sub(1) / 2)
+        .sum();
+    let (top, tally) = match options.method {
+        SearchMethod::Exhaustive => exhaustive(faces, options),
+        SearchMethod::Pruned => pruned(faces, options),
+    };
+    let mut rejected = 0;
+    let grasps = top
+        .items
+        .iter()
+        .map(|c| to_grasp(faces, c))
+        .filter(|g| {
+            let ok = verify_spatial_grasp(faces, g).is_ok();
+            rejected += usize::from(!ok);
+            ok
+        })
+        .collect();
+    SpatialPlan {
+        grasps,
+        stats: SpatialStats {
+            shells: by_shell.len(),
+            faces: faces.faces.len(),
+            pieces: n,
+            piece_pairs,
+            pairs_evaluated: tally.evaluated,
+            segment_pairs: tally.segment_pairs,
+            shrunk: tally.shrunk,
+            rejected_by_verification: rejected,
+            elapsed: start.elapsed(),
+        },
+    }
+}
+
+/// Builds the faces of `mesh` and plans on them.
+pub fn plan_mesh(
+    mesh: &TriangleMesh,
+    face_options: &FaceOptions,
+    options: &SpatialPlanOptions,
+) -> Result<(FaceSet, SpatialPlan), crate::spatial::face::FaceError> {
+    let faces = FaceSet::build(mesh, face_options)?;
+    let plan = plan_faces(&faces, options);
+    Ok((faces, plan))
+}
+
+fn exhaustive(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
+    let n = faces.pieces.len();
+    (0..n)
+        .into_par_iter()
+        .fold(
+            || (TopK::new(options.top_k), Tally::default()),
+            |(mut top, mut tally), a| {
+                let pa = &faces.pieces[a];
+                for b in a + 1..n {
+                    let pb = &faces.pieces[b];
+                    if pb.shell == pa.shell && pb.face != pa.face {
+                        evaluate(faces, a, b, options.kinds, &mut top, &mut tally);
+                    }
+                }
+                (top, tally)
+            },
+        )
+        .reduce(
+            || (TopK::new(options.top_k), Tally::default()),
+            |(t1, s1), (t2, s2)| (t1.merge(t2), s1.add(s2)),
+        )
+}
+
+fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
+    let n = faces.pieces.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&x, &y| {
+        faces.pieces[y]
+            .diameter
+            .total_cmp(&faces.pieces[x].diameter)
+            .then(x.cmp(&y))
+    });
+    let mut rank = vec![0; n];
+    for (r, &i) in order.iter().enumerate() {
+        rank[i] = r;
+    }
+    let normals: Vec<_> = faces
+        .pieces
+        .iter()
+        .map(|p| faces.faces[p.face].frame.normal)
+        .collect();
+    let phi: Vec<f64> = faces
+        .pieces
+        .iter()
+        .map(|p| faces.faces[p.face].friction.atan())
+        .collect();
+    let phi_max = phi.iter().copied().fold(0.0, f64::max);
+    let index = NormalIndex::new(&normals, &order);
+    let mut top = TopK::new(options.top_k);
+    let mut tally = Tally::default();
+    for &a in &order {
+        let pa = &faces.pieces[a];
+        if pa.diameter < top.threshold() {
+            break;
+        }
+        let radius = phi[a] + phi_max + 1e-9;
+        let cos_r = radius.min(std::f64::consts::PI).cos();
+        for bucket in index.buckets_near(-normals[a], radius) {
+            // Entries are in visiting order; start after a.
+            let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
+            for &b in &bucket[from..] {
+                let pb = &faces.pieces[b];
+                if pb.diameter < top.threshold() {
+                    break;
+                }
+                if pb.shell != pa.shell || pb.face == pa.face || -normals[a].dot(normals[b]) < cos_r
+                {
+                    continue;
+                }
+                evaluate(faces, a, b, options.kinds, &mut top, &mut tally);
+            }
+        }
+    }
+    (top, tally)
+}
+
+fn to_grasp(faces: &FaceSet, c: &Candidate) -> SpatialGrasp {
+    let contact = |piece: usize, region: [glam::DVec3; 2]| {
+        let p = &faces.pieces[piece];
+        let f = &faces.faces[p.face];
+        SpatialContact {
+            shell: p.shell,
+            face: p.face,
+            piece,
+            triangles: f.triangles.clone(),
+            region,
+            normal: f.frame.normal,
+            friction: f.friction,
+        }
+    };
+    SpatialGrasp {
+        kind: c.grasp.kind,
+        contacts: [
+            contact(c.a, c.grasp.regions[0]),
+            contact(c.b, c.grasp.regions[1]),
+        ],
+        unique: c.grasp.unique,
+    }
+}
