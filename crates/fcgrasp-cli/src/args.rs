@@ -24,6 +24,8 @@ pub enum Command {
     Plan(PlanArgs),
     /// Plan a built-in non-convex object with a hole, print the table and write demo.svg.
     Demo(DemoArgs),
+    /// Write a generated test shape (noisy blob, star, comb, regular polygon) as a polygon file.
+    Generate(GenerateArgs),
 }
 
 /// Options shared by the commands that plan.
@@ -91,6 +93,51 @@ pub struct DemoArgs {
     pub top: u32,
     #[command(flatten)]
     pub search: SearchArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// Shape family: blob (noisy scanned-looking contour, optionally with holes), star (long
+    /// thin spikes), comb (many parallel teeth) or regular (regular polygon).
+    #[arg(value_enum)]
+    pub kind: ShapeKind,
+    /// Edges of the outer ring (star: even; comb: a multiple of 4).
+    #[arg(long, value_name = "N")]
+    pub edges: usize,
+    /// Seed of the random families (blob); the same seed gives the same file.
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    pub seed: u64,
+    /// Number of holes (blob only).
+    #[arg(long, value_name = "H", default_value_t = 0)]
+    pub holes: usize,
+    /// Edges of each hole (blob only).
+    #[arg(long, value_name = "M", default_value_t = 16)]
+    pub hole_edges: usize,
+    /// Friction coefficient to write into the file [default: none, so `plan --friction` applies].
+    #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
+    pub friction: Option<f64>,
+    /// Output file, or - for standard output.
+    #[arg(short = 'o', long = "output", value_name = "OUT.json")]
+    pub output: PathBuf,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ShapeKind {
+    Blob,
+    Star,
+    Comb,
+    Regular,
+}
+
+impl ShapeKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            ShapeKind::Blob => "blob",
+            ShapeKind::Star => "star",
+            ShapeKind::Comb => "comb",
+            ShapeKind::Regular => "regular",
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

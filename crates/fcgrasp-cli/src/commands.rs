@@ -18,6 +18,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Plan(args) => plan_file(&args),
         Command::Demo(args) => run_demo(&args),
+        Command::Generate(args) => crate::generate::run_generate(&args),
     }
 }
 

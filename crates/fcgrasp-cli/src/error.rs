@@ -36,7 +36,7 @@ impl InputError {
     }
 }
 
-/// Any failure of a command; all exit with status 1.
+/// Any failure of a command; see [`CliError::exit_code`].
 #[derive(Debug, Error)]
 pub enum CliError {
     #[error("{}: {}", path.display(), describe_io(source))]
@@ -49,9 +49,20 @@ pub enum CliError {
     ThreadPool { threads: usize, message: String },
     #[error("cannot write to standard output: {0}")]
     Stdout(io::Error),
+    /// Arguments that parse but do not fit together (exit status 2, like clap's usage errors).
+    #[error("{0}")]
+    Usage(String),
 }
 
 impl CliError {
+    /// Exit status: 2 for bad usage, 1 for everything else.
+    pub fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Usage(_) => 2,
+            _ => 1,
+        }
+    }
+
     /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head`), which
     /// ends the program quietly rather than with a message.
     pub fn is_broken_pipe(&self) -> bool {

@@ -4,6 +4,7 @@
 //! fcgrasp plan part.json [--friction MU] [--top K] [--kind squeeze|expand|all]
 //!                        [--format text|json] [--svg OUT.svg] [--exhaustive] [--threads N]
 //! fcgrasp demo
+//! fcgrasp generate blob|star|comb|regular --edges N [--seed S] [--holes H] -o OUT.json
 //! ```
 //!
 //! Exit status: 0 on success (also when no force-closure grasp exists), 1 for bad input or a
@@ -13,6 +14,7 @@ mod args;
 mod commands;
 mod demo;
 mod error;
+mod generate;
 mod input;
 mod output;
 mod svg;
@@ -28,7 +30,7 @@ fn main() -> ExitCode {
         Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("fcgrasp: error: {e}");
-            ExitCode::from(1)
+            ExitCode::from(e.exit_code())
         }
     }
 }

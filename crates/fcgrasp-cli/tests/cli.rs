@@ -834,3 +834,133 @@ fn demo_json_and_options() {
     assert_eq!(grasps[1]["kind"], "expand");
     assert!(dir.join("z.svg").exists() && !dir.join("demo.svg").exists());
 }
+
+// ---------------------------------------------------------------- generate
+
+#[test]
+fn generate_writes_plannable_deterministic_files() {
+    let dir = scratch("generate");
+    let a = dir.join("a.json").display().to_string();
+    let b = dir.join("b.json").display().to_string();
+    let c = dir.join("c.json").display().to_string();
+    let gen = |seed: &str, out: &str| {
+        run(&[
+            "generate",
+            "blob",
+            "--edges",
+            "200",
+            "--seed",
+            seed,
+            "--holes",
+            "2",
+            "--hole-edges",
+            "12",
+            "-o",
+            out,
+        ])
+    };
+    let out = gen("7", &a);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(
+        stdout(&out),
+        format!("wrote {a}: blob with 224 edges (2 holes)\n")
+    );
+    assert_eq!(gen("7", &b).status.code(), Some(0));
+    assert_eq!(gen("8", &c).status.code(), Some(0));
+    let (ta, tb, tc) = (
+        std::fs::read(&a).unwrap(),
+        std::fs::read(&b).unwrap(),
+        std::fs::read(&c).unwrap(),
+    );
+    assert_eq!(ta, tb, "same seed, same file");
+    assert_ne!(ta, tc, "another seed, another shape");
+    let doc: Value = serde_json::from_slice(&ta).unwrap();
+    assert_eq!(doc["outer"].as_array().unwrap().len(), 200);
+    assert_eq!(doc["holes"].as_array().unwrap().len(), 2);
+    assert_eq!(doc["generator"]["kind"], "blob");
+    assert_eq!(doc["generator"]["seed"], 7);
+    assert!(
+        doc.get("friction").is_none(),
+        "no friction unless asked for"
+    );
+    let plan = json(&run(&["plan", &a, "--format", "json", "--top", "5"]));
+    assert_eq!(plan["stats"]["edges"].as_u64().unwrap(), 224);
+    assert!(!plan["grasps"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn generate_other_families_to_stdout() {
+    for (kind, edges) in [("star", "12"), ("comb", "16"), ("regular", "9")] {
+        let out = run(&[
+            "generate",
+            kind,
+            "--edges",
+            edges,
+            "--friction",
+            "0.4",
+            "-o",
+            "-",
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{kind}: {}", stderr(&out));
+        let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(
+            doc["outer"].as_array().unwrap().len(),
+            edges.parse::<usize>().unwrap(),
+            "{kind}"
+        );
+        assert_eq!(doc["friction"], 0.4);
+    }
+}
+
+#[test]
+fn generate_usage_errors_exit_2() {
+    let dir = scratch("generate_usage");
+    let out_file = dir.join("x.json").display().to_string();
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &["generate", "star", "--edges", "7", "-o", &out_file],
+            "generate star: --edges 7: a star has 2 edges per spike",
+        ),
+        (
+            &["generate", "comb", "--edges", "6", "-o", &out_file],
+            "generate comb: --edges 6: a comb has 4 edges per tooth",
+        ),
+        (
+            &[
+                "generate", "regular", "--edges", "12", "--holes", "1", "-o", &out_file,
+            ],
+            "--holes is only supported for blob",
+        ),
+        (
+            &["generate", "blob", "--edges", "2", "-o", &out_file],
+            "at least 3 edges are needed",
+        ),
+        (
+            &["generate", "triangle", "--edges", "3", "-o", &out_file],
+            "invalid value 'triangle'",
+        ),
+    ];
+    for (args, want) in cases {
+        let out = run(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(stderr(&out).contains(want), "{args:?}: {}", stderr(&out));
+    }
+    assert!(
+        !dir.join("x.json").exists(),
+        "nothing written on a usage error"
+    );
+    let out = run(&["generate", "blob", "--edges", "10"]);
+    assert_eq!(out.status.code(), Some(2), "-o is required");
+}
+
+#[test]
+fn generate_to_an_unwritable_path() {
+    let dir = scratch("generate_unwritable");
+    let path = dir.join("missing/dir/x.json").display().to_string();
+    let out = run(&["generate", "regular", "--edges", "5", "-o", &path]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        format!("fcgrasp: error: {path}: cannot write: no such file\n")
+    );
+}
