@@ -1,0 +1,305 @@
+//! Spatial planner: known answers, invariance under rigid motions, pruned = exhaustive, every
+//! grasp re-checked densely by code independent of the planner.
+
+use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, extrude_frame, transform, RawMesh};
+use fcgrasp::spatial::{
+    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialGrasp, SpatialPlan,
+    SpatialPlanOptions, TriangleMesh,
+};
+use fcgrasp::{GraspKind, KindFilter, SearchMethod};
+use glam::{DMat3, DVec2, DVec3};
+
+fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
+    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
+    FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction,
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap()
+}
+
+fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> SpatialPlan {
+    plan_faces(
+        faces,
+        &SpatialPlanOptions {
+            top_k,
+            kinds: KindFilter::All,
+            method,
+        },
+    )
+}
+
+/// Independent dense check: `n` evenly spaced points on each region, every pair strictly inside
+/// both cones except end-point pairs, which may lie on the boundary (relative slack 1e-8).
+/// The cone test here is by angles (acos), unlike both the planner and the library verifier.
+fn assert_holds_densely(g: &SpatialGrasp, n: usize) {
+    let [a, b] = &g.contacts;
+    let sign = if g.kind == GraspKind::Squeeze {
+        1.0
+    } else {
+        -1.0
+    };
+    for i in 0..=n {
+        for j in 0..=n {
+            let p = a.region[0].lerp(a.region[1], i as f64 / n as f64);
+            let q = b.region[0].lerp(b.region[1], j as f64 / n as f64);
+            let w = sign * (q - p);
+            let ang_a = (w.dot(-a.normal) / w.length()).clamp(-1.0, 1.0).acos();
+            let ang_b = ((-w).dot(-b.normal) / w.length()).clamp(-1.0, 1.0).acos();
+            let end = (i == 0 || i == n) && (j == 0 || j == n);
+            let slack = if end { 1e-7 } else { 0.0 };
+            assert!(
+                ang_a < a.friction.atan() + slack && ang_b < b.friction.atan() + slack,
+                "pair ({i},{j}) not force-closure: {ang_a} / {ang_b} vs {} / {}; {g:?}",
+                a.friction.atan(),
+                b.friction.atan()
+            );
+        }
+    }
+}
+
+fn rotation(seed: f64) -> DMat3 {
+    DMat3::from_axis_angle(
+        DVec3::new(seed.sin(), 0.3 + seed.cos(), 0.7).normalize(),
+        1.0 + seed,
+    )
+}
+
+#[test]
+fn unit_cube_gives_mu_along_the_diagonal() {
+    for mu in [0.1, 0.5, 1.0, 1.4, 2.0] {
+        let faces = faces_of(&cuboid(DVec3::ONE), MeshFriction::Uniform(mu));
+        let result = plan(&faces, 10, SearchMethod::Pruned);
+        assert_eq!(result.stats.rejected_by_verification, 0);
+        // Three pairs of opposite faces, all squeeze, width min(μ, √2) each. Adjacent faces
+        // (90° apart) join in only when 2·atan μ > 90°, i.e. μ > 1, and then rank below.
+        if mu <= 1.0 {
+            assert_eq!(result.grasps.len(), 3, "μ = {mu}");
+        } else {
+            assert_eq!(result.grasps.len(), 10, "μ = {mu}");
+            assert!(result.grasps[3].min_width() < mu.min(2f64.sqrt()) - 1e-6);
+            assert!(result.grasps[3..].iter().all(|g| g.contacts[0]
+                .normal
+                .dot(g.contacts[1].normal)
+                .abs()
+                < 1e-12));
+        }
+        let expect = mu.min(2f64.sqrt());
+        for g in &result.grasps[..3] {
+            assert_eq!(g.kind, GraspKind::Squeeze);
+            assert!(
+                (g.min_width() - expect).abs() < 1e-9,
+                "μ = {mu}: {}",
+                g.min_width()
+            );
+            assert!((g.max_width() - expect).abs() < 1e-9);
+            let [a, b] = &g.contacts;
+            assert!((a.normal + b.normal).length() < 1e-12, "opposite faces");
+            // Along a diagonal of the face: the region direction has two equal components.
+            let d = (a.region[1] - a.region[0]).normalize();
+            let tangential: Vec<f64> = [d.x, d.y, d.z]
+                .into_iter()
+                .filter(|c| c.abs() > 1e-9)
+                .collect();
+            assert_eq!(tangential.len(), 2, "{d:?}");
+            assert!((tangential[0].abs() - tangential[1].abs()).abs() < 1e-9);
+            assert_holds_densely(g, 16);
+        }
+        for g in &result.grasps {
+            assert_holds_densely(g, 16);
+        }
+        assert_eq!(
+            result.grasps,
+            plan(&faces, 10, SearchMethod::Exhaustive).grasps
+        );
+    }
+}
+
+fn widths(result: &SpatialPlan) -> Vec<(f64, f64, GraspKind)> {
+    result
+        .grasps
+        .iter()
+        .map(|g| (g.min_width(), g.max_width(), g.kind))
+        .collect()
+}
+
+fn assert_same_widths(x: &[(f64, f64, GraspKind)], y: &[(f64, f64, GraspKind)], scale: f64) {
+    assert_eq!(x.len(), y.len(), "{x:?} vs {y:?}");
+    for (a, b) in x.iter().zip(y) {
+        assert!(
+            (a.0 - b.0).abs() < 1e-9 * scale && (a.1 - b.1).abs() < 1e-9 * scale && a.2 == b.2,
+            "{x:?} vs {y:?}"
+        );
+    }
+}
+
+#[test]
+fn box_and_prism_widths_are_invariant_under_rigid_motions() {
+    let prism_ring = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(3.0, 0.0),
+        DVec2::new(1.0, 2.0),
+    ];
+    for (name, raw) in [
+        ("box", cuboid(DVec3::new(1.0, 2.0, 3.0))),
+        ("prism", extrude(&prism_ring, 1.5)),
+    ] {
+        let base = plan(
+            &faces_of(&raw, MeshFriction::Uniform(0.6)),
+            20,
+            SearchMethod::Exhaustive,
+        );
+        assert!(!base.grasps.is_empty(), "{name}");
+        for seed in [0.0, 1.3, 2.9] {
+            let moved = transform(&raw, rotation(seed), DVec3::new(10.0 * seed, -3.0, 7.5));
+            let faces = faces_of(&moved, MeshFriction::Uniform(0.6));
+            let result = plan(&faces, 20, SearchMethod::Pruned);
+            assert_same_widths(&widths(&base), &widths(&result), 10.0);
+            for g in &result.grasps {
+                assert_holds_densely(g, 8);
+            }
+        }
+    }
+    // Box: the best grasp is across the 1 × 2 faces (gap 3), width min(μ·3, √5) = 1.8.
+    let b = plan(
+        &faces_of(
+            &cuboid(DVec3::new(1.0, 2.0, 3.0)),
+            MeshFriction::Uniform(0.6),
+        ),
+        3,
+        SearchMethod::Pruned,
+    );
+    assert!(
+        (b.grasps[0].min_width() - 1.8).abs() < 1e-9,
+        "{}",
+        b.grasps[0].min_width()
+    );
+    // Next: across the 1 × 3 faces (gap 2): min(1.2, √10) = 1.2; then the 2 × 3 faces: 0.6.
+    assert!((b.grasps[1].min_width() - 1.2).abs() < 1e-9);
+    assert!((b.grasps[2].min_width() - 0.6).abs() < 1e-9);
+}
+
+#[test]
+fn box_with_a_through_hole_has_expand_grasps_inside() {
+    let sq = |h: f64| [[-h, -h], [h, -h], [h, h], [-h, h]].map(|[x, y]| DVec2::new(x, y));
+    let raw = extrude_frame(&sq(2.0), &sq(0.5), 1.0);
+    let faces = faces_of(&raw, MeshFriction::Uniform(0.5));
+    let all = plan(&faces, 1000, SearchMethod::Exhaustive);
+    assert_eq!(all.stats.rejected_by_verification, 0);
+    let expand: Vec<_> = all
+        .grasps
+        .iter()
+        .filter(|g| g.kind == GraspKind::Expand)
+        .collect();
+    assert!(!expand.is_empty());
+    // Opposite hole walls are 1 apart and 1 × 1: expand width min(μ·1, √2) = 0.5.
+    assert!(
+        (expand[0].min_width() - 0.5).abs() < 1e-9,
+        "{}",
+        expand[0].min_width()
+    );
+    for g in &all.grasps {
+        assert_holds_densely(g, 8);
+    }
+    for k in [1, 5, 20] {
+        assert_eq!(
+            plan(&faces, k, SearchMethod::Pruned).grasps,
+            plan(&faces, k, SearchMethod::Exhaustive).grasps
+        );
+    }
+}
+
+#[test]
+fn l_shaped_extrusion() {
+    let l = [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ]
+    .map(|[x, y]| DVec2::new(x, y));
+    let faces = faces_of(&extrude(&l, 1.0), MeshFriction::Uniform(0.4));
+    let all = plan(&faces, 1000, SearchMethod::Exhaustive);
+    assert!(!all.grasps.is_empty());
+    for g in &all.grasps {
+        assert_holds_densely(g, 8);
+        assert_eq!(g.kind, GraspKind::Squeeze);
+    }
+    for k in [1, 3, 10] {
+        assert_eq!(
+            plan(&faces, k, SearchMethod::Pruned).grasps,
+            plan(&faces, k, SearchMethod::Exhaustive).grasps
+        );
+    }
+}
+
+#[test]
+fn separate_shells_are_planned_separately_and_named() {
+    let a = cuboid(DVec3::ONE);
+    let b = transform(
+        &cuboid(DVec3::new(2.0, 2.0, 2.0)),
+        DMat3::IDENTITY,
+        DVec3::new(5.0, 0.0, 0.0),
+    );
+    let mut pos = a.0.clone();
+    pos.extend(&b.0);
+    let mut tris = a.1.clone();
+    tris.extend(b.1.iter().map(|t| t.map(|i| i + 8)));
+    let faces = faces_of(&(pos, tris), MeshFriction::Uniform(0.5));
+    let result = plan(&faces, 10, SearchMethod::Pruned);
+    assert_eq!(result.stats.shells, 2);
+    assert_eq!(result.grasps.len(), 6);
+    // The big cube (shell 1) first: width 0.5 · 2 = 1.
+    for (k, g) in result.grasps.iter().enumerate() {
+        let shell = if k < 3 { 1 } else { 0 };
+        assert_eq!(g.contacts[0].shell, shell);
+        assert_eq!(g.contacts[1].shell, shell);
+        assert!((g.min_width() - if k < 3 { 1.0 } else { 0.5 }).abs() < 1e-9);
+        for c in &g.contacts {
+            assert!(c
+                .triangles
+                .iter()
+                .all(|&t| (shell * 12..shell * 12 + 12).contains(&t)));
+        }
+    }
+}
+
+/// Random points → convex hull with mixed per-triangle friction.
+fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
+    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
+    let mut rnd = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let pts: Vec<DVec3> = (0..n)
+        .map(|_| DVec3::new(rnd() * 4.0 - 2.0, rnd() * 2.0 - 1.0, rnd() * 3.0 - 1.5))
+        .collect();
+    let raw = convex_hull(&pts).unwrap();
+    let friction = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rnd()).collect();
+    (raw, friction)
+}
+
+#[test]
+fn random_convex_hulls_pruned_equals_exhaustive_and_every_grasp_holds() {
+    for seed in 0..40 {
+        let (raw, friction) = random_hull(seed, 12 + (seed as usize % 20));
+        let faces = faces_of(&raw, MeshFriction::PerTriangle(friction));
+        for k in [1, 4, 15] {
+            let p = plan(&faces, k, SearchMethod::Pruned);
+            let e = plan(&faces, k, SearchMethod::Exhaustive);
+            assert_eq!(p.grasps, e.grasps, "seed {seed}, k {k}");
+            assert_eq!(p.stats.rejected_by_verification, 0);
+            assert!(p.stats.pairs_evaluated <= e.stats.pairs_evaluated);
+        }
+        for g in &plan(&faces, 10_000, SearchMethod::Exhaustive).grasps {
+            assert_holds_densely(g, 10);
+        }
+    }
+}
