@@ -251,13 +251,6 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         f(draw_h)
     );
 
-    // The grasp generating cone of the best grasp, under everything else.
-    if let Some(best) = grasps.first() {
-        if let Some(cone) = GraspCone::of(polygon, best) {
-            write_grasp_cone(&mut s, &view, &cone, best, polygon.scale());
-        }
-    }
-
     // The object.
     let mut d = String::new();
     for ring in polygon.rings() {
@@ -271,6 +264,13 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         r##"<path class="object" d="{}" fill="#cfd8e3" fill-opacity="0.9" fill-rule="evenodd" stroke="#2b3a4a" stroke-width="1.6" stroke-linejoin="round"/>"##,
         d.trim_end()
     );
+
+    // The grasp generating cone of the best grasp, over the object, under the grasps.
+    if let Some(best) = grasps.first() {
+        if let Some(cone) = GraspCone::of(polygon, best) {
+            write_grasp_cone(&mut s, &view, &cone, best, polygon.scale());
+        }
+    }
 
     for outline in options.outlines {
         let points: Vec<String> = outline.points.iter().map(|p| pt(view.px(*p))).collect();
@@ -291,9 +291,17 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         );
     }
 
+    // Rank numbers are placed best first, so that the best grasp's stay next to its contacts.
+    let mut taken = Vec::new();
+    let label_positions: Vec<[Option<DVec2>; 2]> = grasps
+        .iter()
+        .enumerate()
+        .map(|(rank, g)| rank_label_positions(&view, polygon, g, rank == 0, &mut taken))
+        .collect();
+
     // Grasps, worst first so that the best is on top.
     for (rank, grasp) in grasps.iter().enumerate().rev() {
-        write_grasp(&mut s, &view, polygon, grasp, rank);
+        write_grasp(&mut s, &view, polygon, grasp, rank, &label_positions[rank]);
     }
 
     for label in options.labels {
@@ -362,7 +370,58 @@ fn wedge(apex: DVec2, axis: DVec2, half: f64, radius: f64) -> String {
     points.join(" ")
 }
 
-fn write_grasp(s: &mut String, view: &View, polygon: &Polygon, grasp: &Grasp, rank: usize) {
+/// Where the rank numbers of `grasp`'s two contacts go: on the free side of each edge, beside
+/// the finger's arrow (on the side of the edge direction the arrow does not lean to), moved
+/// along the edge when a better-ranked grasp's number is already there.
+fn rank_label_positions(
+    view: &View,
+    polygon: &Polygon,
+    grasp: &Grasp,
+    best: bool,
+    taken: &mut Vec<DVec2>,
+) -> [Option<DVec2>; 2] {
+    let points = grasp.points();
+    let mut out = [None; 2];
+    for (k, c) in grasp.contacts.iter().enumerate() {
+        let Some(edge) = polygon.edges().get(c.edge) else {
+            continue;
+        };
+        let m = view.px(c.midpoint());
+        let outward = -view.dir(edge.normal());
+        let along = view.dir(edge.dir);
+        let arrow = view.px(points[k]) - view.px(points[1 - k]);
+        let arrow = match grasp.kind {
+            GraspKind::Squeeze => arrow,
+            GraspKind::Expand => -arrow,
+        };
+        let lean = if arrow.dot(along) > 0.0 { -1.0 } else { 1.0 };
+        let step = if best { 17.0 } else { 13.0 };
+        let candidates = (1..=4).flat_map(|i| {
+            let d = step * i as f64;
+            [
+                m + 15.0 * outward + lean * d * along,
+                m + 15.0 * outward - lean * d * along,
+            ]
+        });
+        let first = m + 15.0 * outward + lean * step * along;
+        let at = candidates
+            .into_iter()
+            .find(|p| taken.iter().all(|q| (*p - *q).length() > 15.0))
+            .unwrap_or(first);
+        taken.push(at);
+        out[k] = Some(at);
+    }
+    out
+}
+
+fn write_grasp(
+    s: &mut String,
+    view: &View,
+    polygon: &Polygon,
+    grasp: &Grasp,
+    rank: usize,
+    labels: &[Option<DVec2>; 2],
+) {
     let best = rank == 0;
     let col = color(rank);
     let points = grasp.points();
@@ -502,18 +561,7 @@ fn write_grasp(s: &mut String, view: &View, polygon: &Polygon, grasp: &Grasp, ra
             f(m.x),
             f(m.y)
         );
-        if let Some(edge) = polygon.edges().get(c.edge) {
-            // On the free side of the edge, beside the finger's arrow (on the side of the edge
-            // direction the arrow does not lean to).
-            let out = -view.dir(edge.normal());
-            let along = view.dir(edge.dir);
-            let arrow = view.px(points[k]) - view.px(points[1 - k]);
-            let arrow = match grasp.kind {
-                GraspKind::Squeeze => arrow,
-                GraspKind::Expand => -arrow,
-            };
-            let lean = if arrow.dot(along) > 0.0 { -1.0 } else { 1.0 };
-            let at = m + 15.0 * out + lean * (if best { 17.0 } else { 13.0 }) * along;
+        if let Some(at) = labels.get(k).copied().flatten() {
             let _ = writeln!(
                 s,
                 r##"<text class="rank" x="{}" y="{}" font-size="{}" font-weight="bold" fill="{col}" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
@@ -605,8 +653,8 @@ fn write_legend(
     }
     y += line * 0.4;
     if grasps.is_empty() {
-        for part in NO_GRASP.split(" for ") {
-            text(s, x0, y, 14, "bold", BEST, part);
+        for part in wrap_words(NO_GRASP, 36) {
+            text(s, x0, y, 14, "bold", BEST, &part);
             y += line;
         }
     } else {
@@ -652,6 +700,10 @@ fn write_legend(
         }
     }
     y += line * 0.6;
+    if grasps.is_empty() {
+        let _ = writeln!(s, "</g>");
+        return y + 10.0;
+    }
     let key: [(&str, &str); 9] = [
         ("region", "contact region: a fingertip anywhere on it"),
         ("finger", "finger force (black: grasp 1)"),
