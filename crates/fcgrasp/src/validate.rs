@@ -1,6 +1,42 @@
 //! Topological validation of normalised rings: simplicity, disjointness, hole containment.
 //!
-//! PLACEHOLDER (quadratic): to be replaced by a spatial-index implementation.
+//! # What is checked
+//!
+//! * Every ring is simple: two of its edges share no point, except that consecutive edges share
+//!   their common vertex. Consecutive edges that fold back onto each other (collinear, opposite
+//!   directions) overlap, so they are a self-intersection.
+//! * The rings are pairwise disjoint: no shared point at all.
+//! * Every hole lies inside the outer ring and inside no other hole.
+//!
+//! # Algorithm
+//!
+//! One plane sweep in the Shamos–Hoey manner, O(n log n) for n edges whatever the shape:
+//! vertices are visited in lexicographic (x, then y) order, which amounts to a vertical sweep
+//! line turned by an infinitesimal angle, so vertical edges need no special case. The sweep
+//! keeps the edges crossing the line sorted from bottom to top and tests, with the exact
+//! predicate [`Orientation::of`], every pair of edges that becomes adjacent in that order, every
+//! edge that passes through the vertex being visited, and the two edges leaving a vertex
+//! against each other. If any two edges touch, the leftmost touching point p is found: just
+//! before the line reaches p, two edges through p are adjacent (anything between them would have
+//! to end or cross before p), and they became adjacent at an earlier vertex, where they were
+//! tested. Before p the edges do not cross, so the bottom-to-top order that the binary searches
+//! rely on is consistent.
+//!
+//! The same sweep nests the rings: at the leftmost vertex of a ring, the edge just below it on
+//! the sweep line either bounds a ring containing it (the region just above that edge is inside
+//! the edge's ring) or belongs to a sibling, whose container it then shares. So hole containment
+//! costs O(1) per ring on top of the sweep, with no point-in-polygon tests.
+//!
+//! # Which problem is reported
+//!
+//! Edges are ordered by (ring, input edge index). When several pairs of edges touch, the pair
+//! (e, f), e < f, with the smallest f, then the smallest e, is reported: f is the first edge
+//! that, going through the input in order, touches an earlier edge, and e is the earliest edge
+//! it touches. Finding it costs a binary search over prefixes of that order, each decided by a
+//! sweep, so O(n log² n) on rejected input. Intersections take precedence over containment;
+//! among the containment problems the hole with the smallest index is reported, and
+//! [`PolygonError::HoleOutside`] before [`PolygonError::HoleInsideHole`], whose container is the
+//! hole with the smallest index that contains it.
 
 use glam::DVec2;
 
@@ -9,83 +45,460 @@ use crate::orientation::Orientation;
 use crate::polygon::Ring;
 
 /// Checks that every ring is simple, rings are pairwise disjoint, every hole lies inside the
-/// outer ring and no hole lies inside another.
+/// outer ring and no hole lies inside another. See the module documentation for the order in
+/// which problems are reported.
 pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
-    for (ra, a) in rings.iter().enumerate() {
-        for (rb, b) in rings.iter().enumerate().skip(ra) {
-            for i in 0..a.len() {
-                let j0 = if ra == rb { i + 1 } else { 0 };
-                for j in j0..b.len() {
-                    let (p, q) = a.segment(i);
-                    let (r, s) = b.segment(j);
-                    let adjacent = ra == rb && (j == i + 1 || (i == 0 && j == a.len() - 1));
-                    let bad = if adjacent {
-                        // Consecutive edges share one vertex; they must not fold back on each other.
-                        let (x, shared, y) = if j == i + 1 { (p, q, s) } else { (r, p, q) };
-                        Orientation::of(x, shared, y) == Orientation::Collinear
-                            && (shared - x).dot(y - shared) < 0.0
-                    } else {
-                        segments_intersect(p, q, r, s)
-                    };
-                    if bad {
-                        return Err(if ra == rb {
-                            PolygonError::SelfIntersection {
-                                ring: ra,
-                                edge_a: a.input_edge[i].min(a.input_edge[j]),
-                                edge_b: a.input_edge[i].max(a.input_edge[j]),
-                            }
-                        } else {
-                            PolygonError::RingsIntersect {
-                                ring_a: ra,
-                                edge_a: a.input_edge[i],
-                                ring_b: rb,
-                                edge_b: b.input_edge[j],
-                            }
-                        });
-                    }
-                }
+    let net = RingNet::new(rings);
+    let events = net.sorted_vertices();
+    let mut nesting = Nesting::new(rings.len());
+    match sweep(&net, &events, |_| true, Some(&mut nesting)) {
+        Outcome::Clean => containment(&nesting),
+        Outcome::Touch(a, b) => Err(net.error(first_touching_pair(&net, &events, (a, b)))),
+        Outcome::Inconsistent => {
+            debug_assert!(
+                false,
+                "sweep status became inconsistent before any touching pair"
+            );
+            check_rings_quadratic(&net)
+        }
+    }
+}
+
+/// All rings' vertices in one array; edge e runs from vertex e to the next vertex of its ring.
+struct RingNet<'a> {
+    rings: &'a [Ring],
+    points: Vec<DVec2>,
+    /// `start[r]` … `start[r + 1]` are the vertices (and edges) of ring r.
+    start: Vec<u32>,
+    ring_of: Vec<u32>,
+}
+
+/// Marks "no ring" in parent links.
+const NO_RING: u32 = u32::MAX;
+
+impl<'a> RingNet<'a> {
+    fn new(rings: &'a [Ring]) -> RingNet<'a> {
+        let total: usize = rings.iter().map(Ring::len).sum();
+        assert!(total < u32::MAX as usize, "more than 2³² − 1 edges");
+        let mut points = Vec::with_capacity(total);
+        let mut ring_of = Vec::with_capacity(total);
+        let mut start = Vec::with_capacity(rings.len() + 1);
+        for (r, ring) in rings.iter().enumerate() {
+            start.push(points.len() as u32);
+            points.extend_from_slice(&ring.points);
+            ring_of.extend(std::iter::repeat(r as u32).take(ring.len()));
+        }
+        start.push(points.len() as u32);
+        RingNet {
+            rings,
+            points,
+            start,
+            ring_of,
+        }
+    }
+
+    fn next(&self, v: u32) -> u32 {
+        let r = self.ring_of[v as usize] as usize;
+        if v + 1 == self.start[r + 1] {
+            self.start[r]
+        } else {
+            v + 1
+        }
+    }
+
+    fn prev(&self, v: u32) -> u32 {
+        let r = self.ring_of[v as usize] as usize;
+        if v == self.start[r] {
+            self.start[r + 1] - 1
+        } else {
+            v - 1
+        }
+    }
+
+    fn point(&self, v: u32) -> DVec2 {
+        self.points[v as usize]
+    }
+
+    /// Edge e as (tail, head) in ring order.
+    fn segment(&self, e: u32) -> (DVec2, DVec2) {
+        (self.point(e), self.point(self.next(e)))
+    }
+
+    /// Edge e as (left, right) endpoints in sweep order.
+    fn swept(&self, e: u32) -> (DVec2, DVec2) {
+        let (a, b) = self.segment(e);
+        if before(a, b) {
+            (a, b)
+        } else {
+            (b, a)
+        }
+    }
+
+    /// Vertex indices in sweep order.
+    fn sorted_vertices(&self) -> Vec<u32> {
+        let mut keyed: Vec<(u64, u64, u32)> = (0..self.points.len() as u32)
+            .map(|v| {
+                let p = self.point(v);
+                (ordered_bits(p.x), ordered_bits(p.y), v)
+            })
+            .collect();
+        keyed.sort_unstable();
+        keyed.into_iter().map(|(_, _, v)| v).collect()
+    }
+
+    /// Whether edges a ≠ b share a point they are not allowed to share (exact).
+    fn touch(&self, a: u32, b: u32) -> bool {
+        let (p, q) = self.segment(a);
+        let (r, s) = self.segment(b);
+        if self.next(a) == b {
+            folds_back(p, q, s)
+        } else if self.next(b) == a {
+            folds_back(r, s, q)
+        } else {
+            segments_intersect(p, q, r, s)
+        }
+    }
+
+    /// Position of each edge in (ring, input edge) order, and the edge at each position.
+    fn input_order(&self) -> (Vec<u32>, Vec<u32>) {
+        let mut by_rank: Vec<u32> = (0..self.points.len() as u32).collect();
+        for (r, ring) in self.rings.iter().enumerate() {
+            let lo = self.start[r] as usize;
+            by_rank[lo..self.start[r + 1] as usize]
+                .sort_unstable_by_key(|&e| ring.input_edge[e as usize - lo]);
+        }
+        let mut rank = vec![0; by_rank.len()];
+        for (k, &e) in by_rank.iter().enumerate() {
+            rank[e as usize] = k as u32;
+        }
+        (rank, by_rank)
+    }
+
+    fn input_edge(&self, e: u32) -> (usize, usize) {
+        let r = self.ring_of[e as usize] as usize;
+        (r, self.rings[r].input_edge[(e - self.start[r]) as usize])
+    }
+
+    /// The error for touching edges a and b, a before b in (ring, input edge) order.
+    fn error(&self, (a, b): (u32, u32)) -> PolygonError {
+        let (ring_a, edge_a) = self.input_edge(a);
+        let (ring_b, edge_b) = self.input_edge(b);
+        if ring_a == ring_b {
+            PolygonError::SelfIntersection {
+                ring: ring_a,
+                edge_a,
+                edge_b,
+            }
+        } else {
+            PolygonError::RingsIntersect {
+                ring_a,
+                edge_a,
+                ring_b,
+                edge_b,
             }
         }
     }
+}
+
+/// Lexicographic (x, then y) order of points: the sweep order.
+fn before(a: DVec2, b: DVec2) -> bool {
+    a.x < b.x || (a.x == b.x && a.y < b.y)
+}
+
+/// A key whose unsigned order is the numeric order of finite `x`, with −0 equal to +0.
+fn ordered_bits(x: f64) -> u64 {
+    let bits = (x + 0.0).to_bits();
+    if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | 1 << 63
+    }
+}
+
+/// Whether the consecutive edges x → shared → y fold back: y lies on the ray from `shared`
+/// through x (exact; the three points are distinct in consecutive pairs).
+fn folds_back(x: DVec2, shared: DVec2, y: DVec2) -> bool {
+    if Orientation::of(x, shared, y) != Orientation::Collinear {
+        return false;
+    }
+    if x.x != shared.x {
+        (x.x > shared.x) == (y.x > shared.x)
+    } else {
+        (x.y > shared.y) == (y.y > shared.y)
+    }
+}
+
+/// Whether the closed segments pq and rs share a point (exact).
+pub(crate) fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
+    if p.x.max(q.x) < r.x.min(s.x)
+        || r.x.max(s.x) < p.x.min(q.x)
+        || p.y.max(q.y) < r.y.min(s.y)
+        || r.y.max(s.y) < p.y.min(q.y)
+    {
+        return false;
+    }
+    use Orientation::Collinear as C;
+    let o1 = Orientation::of(p, q, r);
+    let o2 = Orientation::of(p, q, s);
+    let o3 = Orientation::of(r, s, p);
+    let o4 = Orientation::of(r, s, q);
+    if o1 != C && o2 != C && o3 != C && o4 != C {
+        return o1 != o2 && o3 != o4;
+    }
+    // A point exactly on the other segment's line touches it iff it lies in its bounding box.
+    let within = |a: DVec2, b: DVec2, c: DVec2| {
+        c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
+    };
+    (o1 == C && within(p, q, r))
+        || (o2 == C && within(p, q, s))
+        || (o3 == C && within(r, s, p))
+        || (o4 == C && within(r, s, q))
+}
+
+/// How a sweep ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    /// No two edges touch.
+    Clean,
+    /// Edges a and b touch (checked exactly).
+    Touch(u32, u32),
+    /// The status order contradicted itself, which the argument in the module documentation
+    /// rules out; the caller falls back to the quadratic search.
+    Inconsistent,
+}
+
+/// Ring nesting found by the sweep.
+struct Nesting {
+    /// Innermost ring containing ring r, or [`NO_RING`].
+    parent: Vec<u32>,
+    /// Whether ring r encloses the region on the left of its edges in ring order.
+    inside_on_left: Vec<bool>,
+    seen: Vec<bool>,
+}
+
+impl Nesting {
+    fn new(rings: usize) -> Nesting {
+        Nesting {
+            parent: vec![NO_RING; rings],
+            inside_on_left: vec![false; rings],
+            seen: vec![false; rings],
+        }
+    }
+}
+
+/// Sweeps the edges for which `present` holds; `nesting`, when given (only with all edges
+/// present), receives the ring nesting of a clean sweep.
+fn sweep(
+    net: &RingNet,
+    events: &[u32],
+    present: impl Fn(u32) -> bool,
+    mut nesting: Option<&mut Nesting>,
+) -> Outcome {
+    let mut status = SweepStatus::new();
+    let mut last: Option<(DVec2, u32)> = None;
+    for &v in events {
+        let p = net.point(v);
+        let incoming = net.prev(v);
+        let outgoing = v;
+        let incident = [incoming, outgoing];
+        let is_incident = |e: u32| e == incoming || e == outgoing;
+        let Some(&first_present) = incident.iter().find(|&&e| present(e)) else {
+            continue;
+        };
+
+        // Two vertices at the same point: any edge at one touches any edge at the other.
+        if let Some((q, w)) = last {
+            if q == p {
+                let other = [net.prev(w), w]
+                    .into_iter()
+                    .find(|&e| present(e))
+                    .expect("only vertices with edges");
+                return verified(net, other, first_present);
+            }
+        }
+        last = Some((p, v));
+
+        // Edges through p: those ending here, or an edge touched in its interior.
+        let at = status.partition_point(|t| {
+            let (a, b) = net.swept(t);
+            Orientation::of(a, b, p) == Orientation::CounterClockwise
+        });
+        let mut ending = 0;
+        let mut cursor = at;
+        while let Some(t) = status.at(cursor) {
+            let (a, b) = net.swept(t);
+            if Orientation::of(a, b, p) != Orientation::Collinear {
+                break;
+            }
+            if !is_incident(t) {
+                return verified(net, t, first_present);
+            }
+            ending += 1;
+            cursor = status.step(cursor);
+        }
+        let ends_here = |e: u32| present(e) && before(net.swept(e).0, p);
+        let expected_ending = incident.iter().filter(|&&e| ends_here(e)).count();
+        if ending != expected_ending {
+            return Outcome::Inconsistent;
+        }
+        let mut at = at;
+        for _ in 0..ending {
+            at = status.remove_at(at);
+        }
+
+        // Edges starting at p, bottom to top.
+        let mut starting = [0; 2];
+        let mut count = 0;
+        for &e in &incident {
+            if present(e) && !ends_here(e) {
+                starting[count] = e;
+                count += 1;
+            }
+        }
+        let starting = &mut starting[..count];
+        if let [a, b] = *starting {
+            let far = |e: u32| net.swept(e).1;
+            match Orientation::of(p, far(a), far(b)) {
+                Orientation::Collinear => return verified(net, a, b),
+                Orientation::Clockwise => starting.swap(0, 1),
+                Orientation::CounterClockwise => {}
+            }
+        }
+        let below = status.before(at);
+        if let Some(nesting) = nesting.as_deref_mut() {
+            let r = net.ring_of[v as usize] as usize;
+            if !nesting.seen[r] {
+                nesting.seen[r] = true;
+                if starting.len() != 2 {
+                    return Outcome::Inconsistent;
+                }
+                // The ring's inside is the wedge above the lower edge, which the ring traverses
+                // away from p when it is the outgoing edge.
+                nesting.inside_on_left[r] = starting[0] == outgoing;
+                if let Some(t) = below {
+                    let owner = net.ring_of[t as usize] as usize;
+                    let (tail, head) = net.segment(t);
+                    let above_is_inside = before(tail, head) == nesting.inside_on_left[owner];
+                    nesting.parent[r] = if above_is_inside {
+                        owner as u32
+                    } else {
+                        nesting.parent[owner]
+                    };
+                }
+            }
+        }
+        let above = if starting.is_empty() {
+            status.at(at)
+        } else {
+            let mut lower = below;
+            for &e in starting.iter() {
+                if let Some(t) = lower {
+                    if net.touch(t, e) {
+                        return Outcome::Touch(t, e);
+                    }
+                }
+                at = status.insert_at(at, e);
+                lower = Some(e);
+            }
+            let above = status.at(at);
+            if let (Some(t), Some(&e)) = (above, starting.last()) {
+                if net.touch(e, t) {
+                    return Outcome::Touch(e, t);
+                }
+            }
+            None
+        };
+        if let (Some(t), Some(u)) = (below, above) {
+            if net.touch(t, u) {
+                return Outcome::Touch(t, u);
+            }
+        }
+    }
+    Outcome::Clean
+}
+
+/// `Touch(a, b)` after confirming it exactly.
+fn verified(net: &RingNet, a: u32, b: u32) -> Outcome {
+    if net.touch(a, b) {
+        Outcome::Touch(a, b)
+    } else {
+        Outcome::Inconsistent
+    }
+}
+
+/// The touching pair (e, f), e before f in (ring, input edge) order, with the smallest f and then
+/// the smallest e, given one touching pair `witness`.
+fn first_touching_pair(net: &RingNet, events: &[u32], witness: (u32, u32)) -> (u32, u32) {
+    let (rank, by_rank) = net.input_order();
+    let (a, b) = witness;
+    // Invariant: the edges of rank ≤ hi contain a touching pair; those of rank < lo do not.
+    let mut hi = rank[a as usize].max(rank[b as usize]);
+    let mut lo = 0;
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        match sweep(net, events, |e| rank[e as usize] <= mid, None) {
+            Outcome::Clean => lo = mid + 1,
+            Outcome::Touch(x, y) => hi = rank[x as usize].max(rank[y as usize]),
+            Outcome::Inconsistent => {
+                debug_assert!(
+                    false,
+                    "sweep status became inconsistent before any touching pair"
+                );
+                return quadratic_first_pair(net).unwrap_or(witness);
+            }
+        }
+    }
+    let last = by_rank[hi as usize];
+    match by_rank[..hi as usize].iter().find(|&&e| net.touch(e, last)) {
+        Some(&e) => (e, last),
+        None => {
+            debug_assert!(
+                false,
+                "the binary search ended on an edge that touches no earlier edge"
+            );
+            quadratic_first_pair(net).unwrap_or(witness)
+        }
+    }
+}
+
+/// [`first_touching_pair`] by trying all pairs, or `None` when no edges touch. O(n²): only a
+/// safety net should a sweep ever contradict itself.
+fn quadratic_first_pair(net: &RingNet) -> Option<(u32, u32)> {
+    let (_, by_rank) = net.input_order();
+    (1..by_rank.len()).find_map(|k| {
+        let last = by_rank[k];
+        by_rank[..k]
+            .iter()
+            .find(|&&e| net.touch(e, last))
+            .map(|&e| (e, last))
+    })
+}
+
+/// The whole check by quadratic search, with the same results as the sweep: the safety net.
+fn check_rings_quadratic(net: &RingNet) -> Result<(), PolygonError> {
+    if let Some(pair) = quadratic_first_pair(net) {
+        return Err(net.error(pair));
+    }
+    let rings = net.rings;
     for (h, hole) in rings.iter().enumerate().skip(1) {
         let probe = hole.points[0];
         if !point_in_ring(probe, &rings[0]) {
             return Err(PolygonError::HoleOutside { ring: h });
         }
-        for (c, other) in rings.iter().enumerate().skip(1) {
-            if c != h && point_in_ring(probe, other) {
-                return Err(PolygonError::HoleInsideHole { ring: h, container: c });
-            }
+        if let Some(c) = (1..rings.len()).find(|&c| c != h && point_in_ring(probe, &rings[c])) {
+            return Err(PolygonError::HoleInsideHole {
+                ring: h,
+                container: c,
+            });
         }
     }
     Ok(())
 }
 
-/// Whether the closed segments `pq` and `rs` share a point (exact).
-pub(crate) fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
-    let o1 = Orientation::of(p, q, r);
-    let o2 = Orientation::of(p, q, s);
-    let o3 = Orientation::of(r, s, p);
-    let o4 = Orientation::of(r, s, q);
-    let within = |a: DVec2, b: DVec2, c: DVec2| {
-        c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
-    };
-    use Orientation::Collinear as C;
-    if o1 != o2 && o3 != o4 && o1 != C && o2 != C && o3 != C && o4 != C {
-        return true;
-    }
-    (o1 == C && within(p, q, r))
-        || (o2 == C && within(p, q, s))
-        || (o3 == C && within(r, s, p))
-        || (o4 == C && within(r, s, q))
-        || (o1 != o2 && o3 != o4 && o1 != C && o2 != C && o3 != C && o4 != C)
-}
-
 /// Even-odd point-in-ring test for a point known not to lie on the ring.
-pub(crate) fn point_in_ring(p: DVec2, ring: &Ring) -> bool {
+fn point_in_ring(p: DVec2, ring: &Ring) -> bool {
     let mut inside = false;
-    let m = ring.len();
-    for k in 0..m {
+    for k in 0..ring.len() {
         let (a, b) = ring.segment(k);
         if (a.y > p.y) != (b.y > p.y) {
             // Exact side test: is p left of the upward-directed edge?
@@ -96,4 +509,901 @@ pub(crate) fn point_in_ring(p: DVec2, ring: &Ring) -> bool {
         }
     }
     inside
+}
+
+/// Hole containment from the nesting of a clean sweep.
+fn containment(nesting: &Nesting) -> Result<(), PolygonError> {
+    let parent = &nesting.parent;
+    for h in 1..parent.len() {
+        // Hole h is fine iff the outer ring is its only container.
+        if parent[h] == 0 && parent[0] == NO_RING {
+            continue;
+        }
+        let mut inside_outer = false;
+        let mut smallest_hole = usize::MAX;
+        let mut c = parent[h];
+        while c != NO_RING {
+            if c == 0 {
+                inside_outer = true;
+            } else {
+                smallest_hole = smallest_hole.min(c as usize);
+            }
+            c = parent[c as usize];
+        }
+        return Err(if inside_outer {
+            PolygonError::HoleInsideHole {
+                ring: h,
+                container: smallest_hole,
+            }
+        } else {
+            PolygonError::HoleOutside { ring: h }
+        });
+    }
+    Ok(())
+}
+
+/// Edges crossing the sweep line, bottom to top, in blocks of at most 2 × [`BLOCK`] so that an
+/// insertion or removal moves O(√n)-ish memory at worst and searches stay O(log n).
+struct SweepStatus {
+    /// Never empty; only the sole block may be empty.
+    blocks: Vec<Vec<u32>>,
+}
+
+const BLOCK: usize = 256;
+
+/// A position between two elements of a [`SweepStatus`]: before `blocks[block][offset]`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Cursor {
+    block: usize,
+    offset: usize,
+}
+
+impl SweepStatus {
+    fn new() -> SweepStatus {
+        SweepStatus {
+            blocks: vec![Vec::new()],
+        }
+    }
+
+    /// The position after every element for which `below` holds, `below` holding on a prefix.
+    fn partition_point(&self, mut below: impl FnMut(u32) -> bool) -> Cursor {
+        if self.blocks[0].is_empty() {
+            return Cursor {
+                block: 0,
+                offset: 0,
+            };
+        }
+        let block = self
+            .blocks
+            .partition_point(|b| below(*b.last().expect("blocks are not empty")));
+        if block == self.blocks.len() {
+            let last = self.blocks.len() - 1;
+            return Cursor {
+                block: last,
+                offset: self.blocks[last].len(),
+            };
+        }
+        Cursor {
+            block,
+            offset: self.blocks[block].partition_point(|&t| below(t)),
+        }
+    }
+
+    /// The element just after `c`.
+    fn at(&self, c: Cursor) -> Option<u32> {
+        match self.blocks[c.block].get(c.offset) {
+            Some(&t) => Some(t),
+            None => self.blocks.get(c.block + 1).map(|b| b[0]),
+        }
+    }
+
+    /// The element just before `c`.
+    fn before(&self, c: Cursor) -> Option<u32> {
+        if c.offset > 0 {
+            Some(self.blocks[c.block][c.offset - 1])
+        } else if c.block > 0 {
+            self.blocks[c.block - 1].last().copied()
+        } else {
+            None
+        }
+    }
+
+    /// The position after the element just after `c`, which must exist.
+    fn step(&self, c: Cursor) -> Cursor {
+        if c.offset < self.blocks[c.block].len() {
+            Cursor {
+                block: c.block,
+                offset: c.offset + 1,
+            }
+        } else {
+            Cursor {
+                block: c.block + 1,
+                offset: 1,
+            }
+        }
+    }
+
+    /// Removes the element just after `c`, which must exist; returns the same position.
+    fn remove_at(&mut self, mut c: Cursor) -> Cursor {
+        if c.offset == self.blocks[c.block].len() {
+            c = Cursor {
+                block: c.block + 1,
+                offset: 0,
+            };
+        }
+        self.blocks[c.block].remove(c.offset);
+        if self.blocks[c.block].is_empty() && self.blocks.len() > 1 {
+            self.blocks.remove(c.block);
+            if c.block == self.blocks.len() {
+                let last = c.block - 1;
+                return Cursor {
+                    block: last,
+                    offset: self.blocks[last].len(),
+                };
+            }
+        }
+        c
+    }
+
+    /// Inserts `e` at `c`; returns the position just after it.
+    fn insert_at(&mut self, c: Cursor, e: u32) -> Cursor {
+        let block = &mut self.blocks[c.block];
+        block.insert(c.offset, e);
+        if block.len() <= 2 * BLOCK {
+            return Cursor {
+                block: c.block,
+                offset: c.offset + 1,
+            };
+        }
+        let tail = block.split_off(BLOCK);
+        self.blocks.insert(c.block + 1, tail);
+        if c.offset < BLOCK {
+            Cursor {
+                block: c.block,
+                offset: c.offset + 1,
+            }
+        } else {
+            Cursor {
+                block: c.block + 1,
+                offset: c.offset + 1 - BLOCK,
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::{comb, star, NoisyBlob, Shape, SplitMix64};
+    use proptest::prelude::*;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // The reference: the former quadratic implementation, kept verbatim apart from names.
+    // ---------------------------------------------------------------------------------------
+
+    /// The former O(n²) `check_rings`: reports the first problem in (ring a, ring b, normalised
+    /// edge i, normalised edge j) loop order.
+    fn quadratic_reference(rings: &[Ring]) -> Result<(), PolygonError> {
+        for (ra, a) in rings.iter().enumerate() {
+            for (rb, b) in rings.iter().enumerate().skip(ra) {
+                for i in 0..a.len() {
+                    let j0 = if ra == rb { i + 1 } else { 0 };
+                    for j in j0..b.len() {
+                        if reference_pair_touches(rings, (ra, i), (rb, j)) {
+                            return Err(if ra == rb {
+                                PolygonError::SelfIntersection {
+                                    ring: ra,
+                                    edge_a: a.input_edge[i].min(a.input_edge[j]),
+                                    edge_b: a.input_edge[i].max(a.input_edge[j]),
+                                }
+                            } else {
+                                PolygonError::RingsIntersect {
+                                    ring_a: ra,
+                                    edge_a: a.input_edge[i],
+                                    ring_b: rb,
+                                    edge_b: b.input_edge[j],
+                                }
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        for (h, hole) in rings.iter().enumerate().skip(1) {
+            let probe = hole.points[0];
+            if !reference_point_in_ring(probe, &rings[0]) {
+                return Err(PolygonError::HoleOutside { ring: h });
+            }
+            for (c, other) in rings.iter().enumerate().skip(1) {
+                if c != h && reference_point_in_ring(probe, other) {
+                    return Err(PolygonError::HoleInsideHole {
+                        ring: h,
+                        container: c,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The former per-pair test: normalised edge i of ring ra against edge j of ring rb,
+    /// (ra, i) < (rb, j).
+    fn reference_pair_touches(
+        rings: &[Ring],
+        (ra, i): (usize, usize),
+        (rb, j): (usize, usize),
+    ) -> bool {
+        let (a, b) = (&rings[ra], &rings[rb]);
+        let (p, q) = a.segment(i);
+        let (r, s) = b.segment(j);
+        let adjacent = ra == rb && (j == i + 1 || (i == 0 && j == a.len() - 1));
+        if adjacent {
+            // Consecutive edges share one vertex; they must not fold back on each other.
+            let (x, shared, y) = if j == i + 1 { (p, q, s) } else { (r, p, q) };
+            Orientation::of(x, shared, y) == Orientation::Collinear
+                && (shared - x).dot(y - shared) < 0.0
+        } else {
+            reference_segments_intersect(p, q, r, s)
+        }
+    }
+
+    fn reference_segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
+        let o1 = Orientation::of(p, q, r);
+        let o2 = Orientation::of(p, q, s);
+        let o3 = Orientation::of(r, s, p);
+        let o4 = Orientation::of(r, s, q);
+        let within = |a: DVec2, b: DVec2, c: DVec2| {
+            c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
+        };
+        use Orientation::Collinear as C;
+        if o1 != o2 && o3 != o4 && o1 != C && o2 != C && o3 != C && o4 != C {
+            return true;
+        }
+        (o1 == C && within(p, q, r))
+            || (o2 == C && within(p, q, s))
+            || (o3 == C && within(r, s, p))
+            || (o4 == C && within(r, s, q))
+    }
+
+    fn reference_point_in_ring(p: DVec2, ring: &Ring) -> bool {
+        let mut inside = false;
+        let m = ring.len();
+        for k in 0..m {
+            let (a, b) = ring.segment(k);
+            if (a.y > p.y) != (b.y > p.y) {
+                let (lo, hi) = if a.y < b.y { (a, b) } else { (b, a) };
+                if Orientation::of(lo, hi, p) == Orientation::CounterClockwise {
+                    inside = !inside;
+                }
+            }
+        }
+        inside
+    }
+
+    /// What `check_rings` must return: the reference's verdict, with the touching pair chosen
+    /// by the documented rule among all pairs the reference's pair test flags.
+    fn expected(rings: &[Ring]) -> Result<(), PolygonError> {
+        let old = quadratic_reference(rings);
+        // Every touching pair as ((ring, input edge), (ring, input edge)), earlier first.
+        let mut pairs = Vec::new();
+        for ra in 0..rings.len() {
+            for rb in ra..rings.len() {
+                for i in 0..rings[ra].len() {
+                    let j0 = if ra == rb { i + 1 } else { 0 };
+                    for j in j0..rings[rb].len() {
+                        if reference_pair_touches(rings, (ra, i), (rb, j)) {
+                            let e = (ra, rings[ra].input_edge[i]);
+                            let f = (rb, rings[rb].input_edge[j]);
+                            pairs.push((e.max(f), e.min(f)));
+                        }
+                    }
+                }
+            }
+        }
+        let Some(&(f, e)) = pairs.iter().min() else {
+            return old;
+        };
+        assert!(
+            matches!(
+                old,
+                Err(PolygonError::SelfIntersection { .. } | PolygonError::RingsIntersect { .. })
+            ),
+            "the reference stops at a touching pair"
+        );
+        Err(if e.0 == f.0 {
+            PolygonError::SelfIntersection {
+                ring: e.0,
+                edge_a: e.1,
+                edge_b: f.1,
+            }
+        } else {
+            PolygonError::RingsIntersect {
+                ring_a: e.0,
+                edge_a: e.1,
+                ring_b: f.0,
+                edge_b: f.1,
+            }
+        })
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Rings as `Polygon::try_new` would normalise them.
+    // ---------------------------------------------------------------------------------------
+
+    /// Drops repeated vertices like the constructor does and optionally reverses the ring
+    /// (mapping input edges the same way); `None` if fewer than three vertices remain or all are
+    /// collinear (rejected before validation).
+    fn normalised(pts: &[DVec2], reverse: bool) -> Option<Ring> {
+        let n = pts.len();
+        let kept: Vec<usize> = (0..n).filter(|&i| pts[i] != pts[(i + n - 1) % n]).collect();
+        let m = kept.len();
+        if m < 3 {
+            return None;
+        }
+        let points: Vec<DVec2> = kept.iter().map(|&i| pts[i]).collect();
+        if points
+            .iter()
+            .all(|&p| Orientation::of(points[0], points[1], p) == Orientation::Collinear)
+        {
+            return None;
+        }
+        let input_edge: Vec<usize> = (0..m).map(|k| (kept[(k + 1) % m] + n - 1) % n).collect();
+        let (points, input_edge) = if reverse {
+            let old = |j: usize| (2 * m - 2 - j) % m;
+            (
+                (0..m).map(|j| points[m - 1 - j]).collect(),
+                (0..m).map(|j| input_edge[old(j)]).collect(),
+            )
+        } else {
+            (points, input_edge)
+        };
+        Some(Ring {
+            points,
+            friction: vec![0.5; m],
+            input_edge,
+            reversed: reverse,
+            input_len: n,
+        })
+    }
+
+    fn rings_of(input: &[Vec<DVec2>], rng: &mut SplitMix64) -> Option<Vec<Ring>> {
+        input
+            .iter()
+            .map(|pts| normalised(pts, rng.next_u64() % 2 == 0))
+            .collect()
+    }
+
+    fn rings_of_shape(shape: &Shape) -> Vec<Ring> {
+        std::iter::once(&shape.outer)
+            .chain(&shape.holes)
+            .map(|pts| normalised(pts, false).expect("generated rings are proper"))
+            .collect()
+    }
+
+    fn assert_agrees(rings: &[Ring]) {
+        let got = check_rings(rings);
+        let want = expected(rings);
+        assert_eq!(
+            got,
+            want,
+            "rings: {:?}",
+            rings.iter().map(|r| &r.points).collect::<Vec<_>>()
+        );
+        assert_eq!(got.is_ok(), quadratic_reference(rings).is_ok());
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Random inputs full of degeneracies.
+    // ---------------------------------------------------------------------------------------
+
+    fn pick(rng: &mut SplitMix64, n: u64) -> i64 {
+        (rng.next_u64() % n) as i64
+    }
+
+    /// One ring on an integer grid of side `g`: random vertices (often self-intersecting),
+    /// star-shaped polygons, axis-aligned rectangles (collinear splits, T-junctions), or small
+    /// polygons in general position.
+    fn random_ring(rng: &mut SplitMix64, g: i64, big: bool) -> Vec<DVec2> {
+        let at = |x: i64, y: i64| v(x as f64, y as f64);
+        match rng.next_u64() % 5 {
+            0 => (0..3 + pick(rng, 6))
+                .map(|_| at(pick(rng, g as u64 + 1), pick(rng, g as u64 + 1)))
+                .collect(),
+            1 => {
+                let (cx, cy) = if big {
+                    (g as f64 / 2.0, g as f64 / 2.0)
+                } else {
+                    (
+                        pick(rng, g as u64 + 1) as f64,
+                        pick(rng, g as u64 + 1) as f64,
+                    )
+                };
+                let k = 3 + pick(rng, 8) as usize;
+                let mut angles: Vec<f64> = (0..k)
+                    .map(|_| rng.range(0.0, std::f64::consts::TAU))
+                    .collect();
+                angles.sort_by(f64::total_cmp);
+                let r_max = if big {
+                    g as f64 / 2.0
+                } else {
+                    rng.range(0.5, g as f64 / 3.0)
+                };
+                angles
+                    .iter()
+                    .map(|&t| {
+                        let r = rng.range(0.3, 1.0) * r_max;
+                        v((cx + r * t.cos()).round(), (cy + r * t.sin()).round())
+                    })
+                    .collect()
+            }
+            2 => {
+                let (x0, y0, x1, y1) = if big {
+                    (0, 0, g, g)
+                } else {
+                    let (x0, y0) = (pick(rng, g as u64), pick(rng, g as u64));
+                    (
+                        x0,
+                        y0,
+                        x0 + 1 + pick(rng, (g - x0) as u64),
+                        y0 + 1 + pick(rng, (g - y0) as u64),
+                    )
+                };
+                let mut r = vec![at(x0, y0), at(x1, y0), at(x1, y1), at(x0, y1)];
+                if rng.next_u64() % 2 == 0 && x1 - x0 >= 2 {
+                    // A vertex in the middle of the bottom side: collinear neighbours.
+                    r.insert(1, at(x0 + 1 + pick(rng, (x1 - x0 - 1) as u64), y0));
+                }
+                r
+            }
+            3 => {
+                // A thin spike: a vertex folding back or nearly so.
+                let (x, y) = (pick(rng, g as u64), pick(rng, g as u64));
+                vec![
+                    at(x, y),
+                    at(x + 2, y),
+                    at(x + 2, y + 2),
+                    at(x + 1, y + 1 + pick(rng, 2)),
+                    at(x + 1, y + 3),
+                    at(x, y + 2),
+                ]
+            }
+            _ => {
+                let c = v(rng.range(0.0, g as f64), rng.range(0.0, g as f64));
+                let r = if big { g as f64 } else { rng.range(0.2, 2.0) };
+                (0..3 + pick(rng, 5))
+                    .map(|k| {
+                        let t = k as f64 * 1.3 + rng.range(0.0, 0.5);
+                        c + r * v(t.cos(), t.sin())
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    /// A random multi-ring input; the first ring tends to be large.
+    fn random_input(rng: &mut SplitMix64) -> Vec<Vec<DVec2>> {
+        let g = [3, 4, 6, 10][rng.next_u64() as usize % 4];
+        let count = 1 + (rng.next_u64() % 5) as usize;
+        let mut input: Vec<Vec<DVec2>> = (0..count)
+            .map(|r| {
+                let big = r == 0 && rng.next_u64() % 4 != 0;
+                random_ring(rng, g, big)
+            })
+            .collect();
+        if rng.next_u64() % 4 == 0 {
+            // Room for nesting: a frame around everything, then holes and shrunk copies.
+            let (lo, hi) = (-1.0, g as f64 + 1.0);
+            input[0] = vec![v(lo, lo), v(hi, lo), v(hi, hi), v(lo, hi)];
+            input.truncate(3);
+            if input.len() < 3 {
+                input.push(random_ring(rng, g, false));
+            }
+        }
+        // Shrunk copies of a ring nest inside it when it is star-shaped about its mean.
+        for r in 2..input.len() {
+            if rng.next_u64() % 2 == 0 {
+                let source = &input[1 + rng.next_u64() as usize % (r - 1)];
+                let mean = source.iter().copied().sum::<DVec2>() / source.len() as f64;
+                input[r] = source.iter().map(|&p| mean + (p - mean) * 0.5).collect();
+            }
+        }
+        for ring in &mut input {
+            // Repeated vertices exercise the input-edge mapping.
+            if rng.next_u64() % 8 == 0 {
+                let k = rng.next_u64() as usize % ring.len();
+                ring.insert(k, ring[k]);
+            }
+            // A one-ulp nudge turns touching into nearly touching or barely crossing.
+            if rng.next_u64() % 4 == 0 {
+                let k = rng.next_u64() as usize % ring.len();
+                let p = &mut ring[k];
+                let ulp = |x: f64, up: bool| {
+                    if x == 0.0 {
+                        let tiny = f64::from_bits(1);
+                        if up {
+                            tiny
+                        } else {
+                            -tiny
+                        }
+                    } else if (x > 0.0) == up {
+                        f64::from_bits(x.to_bits() + 1)
+                    } else {
+                        f64::from_bits(x.to_bits() - 1)
+                    }
+                };
+                match rng.next_u64() % 4 {
+                    0 => p.x = ulp(p.x, true),
+                    1 => p.x = ulp(p.x, false),
+                    2 => p.y = ulp(p.y, true),
+                    _ => p.y = ulp(p.y, false),
+                }
+            }
+        }
+        // Inexact coordinates and far-off origins stress the exact predicates.
+        let (scale, offset) = match rng.next_u64() % 4 {
+            0 => (1.0, 0.0),
+            1 => (1.0 / 3.0, 0.0),
+            2 => (0.1, 1e6),
+            _ => (1.0, -2.5e8),
+        };
+        for ring in &mut input {
+            for p in ring.iter_mut() {
+                *p = *p * scale + DVec2::splat(offset);
+            }
+        }
+        input
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+
+        #[test]
+        fn agrees_with_the_quadratic_reference(seed in any::<u64>()) {
+            let mut rng = SplitMix64::new(seed);
+            let input = random_input(&mut rng);
+            if let Some(rings) = rings_of(&input, &mut rng) {
+                assert_agrees(&rings);
+            }
+        }
+    }
+
+    /// The random inputs exercise every outcome, including the degenerate contacts.
+    #[test]
+    fn random_inputs_cover_every_outcome() {
+        let mut counts = std::collections::BTreeMap::new();
+        let mut adjacent_folds = 0;
+        for seed in 0..3000 {
+            let mut rng = SplitMix64::new(seed);
+            let input = random_input(&mut rng);
+            let Some(rings) = rings_of(&input, &mut rng) else {
+                continue;
+            };
+            let got = check_rings(&rings);
+            let name = match &got {
+                Ok(()) => "ok",
+                Err(PolygonError::SelfIntersection {
+                    ring,
+                    edge_a,
+                    edge_b,
+                }) => {
+                    let n = rings[*ring].input_len;
+                    if edge_b - edge_a == 1 || edge_b - edge_a == n - 1 {
+                        adjacent_folds += 1;
+                    }
+                    "self"
+                }
+                Err(PolygonError::RingsIntersect { .. }) => "rings",
+                Err(PolygonError::HoleOutside { .. }) => "outside",
+                Err(PolygonError::HoleInsideHole { .. }) => "inside hole",
+                Err(e) => panic!("unexpected {e}"),
+            };
+            *counts.entry(name).or_insert(0) += 1;
+        }
+        for name in ["ok", "self", "rings", "outside", "inside hole"] {
+            assert!(counts.get(name).copied().unwrap_or(0) >= 30, "{counts:?}");
+        }
+        assert!(
+            adjacent_folds >= 10,
+            "{adjacent_folds} fold-backs of consecutive edges"
+        );
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        /// Generated shapes with one vertex moved onto another vertex, onto another edge, or to
+        /// a random place.
+        #[test]
+        fn agrees_on_perturbed_generated_shapes(seed in any::<u64>()) {
+            let mut rng = SplitMix64::new(seed);
+            let mut shape = match rng.next_u64() % 3 {
+                0 => NoisyBlob::new(40 + pick(&mut rng, 100) as usize, seed).with_holes(pick(&mut rng, 5) as usize, 6).generate().unwrap(),
+                1 => comb(3 + pick(&mut rng, 20) as usize).unwrap(),
+                _ => star(3 + pick(&mut rng, 30) as usize, 0.5, 1.0).unwrap(),
+            };
+            let rings: Vec<&Vec<DVec2>> = std::iter::once(&shape.outer).chain(&shape.holes).collect();
+            let all: Vec<DVec2> = rings.iter().flat_map(|r| r.iter().copied()).collect();
+            let (r, k) = {
+                let r = rng.next_u64() as usize % rings.len();
+                (r, rng.next_u64() as usize % rings[r].len())
+            };
+            let target = match rng.next_u64() % 3 {
+                0 => all[rng.next_u64() as usize % all.len()],
+                // Axis-aligned comb edges make exact midpoints exact T-junctions.
+                1 => {
+                    let i = rng.next_u64() as usize % all.len();
+                    let j = if i + 1 < all.len() { i + 1 } else { 0 };
+                    (all[i] + all[j]) * 0.5
+                }
+                _ => all[rng.next_u64() as usize % all.len()] * rng.range(0.5, 1.5),
+            };
+            let ring = if r == 0 { &mut shape.outer } else { &mut shape.holes[r - 1] };
+            ring[k] = target;
+            let input: Vec<Vec<DVec2>> = std::iter::once(shape.outer.clone()).chain(shape.holes.iter().cloned()).collect();
+            if let Some(rings) = rings_of(&input, &mut rng) {
+                assert_agrees(&rings);
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------------------------------
+    // Chosen cases.
+    // ---------------------------------------------------------------------------------------
+
+    fn rings(input: &[&[(f64, f64)]]) -> Vec<Ring> {
+        input
+            .iter()
+            .map(|r| {
+                normalised(&r.iter().map(|&(x, y)| v(x, y)).collect::<Vec<_>>(), false).unwrap()
+            })
+            .collect()
+    }
+
+    const SQUARE: &[(f64, f64)] = &[(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0)];
+
+    #[test]
+    fn chosen_degenerate_cases() {
+        let cases: &[(&str, Vec<Ring>, Result<(), PolygonError>)] = &[
+            ("square", rings(&[SQUARE]), Ok(())),
+            (
+                "bow tie",
+                rings(&[&[(0.0, 0.0), (2.0, 2.0), (2.0, 0.0), (0.0, 2.0)]]),
+                Err(PolygonError::SelfIntersection {
+                    ring: 0,
+                    edge_a: 0,
+                    edge_b: 2,
+                }),
+            ),
+            (
+                "spike folding back onto the previous edge",
+                rings(&[&[(0.0, 0.0), (4.0, 0.0), (2.0, 0.0), (2.0, 3.0)]]),
+                Err(PolygonError::SelfIntersection {
+                    ring: 0,
+                    edge_a: 0,
+                    edge_b: 1,
+                }),
+            ),
+            (
+                "vertex exactly on a non-adjacent edge (T-junction)",
+                rings(&[&[(0.0, 0.0), (4.0, 0.0), (4.0, 4.0), (2.0, 0.0), (0.0, 4.0)]]),
+                Err(PolygonError::SelfIntersection {
+                    ring: 0,
+                    edge_a: 0,
+                    edge_b: 2,
+                }),
+            ),
+            (
+                "ring touching itself at a vertex",
+                rings(&[&[
+                    (0.0, 0.0),
+                    (2.0, 1.0),
+                    (4.0, 0.0),
+                    (4.0, 2.0),
+                    (2.0, 1.0),
+                    (0.0, 2.0),
+                ]]),
+                Err(PolygonError::SelfIntersection {
+                    ring: 0,
+                    edge_a: 0,
+                    edge_b: 3,
+                }),
+            ),
+            (
+                "vertical edges overlapping",
+                rings(&[&[
+                    (0.0, 0.0),
+                    (1.0, 0.0),
+                    (1.0, 3.0),
+                    (2.0, 3.0),
+                    (2.0, 4.0),
+                    (1.0, 4.0),
+                    (1.0, 1.0),
+                    (0.0, 1.0),
+                ]]),
+                Err(PolygonError::SelfIntersection {
+                    ring: 0,
+                    edge_a: 1,
+                    edge_b: 5,
+                }),
+            ),
+            (
+                "hole inside",
+                rings(&[SQUARE, &[(2.0, 2.0), (4.0, 2.0), (4.0, 4.0)]]),
+                Ok(()),
+            ),
+            (
+                "hole sharing a vertex with the outer ring",
+                rings(&[SQUARE, &[(0.0, 0.0), (4.0, 2.0), (2.0, 4.0)]]),
+                Err(PolygonError::RingsIntersect {
+                    ring_a: 0,
+                    edge_a: 0,
+                    ring_b: 1,
+                    edge_b: 0,
+                }),
+            ),
+            (
+                "hole edge along an outer edge",
+                rings(&[SQUARE, &[(2.0, 0.0), (4.0, 0.0), (3.0, 3.0)]]),
+                Err(PolygonError::RingsIntersect {
+                    ring_a: 0,
+                    edge_a: 0,
+                    ring_b: 1,
+                    edge_b: 0,
+                }),
+            ),
+            (
+                "hole one ulp inside the outer edge",
+                rings(&[SQUARE, &[(2.0, f64::from_bits(1)), (4.0, 2.0), (3.0, 3.0)]]),
+                Ok(()),
+            ),
+            (
+                "hole one ulp across the outer edge",
+                rings(&[SQUARE, &[(2.0, -f64::from_bits(1)), (4.0, 2.0), (3.0, 3.0)]]),
+                Err(PolygonError::RingsIntersect {
+                    ring_a: 0,
+                    edge_a: 0,
+                    ring_b: 1,
+                    edge_b: 0,
+                }),
+            ),
+            (
+                "hole outside",
+                rings(&[SQUARE, &[(20.0, 2.0), (24.0, 2.0), (24.0, 4.0)]]),
+                Err(PolygonError::HoleOutside { ring: 1 }),
+            ),
+            (
+                "outer ring inside a hole",
+                rings(&[&[(2.0, 2.0), (4.0, 2.0), (4.0, 4.0)], SQUARE]),
+                Err(PolygonError::HoleOutside { ring: 1 }),
+            ),
+            (
+                "holes nested three deep: the smallest container is named",
+                rings(&[
+                    &[(-10.0, -10.0), (30.0, -10.0), (30.0, 30.0), (-10.0, 30.0)],
+                    &[(4.0, 4.0), (6.0, 4.0), (6.0, 6.0), (4.0, 6.0)],
+                    &[(2.0, 2.0), (8.0, 2.0), (8.0, 8.0), (2.0, 8.0)],
+                    SQUARE,
+                ]),
+                Err(PolygonError::HoleInsideHole {
+                    ring: 1,
+                    container: 2,
+                }),
+            ),
+            (
+                "sibling holes side by side",
+                rings(&[
+                    &[(-10.0, -10.0), (30.0, -10.0), (30.0, 30.0), (-10.0, 30.0)],
+                    &[(0.0, 0.0), (1.0, 0.0), (1.0, 20.0), (0.0, 20.0)],
+                    &[(2.0, 5.0), (3.0, 5.0), (3.0, 6.0)],
+                ]),
+                Ok(()),
+            ),
+        ];
+        for (name, rings, want) in cases {
+            assert_eq!(&check_rings(rings), want, "{name}");
+            assert_eq!(&expected(rings), want, "{name}: the reference agrees");
+        }
+    }
+
+    #[test]
+    fn first_touching_pair_is_reported_among_many() {
+        // A zig-zag crossing the square's bottom side many times, plus a bow tie in ring 0.
+        let zigzag: Vec<(f64, f64)> = (0..20)
+            .map(|k| (0.5 + k as f64 * 0.4, if k % 2 == 0 { -1.0 } else { 1.0 }))
+            .chain([(8.5, -3.0), (0.5, -3.0)])
+            .collect();
+        let rings = rings(&[SQUARE, &zigzag]);
+        assert_agrees(&rings);
+        assert_eq!(
+            check_rings(&rings),
+            Err(PolygonError::RingsIntersect {
+                ring_a: 0,
+                edge_a: 0,
+                ring_b: 1,
+                edge_b: 0
+            })
+        );
+        // Each of the first edges of a long chain crosses a later one.
+        let mut rng = SplitMix64::new(5);
+        let messy: Vec<DVec2> = (0..300)
+            .map(|_| v(rng.range(0.0, 1.0), rng.range(0.0, 1.0)))
+            .collect();
+        let rings = vec![normalised(&messy, true).unwrap()];
+        assert_agrees(&rings);
+    }
+
+    #[test]
+    fn large_generated_shapes_are_valid() {
+        let shapes = [
+            NoisyBlob::new(20_000, 3)
+                .with_holes(50, 30)
+                .generate()
+                .unwrap(),
+            comb(3_000).unwrap(),
+            comb(3_000).unwrap().transposed(),
+            star(5_000, 0.3, 1.0).unwrap(),
+        ];
+        for shape in &shapes {
+            assert_eq!(check_rings(&rings_of_shape(shape)), Ok(()));
+        }
+    }
+
+    #[test]
+    fn large_invalid_shape_agrees_with_the_reference() {
+        // A transposed comb (teeth sideways: a long sweep status) with one tooth tip pushed into
+        // the next tooth, and a hole added over two teeth.
+        let mut shape = comb(400).unwrap().transposed();
+        let k = 2 * 400;
+        shape.outer[k].y += 1.5;
+        shape
+            .holes
+            .push(vec![v(9.5, 101.0), v(9.5, 106.0), v(9.9, 106.0)]);
+        let rings = rings_of_shape(&shape);
+        assert!(check_rings(&rings).is_err());
+        assert_agrees(&rings);
+    }
+
+    #[test]
+    fn sweep_status_matches_a_plain_vector() {
+        let mut rng = SplitMix64::new(11);
+        let mut status = SweepStatus::new();
+        let mut model: Vec<u32> = Vec::new();
+        for step in 0..20_000u32 {
+            let grow = model.len() < 50 || rng.next_u64() % 10 < 6;
+            let pos = if model.is_empty() {
+                0
+            } else {
+                rng.next_u64() as usize % (model.len() + usize::from(grow))
+            };
+            // Element i holds i (relabelled below), so partition_point can locate `pos`.
+            let at = status.partition_point(|t| (t as usize) < pos);
+            if grow {
+                status.insert_at(at, u32::MAX);
+                model.insert(pos, u32::MAX);
+            } else {
+                assert_eq!(status.at(at), Some(model[pos]));
+                status.remove_at(at);
+                model.remove(pos);
+            }
+            // Relabel: element i holds i, so the status stays sorted.
+            let flat: Vec<u32> = status.blocks.iter().flatten().copied().collect();
+            assert_eq!(flat.len(), model.len(), "step {step}");
+            let mut i = 0;
+            for block in &mut status.blocks {
+                assert!(!block.is_empty() || model.is_empty());
+                assert!(block.len() <= 2 * BLOCK);
+                for t in block.iter_mut() {
+                    *t = i;
+                    i += 1;
+                }
+            }
+            for (i, t) in model.iter_mut().enumerate() {
+                *t = i as u32;
+            }
+        }
+    }
 }
