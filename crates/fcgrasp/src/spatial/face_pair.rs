@@ -31,9 +31,19 @@
 //!
 //! For each **g**: intersect A with the projection of B (both convex), split the intersection by
 //! l (where λ = 0, λ the signed distance along **g** from plane A to plane B; a region cannot
-//! contain a point of l), take the longest chord **A**₁**B**₁ of each part and map it back along
+//! contain a point of l), take the longest chord **A**₁**B**₁ of each part (and, for a part that
+//! reaches towards l, also the longest chord of its half with λ ≥ λ_max/2: near l the regions
+//! shrink to nothing, and the longest chord may even lie on l) and map it back along
 //! **g** to **A**₂ = **A**₁ + λ(**A**₁)**g**, **B**₂ = **B**₁ + λ(**B**₁)**g**. The best result over the
 //! candidates and parts is kept per grasp kind (ranked by the smaller width, then the larger).
+//!
+//! Completeness fallback: when no candidate gave a grasp of a kind that Criterion 2 allows, the
+//! direction of G that contact differences **q** − **p** can realise with the largest cone margin is
+//! computed (a concave maximisation over a convex polygon, see `max_margin_direction`). If the
+//! margin is positive, projecting along it matches some **p** with a **q** such that **q** − **p** lies
+//! strictly inside G, so the matched diagonal of the two chords is force-closure and the planar
+//! solve returns a grasp: every piece pair that has a force-closure contact pair gets a grasp
+//! (up to the accuracy of the ternary search, and regions wider than the minimum width).
 //!
 //! # What is exact
 //!
@@ -147,7 +157,30 @@ pub fn solve_piece_pair(
     }
     let cone_a = SpatialCone::of_face(na, mua);
     let cone_b = SpatialCone::of_face(nb, mub);
-    for g in candidate_directions(na, mua, nb, mub, pa.center, pb.center) {
+    let mut directions = candidate_directions(na, mua, nb, mub, pa.center, pb.center);
+    let mut fallback_done = false;
+    let mut k = 0;
+    while k < directions.len() || !fallback_done {
+        if k == directions.len() {
+            // Completeness fallback: for each kind still without a result (and not excluded by
+            // Criterion 2), the direction of G that the faces can realise with the largest margin.
+            fallback_done = true;
+            for (slot, kind, possible) in [
+                (0, GraspKind::Squeeze, squeeze_possible),
+                (1, GraspKind::Expand, expand_possible),
+            ] {
+                if possible && best[slot].is_none() {
+                    if let Some(g) =
+                        max_margin_direction(&a_pts, &b_pts, na, da, cone_a, cone_b, kind, tol)
+                    {
+                        directions.push(g);
+                    }
+                }
+            }
+            continue;
+        }
+        let g = directions[k];
+        k += 1;
         let (nag, nbg) = (na.dot(g), nb.dot(g));
         if nag.abs() < 1e-9 || nbg.abs() < 1e-9 {
             continue;
@@ -165,27 +198,40 @@ pub fn solve_piece_pair(
         }
         let lambda = |y: DVec2| (db - nb.dot(fa.frame.to_space(y))) / nbg;
         for side in [1.0, -1.0] {
-            let part = clip_half_plane(&overlap, |y| side * lambda(y));
-            let Some((i, j, len)) = diameter(&part) else {
-                continue;
+            let whole = clip_half_plane(&overlap, |y| side * lambda(y));
+            // The longest chord, and, when the part reaches towards l (where a region would
+            // shrink to nothing), also the longest chord of its half farther from l.
+            let (lo_l, hi_l) = whole.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &y| {
+                let l = side * lambda(y);
+                (lo.min(l), hi.max(l))
+            });
+            let far = if lo_l < 0.5 * hi_l {
+                clip_half_plane(&whole, |y| side * lambda(y) - 0.5 * hi_l)
+            } else {
+                Vec::new()
             };
-            if len <= min_width {
-                continue;
-            }
-            let (a1, b1) = (fa.frame.to_space(part[i]), fa.frame.to_space(part[j]));
-            let (a2, b2) = (a1 + lambda(part[i]) * g, b1 + lambda(part[j]) * g);
-            counters.segment_pairs += 1;
-            let Some(found) =
-                solve_segment_pair([a1, b1], cone_a, [a2, b2], cone_b, min_width, tol)
-            else {
-                continue;
-            };
-            let Some(settled) = settle(found, cone_a, cone_b, min_width, counters) else {
-                continue;
-            };
-            let slot = &mut best[usize::from(settled.kind == GraspKind::Expand)];
-            if slot.is_none_or(|s| settled.better_than(&s)) {
-                *slot = Some(settled);
+            for part in [whole, far] {
+                let Some((i, j, len)) = diameter(&part) else {
+                    continue;
+                };
+                if len <= min_width {
+                    continue;
+                }
+                let (a1, b1) = (fa.frame.to_space(part[i]), fa.frame.to_space(part[j]));
+                let (a2, b2) = (a1 + lambda(part[i]) * g, b1 + lambda(part[j]) * g);
+                counters.segment_pairs += 1;
+                let Some(found) =
+                    solve_segment_pair([a1, b1], cone_a, [a2, b2], cone_b, min_width, tol)
+                else {
+                    continue;
+                };
+                let Some(settled) = settle(found, cone_a, cone_b, min_width, counters) else {
+                    continue;
+                };
+                let slot = &mut best[usize::from(settled.kind == GraspKind::Expand)];
+                if slot.is_none_or(|s| settled.better_than(&s)) {
+                    *slot = Some(settled);
+                }
             }
         }
     }
@@ -234,6 +280,203 @@ pub fn candidate_directions(
         }
     }
     dirs
+}
+
+/// The direction **w**/|**w**| of a contact difference **w** (= **q** − **p** for a squeeze, **p** − **q**
+/// for an expand, **p** ∈ A, **q** ∈ B) that maximises the smaller of the two cone margins
+/// min(h_A(**w**), h_B(−**w**)) (h = [`SpatialCone::margin`]), if that maximum is positive, i.e. if the kind is feasible at all.
+///
+/// Exact reduction: only **q** in front of plane A (behind, for an expand) can be used, so B is
+/// clipped to that side, and every difference then has **w**·**a**₁ > 0. In the gnomonic plane
+/// **d** = **a**₁ + x₁**e**₁ + x₂**e**₂ the realisable directions form the convex polygon K = hull of the
+/// images of the vertex differences, and the margins h_A(**d**) = μ_A − |**x**| and
+/// h_B(**d**) = μ_B(**d**·**n**_B) − |**d** − (**d**·**n**_B)**n**_B| are concave in **x**. Their minimum is
+/// maximised over K by nested ternary search (the inner maximum over a vertical chord of K is a
+/// concave function of the abscissa). The depth of **x** inside K (its smallest signed distance
+/// to an edge of K, also concave) is a third term of the minimum, so that the direction is
+/// realised by a whole patch of contact pairs, not by one vertex pair on K's boundary.
+#[allow(clippy::too_many_arguments)]
+pub fn max_margin_direction(
+    a_pts: &[DVec3],
+    b_pts: &[DVec3],
+    na: DVec3,
+    da: f64,
+    cone_a: SpatialCone,
+    cone_b: SpatialCone,
+    kind: GraspKind,
+    tol: f64,
+) -> Option<DVec3> {
+    let a1 = cone_a.axis;
+    let e1 = a1.any_orthonormal_vector();
+    let e2 = a1.cross(e1);
+    // B clipped to the usable side of plane A, by at least tol.
+    let sign = if kind == GraspKind::Squeeze {
+        1.0
+    } else {
+        -1.0
+    };
+    let n = b_pts.len();
+    let side = |v: DVec3| sign * (da - na.dot(v)) - tol; // ≥ 0 on the usable side
+    let mut b_use = Vec::with_capacity(n + 2);
+    for i in 0..n {
+        let (p, q) = (b_pts[i], b_pts[(i + 1) % n]);
+        let (fp, fq) = (side(p), side(q));
+        if fp >= 0.0 {
+            b_use.push(p);
+        }
+        if (fp > 0.0 && fq < 0.0) || (fp < 0.0 && fq > 0.0) {
+            b_use.push(p + (q - p) * (fp / (fp - fq)));
+        }
+    }
+    if b_use.is_empty() {
+        return None;
+    }
+    let mut pts = Vec::with_capacity(a_pts.len() * b_use.len());
+    for a in a_pts {
+        for b in &b_use {
+            let w = sign * (*b - *a);
+            let h = w.dot(a1);
+            if h > 0.0 {
+                pts.push(DVec2::new(w.dot(e1) / h, w.dot(e2) / h));
+            }
+        }
+    }
+    let mut hull = convex_hull_2d(pts);
+    // Only |x| < μ_A can have a positive margin: clip K to the square around that disk (K's
+    // far vertices, from contacts near plane A, may have huge coordinates).
+    let r = cone_a.mu;
+    if hull.len() >= 3 {
+        for (axis, s) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)] {
+            hull = clip_half_plane(&hull, |p| r - s * if axis == 0 { p.x } else { p.y });
+        }
+    }
+    if hull.is_empty() {
+        return None;
+    }
+    let dir = |x: DVec2| a1 + x.x * e1 + x.y * e2;
+    // Depth inside K (min signed distance to its edges, concave): keeps the optimum away from
+    // K's boundary, where a direction is realised by a single contact pair only.
+    let depth = |x: DVec2| {
+        if hull.len() < 3 {
+            return f64::INFINITY;
+        }
+        (0..hull.len())
+            .map(|i| {
+                let (p, q) = (hull[i], hull[(i + 1) % hull.len()]);
+                (q - p).perp_dot(x - p) / (q - p).length()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let margin = |x: DVec2| {
+        let d = dir(x);
+        (cone_a.mu - x.length())
+            .min(cone_b.margin(-d))
+            .min(depth(x))
+    };
+    // Quick rejection: K must meet the disk |x| < μ_A.
+    if hull.len() >= 3 && !crate::spatial::convex::contains(&hull, DVec2::ZERO, 0.0) {
+        let dist = (0..hull.len())
+            .map(|i| point_segment_distance(DVec2::ZERO, hull[i], hull[(i + 1) % hull.len()]))
+            .fold(f64::INFINITY, f64::min);
+        if dist >= cone_a.mu {
+            return None;
+        }
+    }
+    let (u_lo, u_hi) = hull
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+            (l.min(p.x), h.max(p.x))
+        });
+    let chord = |u: f64| -> (f64, f64) {
+        // Vertical chord of the convex hull at abscissa u.
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let m = hull.len();
+        for i in 0..m {
+            let (p, q) = (hull[i], hull[(i + 1) % m]);
+            if (p.x - u) * (q.x - u) <= 0.0 {
+                let y = if p.x == q.x {
+                    (p.y, q.y)
+                } else {
+                    let y = p.y + (q.y - p.y) * ((u - p.x) / (q.x - p.x));
+                    (y, y)
+                };
+                lo = lo.min(y.0.min(y.1));
+                hi = hi.max(y.0.max(y.1));
+            }
+        }
+        if m == 1 {
+            (hull[0].y, hull[0].y)
+        } else {
+            (lo, hi)
+        }
+    };
+    let best_at = |u: f64| -> (f64, f64) {
+        let (mut lo, mut hi) = chord(u);
+        if !(lo <= hi) {
+            return (f64::NEG_INFINITY, 0.0);
+        }
+        for _ in 0..40 {
+            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+            if margin(DVec2::new(u, m1)) < margin(DVec2::new(u, m2)) {
+                lo = m1;
+            } else {
+                hi = m2;
+            }
+        }
+        let v = 0.5 * (lo + hi);
+        (margin(DVec2::new(u, v)), v)
+    };
+    let (mut lo, mut hi) = (u_lo, u_hi);
+    for _ in 0..40 {
+        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
+        if best_at(m1).0 < best_at(m2).0 {
+            lo = m1;
+        } else {
+            hi = m2;
+        }
+    }
+    let u = 0.5 * (lo + hi);
+    let (value, v) = best_at(u);
+    (value > 0.0).then(|| dir(DVec2::new(u, v)).normalize())
+}
+
+fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+    let d = b - a;
+    let t = if d.length_squared() > 0.0 {
+        ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    p.distance(a + t * d)
+}
+
+/// Counter-clockwise convex hull (Andrew's monotone chain); collinear points dropped.
+fn convex_hull_2d(mut pts: Vec<DVec2>) -> Vec<DVec2> {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup();
+    if pts.len() <= 2 {
+        return pts;
+    }
+    let mut hull: Vec<DVec2> = Vec::with_capacity(pts.len() + 1);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && (hull[hull.len() - 1] - hull[hull.len() - 2]).perp_dot(p - hull[hull.len() - 2])
+                    <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
 }
 
 /// The exact optimal independent regions on two **coplanar** segments `s1` (on a face with cone
