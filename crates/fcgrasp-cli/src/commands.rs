@@ -10,7 +10,7 @@ use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAU
 use crate::demo;
 use crate::error::{CliError, InputError};
 use crate::input::parse_polygon;
-use crate::output::{plan_json, plan_text};
+use crate::output::{compact_number_lists, plan_json, plan_text};
 use crate::svg::{render, SvgOptions};
 
 /// Runs one command.
@@ -142,8 +142,9 @@ fn report(
         FormatArg::Text => plan_text(title, result),
         FormatArg::Json => {
             let doc = plan_json(result, polygon.notes());
-            let mut s = serde_json::to_string_pretty(&doc)
+            let pretty = serde_json::to_string_pretty(&doc)
                 .expect("plain structs of numbers and strings serialise");
+            let mut s = compact_number_lists(&pretty);
             s.push('\n');
             s
         }

@@ -103,6 +103,47 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PlanJson {
     }
 }
 
+/// Puts every JSON list of plain numbers (such as a point `[x, y]`) of pretty-printed JSON on one
+/// line: `[\n    1.5,\n    2\n  ]` becomes `[1.5, 2]`. Text inside strings is left alone.
+pub fn compact_number_lists(pretty: &str) -> String {
+    let bytes = pretty.as_bytes();
+    let mut out = String::with_capacity(pretty.len());
+    let mut i = 0;
+    let mut in_string = false;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if in_string {
+            if c == b'\\' {
+                out.push_str(&pretty[i..i + 2]);
+                i += 2;
+                continue;
+            }
+            in_string = c != b'"';
+        } else if c == b'"' {
+            in_string = true;
+        } else if c == b'[' {
+            // A list of numbers only: no nested list, object or string before its end.
+            if let Some(len) = pretty[i + 1..].find(|ch: char| matches!(ch, ']' | '[' | '{' | '"'))
+            {
+                let inner = &pretty[i + 1..i + 1 + len];
+                if bytes[i + 1 + len] == b']' && !inner.trim().is_empty() {
+                    let items: Vec<&str> = inner.split(',').map(str::trim).collect();
+                    out.push('[');
+                    out.push_str(&items.join(", "));
+                    out.push(']');
+                    i += len + 2;
+                    continue;
+                }
+            }
+        }
+        // Copy one whole UTF-8 character.
+        let width = pretty[i..].chars().next().map_or(1, char::len_utf8);
+        out.push_str(&pretty[i..i + width]);
+        i += width;
+    }
+    out
+}
+
 /// A number for people: six significant digits, trailing zeros dropped, no `-0`.
 pub fn fmt_num(x: f64) -> String {
     if x == 0.0 {
@@ -304,6 +345,17 @@ mod tests {
             text.contains("stats: 4 planning edges, 6 edge pairs"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn number_lists_go_on_one_line() {
+        let doc = serde_json::json!({"point": [1.5, -2], "region": [[0, 0], [1, 1e-7]], "notes": ["a [1,\n 2] \"q\" μ"], "empty": []});
+        let pretty = serde_json::to_string_pretty(&doc).unwrap();
+        let compact = compact_number_lists(&pretty);
+        assert!(compact.contains("\"point\": [1.5, -2]"), "{compact}");
+        assert!(compact.contains("[0, 0],"), "{compact}");
+        let back: serde_json::Value = serde_json::from_str(&compact).unwrap();
+        assert_eq!(back, doc);
     }
 
     #[test]
