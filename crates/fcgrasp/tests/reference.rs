@@ -101,14 +101,21 @@ const BAND_REL: f64 = 3e-9;
 const WIDTH_REL: f64 = 1e-9;
 
 /// Compares `solve_edge_pair` with the LP on one pair; returns the branch taken, for statistics.
-fn compare_pair(e1: &Edge, e2: &Edge) -> Result<Option<GraspKind>, TestCaseError> {
+///
+/// For crossing pairs (`crossing`), both kinds may exist; the closed form returns the better, so
+/// it is compared with the LP's best over both kinds.
+fn compare_pair(e1: &Edge, e2: &Edge, crossing: bool) -> Result<Option<GraspKind>, TestCaseError> {
     let scale = pair_scale(e1, e2);
     let tol = MIN_WIDTH_REL * scale;
     let closed = solve_edge_pair(e1, e2, tol);
     let reference = reference_pair(e1, e2);
     let exists = |k: Option<KindOptimum>| k.filter(|k| k.min_width > tol);
     // A non-crossing pair admits at most one kind (ERRATA §5).
-    if let (Some(a), Some(b)) = (exists(reference.squeeze), exists(reference.expand)) {
+    if let (false, Some(a), Some(b)) = (
+        crossing,
+        exists(reference.squeeze),
+        exists(reference.expand),
+    ) {
         prop_assert!(
             a.min_width.min(b.min_width) <= tol + BAND_REL * scale,
             "both kinds exist on a non-crossing pair: {a:?} {b:?}"
@@ -132,8 +139,25 @@ fn compare_pair(e1: &Edge, e2: &Edge) -> Result<Option<GraspKind>, TestCaseError
             );
             Ok(None)
         }
-        (Some(c), Some(r)) => {
-            prop_assert_eq!(c.kind, r.kind, "kinds differ: closed {:?}, LP {:?}", c, r);
+        (Some(c), Some(best)) => {
+            let r = if crossing {
+                // The kind returned must be (one of) the best; compare with its own optimum.
+                let own = reference.get(c.kind);
+                prop_assert!(
+                    own.is_some_and(|o| o.min_width >= best.min_width - WIDTH_REL * scale),
+                    "crossing pair: closed form returns {c:?}, LP best {best:?}, LP {reference:?}"
+                );
+                own.unwrap()
+            } else {
+                prop_assert_eq!(
+                    c.kind,
+                    best.kind,
+                    "kinds differ: closed {:?}, LP {:?}",
+                    c,
+                    best
+                );
+                best
+            };
             let (dmin, dmax) = (
                 (c.min_width() - r.min_width).abs(),
                 (c.max_width() - r.max_width).abs(),
@@ -193,6 +217,31 @@ struct PairCase {
 }
 
 impl PairCase {
+    /// The two edges if they cross properly (not a polygon's edges, but within the contract of
+    /// `solve_edge_pair`, which splits them at the crossing).
+    fn crossing_edges(&self) -> Option<(Edge, Edge)> {
+        let (t1, h1, m1) = self.e1;
+        let (t2, h2, m2) = self.e2;
+        let sign = |a, b, c| Orientation::of(a, b, c);
+        let proper = sign(t1, h1, t2) != sign(t1, h1, h2)
+            && sign(t2, h2, t1) != sign(t2, h2, h1)
+            && [
+                sign(t1, h1, t2),
+                sign(t1, h1, h2),
+                sign(t2, h2, t1),
+                sign(t2, h2, h1),
+            ]
+            .iter()
+            .all(|&o| o != Orientation::Collinear);
+        if !proper {
+            return None;
+        }
+        Some((
+            Edge::try_from_points(t1, h1, m1)?,
+            Edge::try_from_points(t2, h2, m2)?,
+        ))
+    }
+
     fn edges(&self) -> Option<(Edge, Edge)> {
         let (t1, h1, m1) = self.e1;
         let (t2, h2, m2) = self.e2;
@@ -206,8 +255,10 @@ impl PairCase {
     }
 }
 
+/// Friction per edge: mostly 0.05–1.2, with the ends of that range and a tail of high friction
+/// (up to 5) where the cones overlap widely.
 fn mu() -> impl Strategy<Value = f64> {
-    prop_oneof![0.05f64..1.2, Just(0.05), Just(0.9), Just(1.2)]
+    prop_oneof![12 => 0.05f64..1.2, 1 => Just(0.05), 1 => Just(1.2), 2 => 1.2f64..5.0]
 }
 
 fn point() -> impl Strategy<Value = DVec2> {
@@ -321,9 +372,29 @@ fn adjacent_pair() -> impl Strategy<Value = PairCase> {
 
 /// T-like pairs: one end of e2 on (or a hair off) the interior of e1.
 fn t_pair() -> impl Strategy<Value = PairCase> {
+    // Where the foot sits along e1: inside, or within a hair of an end (either side of it),
+    // around the 1e-9 relative distance at which the closed form snaps O to the end.
+    let near_end = prop_oneof![
+        Just(1e-11),
+        Just(-1e-11),
+        Just(5e-10),
+        Just(-5e-10),
+        Just(1e-9),
+        Just(-1e-9),
+        Just(2e-9),
+        Just(-2e-9),
+        Just(1e-7),
+        Just(-1e-7),
+        Just(1e-5)
+    ];
+    let foot = prop_oneof![
+        3 => 0.02f64..0.98,
+        1 => near_end.clone(),
+        1 => near_end.prop_map(|d| 1.0 - d)
+    ];
     (
         0.1f64..1.0,
-        0.02f64..0.98,
+        foot,
         prop_oneof![Just(0.0), Just(1e-12), Just(1e-9), Just(1e-6), Just(1e-3)],
         0.0f64..std::f64::consts::PI,
         0.1f64..1.0,
@@ -348,9 +419,14 @@ fn t_pair() -> impl Strategy<Value = PairCase> {
         })
 }
 
+/// `cases` test cases, times the factor in `FCGRASP_TEST_SCALE` (default 1) for deeper runs.
 fn config(cases: u32) -> Config {
+    let factor: f64 = std::env::var("FCGRASP_TEST_SCALE")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(1.0);
     Config {
-        cases,
+        cases: ((cases as f64) * factor).max(1.0) as u32,
         failure_persistence: None,
         ..Config::default()
     }
@@ -367,15 +443,30 @@ struct Outcomes {
 
 /// Runs `compare_pair` on `cases` pairs from `strategy` and returns what happened.
 fn run_pairs(name: &str, strategy: impl Strategy<Value = PairCase>, cases: u32) -> Outcomes {
+    run_pairs_of(name, strategy, cases, false)
+}
+
+/// As [`run_pairs`]; with `crossing`, only the crossing pairs are compared (the others skipped).
+fn run_pairs_of(
+    name: &str,
+    strategy: impl Strategy<Value = PairCase>,
+    cases: u32,
+    crossing: bool,
+) -> Outcomes {
     use std::cell::RefCell;
     let outcomes = RefCell::new(Outcomes::default());
     let mut runner = proptest::test_runner::TestRunner::new(config(cases));
     let result = runner.run(&strategy, |case| {
-        let Some((e1, e2)) = case.edges() else {
+        let edges = if crossing {
+            case.crossing_edges()
+        } else {
+            case.edges()
+        };
+        let Some((e1, e2)) = edges else {
             outcomes.borrow_mut().skipped_crossing += 1;
             return Ok(());
         };
-        let kind = compare_pair(&e1, &e2)?;
+        let kind = compare_pair(&e1, &e2, crossing)?;
         let mut o = outcomes.borrow_mut();
         match kind {
             None => o.none += 1,
@@ -422,7 +513,7 @@ fn closed_form_matches_lp_on_adjacent_pairs() {
 
 #[test]
 fn closed_form_matches_lp_on_t_like_pairs() {
-    let o = run_pairs("t-like", t_pair(), 6000);
+    let o = run_pairs("t-like", t_pair(), 8000);
     assert!(o.squeeze > 200 && o.expand > 200 && o.none > 200, "{o:?}");
 }
 
@@ -453,32 +544,65 @@ impl PolygonReference {
     }
 
     fn find(&self, i: usize, j: usize, kind: GraspKind) -> Option<KindOptimum> {
-        self.entries.iter().find(|(a, b, k)| (*a, *b, k.kind) == (i, j, kind)).map(|e| e.2)
+        self.entries
+            .iter()
+            .find(|(a, b, k)| (*a, *b, k.kind) == (i, j, kind))
+            .map(|e| e.2)
     }
 }
 
 /// Checks one plan against the reference: completeness per pair and kind, widths, ranking,
 /// force closure of every returned region pair by the independent check.
-fn check_plan(polygon: &Polygon, reference: &PolygonReference, method: SearchMethod) -> Result<usize, TestCaseError> {
+fn check_plan(
+    polygon: &Polygon,
+    reference: &PolygonReference,
+    method: SearchMethod,
+) -> Result<usize, TestCaseError> {
     let scale = polygon.scale();
     let tol = MIN_WIDTH_REL * scale;
     let edges = polygon.edges();
     let n = edges.len();
-    let options = PlanOptions { top_k: n * n, method, ..PlanOptions::default() };
+    let options = PlanOptions {
+        top_k: n * n,
+        method,
+        ..PlanOptions::default()
+    };
     let result = plan(polygon, &options);
-    prop_assert_eq!(result.stats.rejected_by_verification, 0, "{:?}: verification rejected grasps", method);
+    prop_assert_eq!(
+        result.stats.rejected_by_verification,
+        0,
+        "{:?}: verification rejected grasps",
+        method
+    );
     // Correctness: each grasp is force-closure by the independent check and matches the LP.
     for g in &result.grasps {
         let [c0, c1] = g.contacts;
-        prop_assert!(c0.edge < c1.edge, "contacts not in planning-index order: {g:?}");
+        prop_assert!(
+            c0.edge < c1.edge,
+            "contacts not in planning-index order: {g:?}"
+        );
         let (ei, ej) = (&edges[c0.edge], &edges[c1.edge]);
         prop_assert_eq!((c0.ring, c1.ring), (ei.ring, ej.ring));
         prop_assert_eq!((c0.friction, c1.friction), (ei.friction, ej.friction));
-        let regions = check_regions(g.kind, ei, (c0.start, c0.end), ej, (c1.start, c1.end), 1e-9 * scale);
-        prop_assert!(regions.is_ok(), "{method:?}: grasp {g:?} fails the independent check: {}", regions.unwrap_err());
+        let regions = check_regions(
+            g.kind,
+            ei,
+            (c0.start, c0.end),
+            ej,
+            (c1.start, c1.end),
+            1e-9 * scale,
+        );
+        prop_assert!(
+            regions.is_ok(),
+            "{method:?}: grasp {g:?} fails the independent check: {}",
+            regions.unwrap_err()
+        );
         match reference.find(c0.edge, c1.edge, g.kind) {
             Some(r) => {
-                let (dmin, dmax) = ((g.min_width() - r.min_width).abs(), (g.max_width() - r.max_width).abs());
+                let (dmin, dmax) = (
+                    (g.min_width() - r.min_width).abs(),
+                    (g.max_width() - r.max_width).abs(),
+                );
                 prop_assert!(
                     dmin <= WIDTH_REL * scale && dmax <= WIDTH_REL * scale,
                     "{method:?}: pair ({}, {}) widths ({:e}, {:e}) vs LP ({:e}, {:e}), scale {scale:e}",
@@ -498,20 +622,37 @@ fn check_plan(polygon: &Polygon, reference: &PolygonReference, method: SearchMet
     }
     // Completeness: every pair and kind with s* > tol (clear of the band) is reported.
     for &(i, j, r) in &reference.entries {
-        let found = result.grasps.iter().any(|g| (g.contacts[0].edge, g.contacts[1].edge, g.kind) == (i, j, r.kind));
+        let found = result
+            .grasps
+            .iter()
+            .any(|g| (g.contacts[0].edge, g.contacts[1].edge, g.kind) == (i, j, r.kind));
         if r.min_width > tol + BAND_REL * scale {
-            prop_assert!(found, "{method:?}: misses pair ({i}, {j}) {r:?}; scale {scale:e}");
+            prop_assert!(
+                found,
+                "{method:?}: misses pair ({i}, {j}) {r:?}; scale {scale:e}"
+            );
         }
     }
     // Ranking: the k-th smaller width equals the LP's k-th largest smaller width.
-    let mut lp_mins: Vec<f64> = reference.entries.iter().map(|e| e.2.min_width).filter(|&w| w > tol).collect();
+    let mut lp_mins: Vec<f64> = reference
+        .entries
+        .iter()
+        .map(|e| e.2.min_width)
+        .filter(|&w| w > tol)
+        .collect();
     lp_mins.sort_by(|a, b| b.total_cmp(a));
     let planner_mins: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
     for w in planner_mins.windows(2) {
-        prop_assert!(w[0] >= w[1], "{method:?}: grasps not ranked by smaller width: {planner_mins:?}");
+        prop_assert!(
+            w[0] >= w[1],
+            "{method:?}: grasps not ranked by smaller width: {planner_mins:?}"
+        );
     }
     for (k, (a, b)) in planner_mins.iter().zip(&lp_mins).enumerate() {
-        prop_assert!((a - b).abs() <= WIDTH_REL * scale, "{method:?}: rank {k}: {a:e} vs LP {b:e}");
+        prop_assert!(
+            (a - b).abs() <= WIDTH_REL * scale,
+            "{method:?}: rank {k}: {a:e} vs LP {b:e}"
+        );
     }
     if let Some(best) = result.grasps.first() {
         // The best grasp's larger width is the best among the LP's near-ties at the top.
@@ -522,9 +663,15 @@ fn check_plan(polygon: &Polygon, reference: &PolygonReference, method: SearchMet
             .filter(|e| e.2.min_width >= top - WIDTH_REL * scale)
             .map(|e| e.2.max_width)
             .fold(f64::NEG_INFINITY, f64::max);
-        prop_assert!(best.max_width() <= max_at_top + WIDTH_REL * scale, "{method:?}: best {best:?} vs LP {max_at_top:e}");
+        prop_assert!(
+            best.max_width() <= max_at_top + WIDTH_REL * scale,
+            "{method:?}: best {best:?} vs LP {max_at_top:e}"
+        );
     } else {
-        prop_assert!(lp_mins.iter().all(|&w| w <= tol + BAND_REL * scale), "{method:?}: no grasp, LP finds {lp_mins:?}");
+        prop_assert!(
+            lp_mins.iter().all(|&w| w <= tol + BAND_REL * scale),
+            "{method:?}: no grasp, LP finds {lp_mins:?}"
+        );
     }
     Ok(result.grasps.len())
 }
@@ -541,13 +688,37 @@ fn planner_matches_lp_on_random_polygons_with_holes() {
         let found = check_plan(&polygon, &reference, SearchMethod::Exhaustive)?;
         check_plan(&polygon, &reference, SearchMethod::Pruned)?;
         // Both methods rank identically (the ranking is a total order).
-        let top = PlanOptions { top_k: 10, ..PlanOptions::default() };
-        let a = plan(&polygon, &PlanOptions { method: SearchMethod::Exhaustive, ..top }).grasps;
-        let b = plan(&polygon, &PlanOptions { method: SearchMethod::Pruned, ..top }).grasps;
+        let top = PlanOptions {
+            top_k: 10,
+            ..PlanOptions::default()
+        };
+        let a = plan(
+            &polygon,
+            &PlanOptions {
+                method: SearchMethod::Exhaustive,
+                ..top
+            },
+        )
+        .grasps;
+        let b = plan(
+            &polygon,
+            &PlanOptions {
+                method: SearchMethod::Pruned,
+                ..top
+            },
+        )
+        .grasps;
         prop_assert_eq!(a, b);
         polygons.set(polygons.get() + 1);
         with_holes.set(with_holes.get() + usize::from(polygon.rings().len() > 1));
-        expands.set(expands.get() + reference.entries.iter().filter(|e| e.2.kind == GraspKind::Expand).count());
+        expands.set(
+            expands.get()
+                + reference
+                    .entries
+                    .iter()
+                    .filter(|e| e.2.kind == GraspKind::Expand)
+                    .count(),
+        );
         grasps.set(grasps.get() + found);
         edges.set(edges.get() + polygon.edges().len());
         Ok(())
@@ -563,5 +734,17 @@ fn planner_matches_lp_on_random_polygons_with_holes() {
         grasps.get(),
         expands.get()
     );
-    assert!(grasps.get() > 2000 && with_holes.get() > 100 && expands.get() > 200, "too small a sample");
+    assert!(
+        grasps.get() > 2000 && with_holes.get() > 100 && expands.get() > 200,
+        "too small a sample"
+    );
+}
+
+#[test]
+fn closed_form_matches_lp_on_crossing_pairs() {
+    // Crossing segments cannot come from a valid polygon, but `solve_edge_pair` accepts them. The
+    // corner LP needs no splitting: a region straddling the other edge's line would put the
+    // fingers' segment on both sides of that edge, so the LP never returns one.
+    let o = run_pairs_of("crossing", generic_pair(), 12000, true);
+    assert!(o.squeeze > 200 && o.expand > 200 && o.none > 200, "{o:?}");
 }
