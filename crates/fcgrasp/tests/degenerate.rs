@@ -566,3 +566,65 @@ fn reference_agrees_on_a_pair_given_as_bare_segments() {
         reference_segments(e1.tail, e1.head, 0.4, e2.tail, e2.head, 0.6)
     );
 }
+
+#[test]
+fn objects_far_from_the_origin_plan_like_at_the_origin() {
+    far_from_origin(&[1e3, 1e5, 1e6, 1e7]);
+}
+
+/// Fails while the planner works in input coordinates and `fcgrasp::verify` allows an off-edge
+/// and boundary slack relative to the object's scale only: a unit-size object at 1e8 has its
+/// coordinates rounded to 1.5e-8 (4e-9 of its scale), above the 1e-9 · scale slack, so every
+/// grasp is rejected and the plan comes back empty (`rejected_by_verification` = 17).
+/// Planning in a frame centred on the object (and a slack that includes ε·|coordinates|) fixes it.
+#[test]
+#[ignore = "planner/verify.rs tolerances ignore the rounding of far-off coordinates; see the doc comment"]
+fn objects_at_1e8_from_the_origin() {
+    far_from_origin(&[1e8]);
+}
+
+/// A unit-size non-convex polygon with a hole, translated by `offsets`: the same grasps, moved.
+fn far_from_origin(offsets: &[f64]) {
+    let outer = [
+        v(0.0, 0.0),
+        v(3.0, 0.2),
+        v(2.5, 1.0),
+        v(3.2, 2.5),
+        v(1.4, 1.8),
+        v(0.2, 2.9),
+        v(0.6, 1.2),
+    ];
+    let hole = vec![v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
+    let make = |t: DVec2| {
+        let map = |p: &DVec2| t + *p;
+        Polygon::try_new(
+            outer.iter().map(map).collect(),
+            vec![hole.iter().map(map).collect()],
+            Friction::Uniform(0.6),
+        )
+        .unwrap()
+    };
+    let home = plan_all(&make(DVec2::ZERO));
+    assert!(home.grasps.len() > 10);
+    for &off in offsets {
+        let t = v(off, -0.7 * off);
+        let poly = make(t);
+        let result = plan_all(&poly);
+        assert_eq!(result.grasps.len(), home.grasps.len(), "offset {off:e}");
+        // Input rounding at this offset moves vertices by up to an ulp of the coordinates.
+        let tol = 1e-9 * poly.scale() + 64.0 * f64::EPSILON * off;
+        for (a, b) in home.grasps.iter().zip(&result.grasps) {
+            assert!(
+                close(a.min_width(), b.min_width(), tol)
+                    && close(a.max_width(), b.max_width(), tol),
+                "offset {off:e}"
+            );
+            for (ca, cb) in a.contacts.iter().zip(&b.contacts) {
+                assert!(
+                    (cb.midpoint() - (ca.midpoint() + t)).length() <= tol + 1e-9,
+                    "offset {off:e}"
+                );
+            }
+        }
+    }
+}
