@@ -54,8 +54,24 @@ pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliErro
     Ok(polygon)
 }
 
+/// Writes one line to standard error; a closed standard error is ignored (never a panic, as
+/// `eprintln!` would).
+pub fn stderr_line(line: &str) {
+    let mut err = std::io::stderr().lock();
+    let _ = writeln!(err, "{line}");
+}
+
+/// Writes `text` to standard output.
+pub fn stdout_text(text: &str) -> Result<(), CliError> {
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+        .map_err(CliError::Stdout)
+}
+
 fn note(path: &Path, message: &str) {
-    eprintln!("fcgrasp: note: {}: {message}", path.display());
+    stderr_line(&format!("fcgrasp: note: {}: {message}", path.display()));
 }
 
 /// Plans with the library, in a pool of `--threads` threads if given.
@@ -76,10 +92,10 @@ pub fn run_search(polygon: &Polygon, search: &SearchArgs, top: u32) -> Result<Pl
         }
     };
     if result.stats.rejected_by_verification > 0 {
-        eprintln!(
+        stderr_line(&format!(
             "fcgrasp: warning: {} grasps failed the independent force-closure check and were dropped (this is a bug)",
             result.stats.rejected_by_verification
-        );
+        ));
     }
     Ok(result)
 }
@@ -119,15 +135,11 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
     };
     write_file(&args.svg, &render(&polygon, &result.grasps, &options))?;
     if args.search.format == FormatArg::Text {
-        let mut stdout = std::io::stdout().lock();
-        let text = format!(
+        stdout_text(&format!(
             "{}\npicture: {}\n",
             story.notes.join(" "),
             args.svg.display()
-        );
-        stdout
-            .write_all(text.as_bytes())
-            .map_err(CliError::Stdout)?;
+        ))?;
     }
     Ok(())
 }
@@ -139,7 +151,7 @@ fn report(
     format: FormatArg,
 ) -> Result<(), CliError> {
     let text = match format {
-        FormatArg::Text => plan_text(title, result),
+        FormatArg::Text => plan_text(title, result, polygon.scale()),
         FormatArg::Json => {
             let doc = plan_json(result, polygon.notes());
             let pretty = serde_json::to_string_pretty(&doc)
@@ -149,11 +161,7 @@ fn report(
             s
         }
     };
-    let mut stdout = std::io::stdout().lock();
-    stdout
-        .write_all(text.as_bytes())
-        .and_then(|()| stdout.flush())
-        .map_err(CliError::Stdout)
+    stdout_text(&text)
 }
 
 fn write_file(path: &PathBuf, contents: &str) -> Result<(), CliError> {

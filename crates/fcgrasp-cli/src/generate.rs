@@ -132,7 +132,7 @@ pub fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     };
     let to_stdout = args.output.as_os_str() == "-";
     let write = |w: &mut dyn Write| -> std::io::Result<()> {
-        serde_json::to_writer(&mut *w, &doc).map_err(std::io::Error::other)?;
+        serde_json::to_writer(&mut *w, &doc).map_err(std::io::Error::from)?;
         w.write_all(b"\n")?;
         w.flush()
     };
@@ -146,8 +146,8 @@ pub fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
         };
         let mut file = BufWriter::new(File::create(&args.output).map_err(write_error)?);
         write(&mut file).map_err(write_error)?;
-        println!(
-            "wrote {}: {} with {} edges{}",
+        crate::commands::stdout_text(&format!(
+            "wrote {}: {} with {} edges{}\n",
             args.output.display(),
             args.kind.name(),
             shape.edge_count(),
@@ -156,7 +156,7 @@ pub fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
                 1 => " (1 hole)".to_string(),
                 h => format!(" ({h} holes)"),
             }
-        );
+        ))?;
     }
     Ok(())
 }

@@ -29,7 +29,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("fcgrasp: error: {e}");
+            commands::stderr_line(&format!("fcgrasp: error: {e}"));
             ExitCode::from(e.exit_code())
         }
     }

@@ -159,7 +159,16 @@ pub fn fmt_num(x: f64) -> String {
             s
         }
     } else {
-        format!("{x:.5e}")
+        let s = format!("{x:.5e}");
+        match s.split_once('e') {
+            Some((mantissa, exponent)) if mantissa.contains('.') => {
+                format!(
+                    "{}e{exponent}",
+                    mantissa.trim_end_matches('0').trim_end_matches('.')
+                )
+            }
+            _ => s,
+        }
     };
     if s == "-0" {
         "0".to_string()
@@ -168,12 +177,23 @@ pub fn fmt_num(x: f64) -> String {
     }
 }
 
-fn fmt_point(p: DVec2) -> String {
-    format!("({}, {})", fmt_num(p.x), fmt_num(p.y))
+/// A coordinate for people: like [`fmt_num`], but shown as 0 when it is below 10⁻¹² of the
+/// object's size `scale` (rounding noise, e.g. −4.5e133 on an object 10¹⁵⁰ wide).
+fn fmt_coord(x: f64, scale: f64) -> String {
+    if x.abs() <= 1e-12 * scale {
+        "0".to_string()
+    } else {
+        fmt_num(x)
+    }
+}
+
+fn fmt_point(p: DVec2, scale: f64) -> String {
+    format!("({}, {})", fmt_coord(p.x, scale), fmt_coord(p.y, scale))
 }
 
 /// The text report: a title line, the table (two rows per grasp, one per contact) and the stats.
-pub fn plan_text(title: &str, plan: &Plan) -> String {
+/// `scale` is the object's size ([`fcgrasp::Polygon::scale`]), for showing coordinates.
+pub fn plan_text(title: &str, plan: &Plan, scale: f64) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
         let _ = writeln!(out, "{title}: {NO_GRASP}");
@@ -212,9 +232,9 @@ pub fn plan_text(title: &str, plan: &Plan) -> String {
                     grasp_cell(if g.unique { "yes" } else { "no" }.to_string()),
                     c.ring.to_string(),
                     c.input_edge.to_string(),
-                    fmt_point(c.start),
-                    fmt_point(c.end),
-                    fmt_point(c.midpoint()),
+                    fmt_point(c.start, scale),
+                    fmt_point(c.end, scale),
+                    fmt_point(c.midpoint(), scale),
                     fmt_num(c.width()),
                     fmt_num(c.friction),
                 ]);
@@ -293,9 +313,12 @@ mod tests {
         assert_eq!(fmt_num(2.0), "2");
         assert_eq!(fmt_num(1.0 / 3.0), "0.333333");
         assert_eq!(fmt_num(123.456789), "123.457");
-        assert_eq!(fmt_num(-1e-12), "-1.00000e-12");
-        assert_eq!(fmt_num(-3.0000001e-7), "-3.00000e-7");
-        assert_eq!(fmt_num(-0.00000001), "-1.00000e-8");
+        assert_eq!(fmt_num(-1e-12), "-1e-12");
+        assert_eq!(fmt_num(-3.0000001e-7), "-3e-7");
+        assert_eq!(fmt_num(1.234567e150), "1.23457e150");
+        assert_eq!(fmt_num(5e-151), "5e-151");
+        assert_eq!(fmt_coord(-4.5e133, 2e150), "0");
+        assert_eq!(fmt_coord(0.25, 2.0), "0.25");
     }
 
     fn square_plan() -> (Polygon, Plan) {
@@ -330,7 +353,7 @@ mod tests {
     #[test]
     fn text_table_has_two_rows_per_grasp() {
         let (_, p) = square_plan();
-        let text = plan_text("square.json", &p);
+        let text = plan_text("square.json", &p, 2.0);
         assert!(
             text.starts_with("square.json: 2 force-closure grasps, best first"),
             "{text}"
@@ -364,6 +387,6 @@ mod tests {
             Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[], 0.0).unwrap();
         let p = plan(&tri, &PlanOptions::default());
         assert!(p.grasps.is_empty());
-        assert!(plan_text("t", &p).starts_with(&format!("t: {NO_GRASP}\n")));
+        assert!(plan_text("t", &p, 1.0).starts_with(&format!("t: {NO_GRASP}\n")));
     }
 }

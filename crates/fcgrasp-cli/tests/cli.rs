@@ -964,3 +964,56 @@ fn generate_to_an_unwritable_path() {
         format!("fcgrasp: error: {path}: cannot write: no such file\n")
     );
 }
+
+// ---------------------------------------------------------------- robustness
+
+#[test]
+fn closed_stdout_is_not_a_panic() {
+    use std::process::Stdio;
+    for args in [
+        &["demo", "--svg", "closed.svg"][..],
+        &["generate", "regular", "--edges", "50", "-o", "-"],
+    ] {
+        let dir = scratch("closed_stdout");
+        let mut child = Command::new(env!("CARGO_BIN_EXE_fcgrasp"))
+            .args(args)
+            .current_dir(&dir)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+        assert!(
+            !stderr(&out).contains("panicked"),
+            "{args:?}: {}",
+            stderr(&out)
+        );
+    }
+}
+
+#[test]
+fn extreme_scales_give_finite_pictures_and_readable_tables() {
+    for (name, s) in [("huge", 1e150), ("tiny", 1e-150)] {
+        let dir = scratch(&format!("scale_{name}"));
+        let ring = format!("[[{m},{m}],[{s},{m}],[{s},{s}],[{m},{s}]]", m = -s);
+        let file = write(
+            &dir,
+            "part.json",
+            format!("{{\"outer\": {ring}}}").as_bytes(),
+        );
+        let svg = dir.join("p.svg").display().to_string();
+        let out = run(&["plan", &file, "--svg", &svg]);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", stderr(&out));
+        let text = stdout(&out);
+        assert!(text.contains("2 force-closure grasps"), "{name}: {text}");
+        // Midpoints of the centred regions are 0 up to rounding noise, and shown as 0.
+        let first_row = text
+            .lines()
+            .find(|l| l.trim_start().starts_with("1  squeeze"))
+            .unwrap();
+        assert!(first_row.contains("(0, "), "{name}: {text}");
+        check_svg(&std::fs::read_to_string(&svg).unwrap(), 4);
+    }
+}
