@@ -170,6 +170,26 @@ fn compare_pair(e1: &Edge, e2: &Edge, crossing: bool) -> Result<Option<GraspKind
                 r.min_width,
                 r.max_width
             );
+            // The LP's own regions are force-closure too (the corner model is sound); its
+            // solutions meet constraints to an absolute 1e-10 in a unit frame, hence the slack,
+            // and only clearly interior samples are tested strictly.
+            if r.min_width > 1e-6 * scale {
+                let [(a0, a1), (b0, b1)] = r.intervals;
+                let lp_regions = support::closure::check_regions_with(
+                    r.kind,
+                    e1,
+                    (e1.at(a0), e1.at(a1)),
+                    e2,
+                    (e2.at(b0), e2.at(b1)),
+                    1e-9 * scale,
+                    1e-9 * scale,
+                );
+                prop_assert!(
+                    lp_regions.is_ok(),
+                    "LP regions {r:?} fail: {}",
+                    lp_regions.unwrap_err()
+                );
+            }
             let [(a0, a1), (b0, b1)] = c.intervals;
             let regions = check_regions(
                 c.kind,

@@ -37,7 +37,8 @@ pub fn strictly_force_closure(kind: GraspKind, ei: &Edge, p: DVec2, ej: &Edge, q
 /// Force closure in the closed cones, with slack `rel`·|**w**| plus the rounding of the
 /// coordinates themselves (64 ε·max(|**p**|, |**q**|, |tails|)): end points computed in floating
 /// point sit on the cone boundary only up to the spacing of f64 at their magnitude, which matters
-/// when |**w**| is tiny (thin walls, narrow slots) or the object is far from the origin.
+/// when |**w**| is tiny (thin walls, narrow slots) or the object is far from the origin; plus
+/// `abs`.
 pub fn closed_force_closure(
     kind: GraspKind,
     ei: &Edge,
@@ -45,13 +46,14 @@ pub fn closed_force_closure(
     ej: &Edge,
     q: DVec2,
     rel: f64,
+    abs: f64,
 ) -> bool {
     let w = direction(kind, p, q);
     let magnitude = [p, q, ei.tail, ej.tail]
         .iter()
         .map(|x| x.abs().max_element())
         .fold(0.0, f64::max);
-    let slack = rel * w.length() + 64.0 * f64::EPSILON * magnitude;
+    let slack = rel * w.length() + 64.0 * f64::EPSILON * magnitude + abs;
     let (mi, ni) = cone_margin(ei, w);
     let (mj, nj) = cone_margin(ej, -w);
     w.length() > 0.0 && mi >= -slack && mj >= -slack && ni >= -slack && nj >= -slack
@@ -71,10 +73,24 @@ pub fn distance_to_edge(e: &Edge, x: DVec2) -> f64 {
 pub fn check_regions(
     kind: GraspKind,
     ei: &Edge,
+    p: (DVec2, DVec2),
+    ej: &Edge,
+    q: (DVec2, DVec2),
+    tol: f64,
+) -> Result<(), String> {
+    check_regions_with(kind, ei, p, ej, q, tol, 0.0)
+}
+
+/// [`check_regions`] with an extra absolute slack `boundary_abs` for the closed end-point checks
+/// (for region pairs computed by a solver with an absolute feasibility tolerance).
+pub fn check_regions_with(
+    kind: GraspKind,
+    ei: &Edge,
     (p0, p1): (DVec2, DVec2),
     ej: &Edge,
     (q0, q1): (DVec2, DVec2),
     tol: f64,
+    boundary_abs: f64,
 ) -> Result<(), String> {
     for (k, (e, x)) in [(ei, p0), (ei, p1), (ej, q0), (ej, q1)]
         .into_iter()
@@ -92,7 +108,7 @@ pub fn check_regions(
             let p = p0.lerp(p1, fp);
             let q = q0.lerp(q1, fq);
             let ok = if is_end(fp) && is_end(fq) {
-                closed_force_closure(kind, ei, p, ej, q, 1e-9)
+                closed_force_closure(kind, ei, p, ej, q, 1e-9, boundary_abs)
             } else {
                 strictly_force_closure(kind, ei, p, ej, q)
             };
