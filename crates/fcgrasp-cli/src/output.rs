@@ -123,8 +123,7 @@ pub fn compact_number_lists(pretty: &str) -> String {
             in_string = true;
         } else if c == b'[' {
             // A list of numbers only: no nested list, object or string before its end.
-            if let Some(len) = pretty[i + 1..].find(|ch: char| matches!(ch, ']' | '[' | '{' | '"'))
-            {
+            if let Some(len) = pretty[i + 1..].find([']', '[', '{', '"']) {
                 let inner = &pretty[i + 1..i + 1 + len];
                 if bytes[i + 1 + len] == b']' && !inner.trim().is_empty() {
                     let items: Vec<&str> = inner.split(',').map(str::trim).collect();

@@ -1017,3 +1017,168 @@ fn extreme_scales_give_finite_pictures_and_readable_tables() {
         check_svg(&std::fs::read_to_string(&svg).unwrap(), 4);
     }
 }
+
+// ---------------------------------------------------------------- independent re-check
+
+type P = [f64; 2];
+
+fn xy(v: &Value) -> P {
+    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
+}
+
+fn sub(a: P, b: P) -> P {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+fn dot(a: P, b: P) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+fn cross(a: P, b: P) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+/// Re-checks every grasp of a `plan --format json` report against the polygon file it came
+/// from, by the definition and with nothing from the library: each region lies on the input
+/// edge it names; for every pair of points (start, midpoint, end) of the two regions the
+/// segment between them lies in both friction cones (pointing into the material for squeeze,
+/// out of it for expand), strictly when a midpoint is involved, up to a relative 10⁻⁹ at the
+/// end points, which lie on the cone boundary for optimal regions.
+fn recheck(file: &str, report: &Value) -> usize {
+    let doc: Value = serde_json::from_slice(&std::fs::read(file).unwrap()).unwrap();
+    let mut rings: Vec<Vec<P>> = vec![doc["outer"].as_array().unwrap().iter().map(xy).collect()];
+    if let Some(holes) = doc["holes"].as_array() {
+        rings.extend(
+            holes
+                .iter()
+                .map(|h| h.as_array().unwrap().iter().map(xy).collect()),
+        );
+    }
+    let scale = rings[0]
+        .iter()
+        .flat_map(|p| p.iter())
+        .fold(0.0f64, |m, c| m.max(c.abs()))
+        .max(1e-300);
+    let grasps = report["grasps"].as_array().unwrap();
+    for g in grasps {
+        let squeeze = match g["kind"].as_str().unwrap() {
+            "squeeze" => true,
+            "expand" => false,
+            other => panic!("unknown kind {other}"),
+        };
+        let mut samples = Vec::new();
+        let mut cones = Vec::new();
+        for c in g["contacts"].as_array().unwrap() {
+            let ring = &rings[c["ring"].as_u64().unwrap() as usize];
+            let k = c["edge"].as_u64().unwrap() as usize;
+            let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+            let len = dot(sub(b, a), sub(b, a)).sqrt();
+            assert!(len > 0.0, "{file}: region on a zero-length edge {k}");
+            let u = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+            // Material on the left of a counter-clockwise outer ring and of a clockwise hole.
+            let area2: f64 = (0..ring.len())
+                .map(|i| cross(ring[i], ring[(i + 1) % ring.len()]))
+                .sum();
+            let is_outer = std::ptr::eq(ring, &rings[0]);
+            let left = (area2 > 0.0) == is_outer;
+            let n = if left { [-u[1], u[0]] } else { [u[1], -u[0]] };
+            let (s, e) = (xy(&c["region"][0]), xy(&c["region"][1]));
+            for q in [s, e] {
+                let t = dot(sub(q, a), u);
+                assert!(
+                    cross(u, sub(q, a)).abs() <= 1e-9 * scale,
+                    "{file}: {q:?} off edge {k}"
+                );
+                assert!(
+                    t >= -1e-9 * scale && t <= len + 1e-9 * scale,
+                    "{file}: {q:?} beyond edge {k}"
+                );
+            }
+            let mid = xy(&c["point"]);
+            assert!(
+                dot(
+                    sub(mid, [(s[0] + e[0]) / 2.0, (s[1] + e[1]) / 2.0]),
+                    [1.0, 1.0]
+                )
+                .abs()
+                    <= 1e-12 * scale
+            );
+            samples.push([s, mid, e]);
+            cones.push((u, n, c["friction"].as_f64().unwrap()));
+        }
+        // Margin of w in the cone (u, n, μ): μ (n·w) − |u·w|, relative to |w|.
+        let margin =
+            |(u, n, mu): (P, P, f64), w: P| (mu * dot(n, w) - dot(u, w).abs()) / dot(w, w).sqrt();
+        for (i, p) in samples[0].iter().enumerate() {
+            for (j, q) in samples[1].iter().enumerate() {
+                let w = if squeeze { sub(*q, *p) } else { sub(*p, *q) };
+                let m0 = margin(cones[0], w);
+                let m1 = margin(cones[1], [-w[0], -w[1]]);
+                if i == 1 || j == 1 {
+                    assert!(
+                        m0 > 0.0 && m1 > 0.0,
+                        "{file}: {g}: pair ({i}, {j}) not strictly force-closure"
+                    );
+                } else {
+                    assert!(
+                        m0 >= -1e-9 && m1 >= -1e-9,
+                        "{file}: {g}: corner pair ({i}, {j}) outside a cone"
+                    );
+                }
+                // Pointing into the material at both contacts (not the opposite nappe).
+                assert!(dot(cones[0].1, w) > 0.0 && dot(cones[1].1, [-w[0], -w[1]]) > 0.0);
+            }
+        }
+    }
+    grasps.len()
+}
+
+#[test]
+fn every_reported_grasp_is_force_closure_by_an_independent_check() {
+    let dir = scratch("recheck");
+    let blob = dir.join("blob.json").display().to_string();
+    let out = run(&[
+        "generate",
+        "blob",
+        "--edges",
+        "300",
+        "--seed",
+        "11",
+        "--holes",
+        "3",
+        "--hole-edges",
+        "9",
+        "-o",
+        &blob,
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let mixed = write(
+        &dir,
+        "mixed.json",
+        br#"{"outer": [[0,0],[10,0],[10,6],[6,6],[6,3],[4,3],[4,6],[0,6]],
+             "holes": [[[1,1],[1,2.5],[3,2.5],[3,1]], [[7,1],[9,1],[9,4],[7,4]]],
+             "friction": {"outer": [0.3, 0.6, 0.2, 0.9, 0.4, 0.9, 0.25, 0.5], "holes": [[0.7, 0.1, 0.5, 0.8], [0.4, 0.4, 0.6, 0.3]]}}"#,
+    );
+    let mut total = 0;
+    let mut kinds = std::collections::BTreeSet::new();
+    for file in [
+        data("plate_hole.json"),
+        data("per_edge.json"),
+        data("clockwise_repeated.json"),
+        data("square.json"),
+        blob,
+        mixed,
+    ] {
+        for extra in [&["--kind", "all"][..], &["--exhaustive"]] {
+            let mut args = vec!["plan", file.as_str(), "--format", "json", "--top", "60"];
+            args.extend_from_slice(extra);
+            let report = json(&run(&args));
+            for g in report["grasps"].as_array().unwrap() {
+                kinds.insert(g["kind"].as_str().unwrap().to_string());
+            }
+            total += recheck(&file, &report);
+        }
+    }
+    assert!(total > 100, "{total} grasps checked");
+    assert_eq!(kinds.len(), 2, "both kinds checked");
+}
