@@ -6,7 +6,9 @@
 mod support;
 
 use fcgrasp::planar::{solve_edge_pair, MIN_WIDTH_REL};
-use fcgrasp::{plan, DVec2, Edge, GraspKind, Orientation, PlanOptions, Polygon, SearchMethod};
+use fcgrasp::{
+    plan, DVec2, Edge, GraspKind, KindFilter, Orientation, PlanOptions, Polygon, SearchMethod,
+};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
 
@@ -707,28 +709,69 @@ fn planner_matches_lp_on_random_polygons_with_holes() {
         let reference = PolygonReference::new(&polygon);
         let found = check_plan(&polygon, &reference, SearchMethod::Exhaustive)?;
         check_plan(&polygon, &reference, SearchMethod::Pruned)?;
-        // Both methods rank identically (the ranking is a total order).
-        let top = PlanOptions {
-            top_k: 10,
-            ..PlanOptions::default()
-        };
-        let a = plan(
+        // Small K (where the pruned search actually prunes) and kind filters: both methods
+        // return the same ranked grasps, the first K of the full ranking, with the LP's widths.
+        let n = polygon.edges().len();
+        let full = plan(
             &polygon,
             &PlanOptions {
+                top_k: n * n,
                 method: SearchMethod::Exhaustive,
-                ..top
+                ..PlanOptions::default()
             },
-        )
-        .grasps;
-        let b = plan(
-            &polygon,
-            &PlanOptions {
-                method: SearchMethod::Pruned,
-                ..top
-            },
-        )
-        .grasps;
-        prop_assert_eq!(a, b);
+        );
+        for kinds in [KindFilter::All, KindFilter::Squeeze, KindFilter::Expand] {
+            let admitted: Vec<_> = full
+                .grasps
+                .iter()
+                .filter(|g| kinds.admits(g.kind))
+                .copied()
+                .collect();
+            let mut lp: Vec<f64> = reference
+                .entries
+                .iter()
+                .filter(|e| {
+                    kinds.admits(e.2.kind) && e.2.min_width > MIN_WIDTH_REL * polygon.scale()
+                })
+                .map(|e| e.2.min_width)
+                .collect();
+            lp.sort_by(|a, b| b.total_cmp(a));
+            for top_k in [1, 3, 10] {
+                let opts = PlanOptions {
+                    top_k,
+                    kinds,
+                    ..PlanOptions::default()
+                };
+                let a = plan(
+                    &polygon,
+                    &PlanOptions {
+                        method: SearchMethod::Exhaustive,
+                        ..opts
+                    },
+                )
+                .grasps;
+                let b = plan(
+                    &polygon,
+                    &PlanOptions {
+                        method: SearchMethod::Pruned,
+                        ..opts
+                    },
+                )
+                .grasps;
+                prop_assert_eq!(&a, &b, "top {} of {:?}", top_k, kinds);
+                let expected = &admitted[..admitted.len().min(top_k)];
+                prop_assert_eq!(a.as_slice(), expected, "top {} of {:?}", top_k, kinds);
+                for (k, g) in a.iter().enumerate() {
+                    prop_assert!(kinds.admits(g.kind));
+                    if let Some(w) = lp.get(k) {
+                        prop_assert!(
+                            (g.min_width() - w).abs() <= WIDTH_REL * polygon.scale(),
+                            "top {top_k} of {kinds:?}, rank {k}"
+                        );
+                    }
+                }
+            }
+        }
         polygons.set(polygons.get() + 1);
         with_holes.set(with_holes.get() + usize::from(polygon.rings().len() > 1));
         expands.set(
