@@ -8,7 +8,7 @@ use fcgrasp::{KindFilter, PlanOptions, SearchMethod};
 /// Two-finger force-closure grasps of polygons: for the best edge pairs, one region on each edge
 /// such that any fingertip placement within the two regions holds the object.
 #[derive(Debug, Parser)]
-#[command(name = "fcgrasp", version, about, long_about = None)]
+#[command(name = "fcgrasp", version)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
