@@ -92,19 +92,27 @@ impl AngleIndex {
         self.buckets[b].push(edge as u32);
     }
 
-    /// Calls `f` for every edge whose bucket meets the window `centre ± half_width`.
-    fn for_each_in_window(&self, centre: f64, half_width: f64, mut f: impl FnMut(usize)) {
+    /// Calls `f` for every edge whose bucket meets the window `centre ± half_width`, bucket by
+    /// bucket in insertion order; `f` returns `false` to skip the rest of the current bucket.
+    fn for_each_in_window(&self, centre: f64, half_width: f64, mut f: impl FnMut(usize) -> bool) {
         let b = self.buckets.len();
+        let mut scan = |bucket: &Vec<u32>| {
+            for &e in bucket {
+                if !f(e as usize) {
+                    break;
+                }
+            }
+        };
         // A window that nearly closes the circle may start and end in one bucket: scan all.
         if 2.0 * half_width >= std::f64::consts::TAU * (1.0 - 2.0 / b as f64) {
-            self.buckets.iter().flatten().for_each(|&e| f(e as usize));
+            self.buckets.iter().for_each(&mut scan);
             return;
         }
         let first = self.bucket_of(centre - half_width);
         let last = self.bucket_of(centre + half_width);
         let span = (last + b - first) % b + 1;
         for s in 0..span {
-            self.buckets[(first + s) % b].iter().for_each(|&e| f(e as usize));
+            scan(&self.buckets[(first + s) % b]);
         }
     }
 }
@@ -136,9 +144,9 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
     if k == 0 || n < 2 {
         return (Vec::new(), 0);
     }
-    let angle: Vec<f64> = edges.iter().map(|e| e.dir.y.atan2(e.dir.x)).collect();
-    let phi: Vec<f64> = edges.iter().map(|e| e.friction.atan()).collect();
-    let phi_max = phi.iter().copied().fold(0.0, f64::max);
+    // Angles are needed only for visited edges: computed lazily, O(V) trigonometry.
+    let angle_of = |e: usize| edges[e].dir.y.atan2(edges[e].dir.x);
+    let phi_max = edges.iter().map(|e| e.friction).fold(0.0, f64::max).atan();
 
     let mut queue: BinaryHeap<ByLength> =
         edges.iter().map(|e| ByLength { length: e.length, index: e.index }).collect();
@@ -161,32 +169,34 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
             break;
         }
         let kth = if bounded { top.kth().copied() } else { None };
+        let block_angle: Vec<f64> = block.iter().map(|&a| angle_of(a)).collect();
         let (found, count) = block
             .par_iter()
             .enumerate()
             .map(|(pos, &a)| {
                 let mut local = TopK::new(k);
                 let mut count = 0u64;
+                // Returns false once the bound loses: partners come in visiting order (longer
+                // first, then lower index), along which the bound key (dₐ, d_b, min, max) only
+                // gets worse, so the rest of the bucket loses too.
                 let mut visit = |b: usize| {
-                    if b == a {
-                        return;
-                    }
                     let (i, j) = if a < b { (a, b) } else { (b, a) };
                     // a is the shorter (or equal, later-visited) edge of the pair.
                     if bound_loses(kth.as_ref(), edges[a].length, edges[b].length, i, j) {
-                        return;
+                        return false;
                     }
                     count += 1;
                     evaluate(ctx, i, j, &mut local);
+                    true
                 };
-                let centre = angle[a] + std::f64::consts::PI;
-                let half = phi[a] + phi_max + WINDOW_SLACK;
+                let centre = block_angle[pos] + std::f64::consts::PI;
+                let half = edges[a].friction.atan() + phi_max + WINDOW_SLACK;
                 index.for_each_in_window(centre, half, &mut visit);
                 // Earlier edges of the same block are not in the index yet.
-                for &b in &block[..pos] {
-                    let d = (angle[b] - centre).rem_euclid(std::f64::consts::TAU);
-                    if d.min(std::f64::consts::TAU - d) <= half {
-                        visit(b);
+                for (&b, &angle_b) in block[..pos].iter().zip(&block_angle[..pos]) {
+                    let d = (angle_b - centre).rem_euclid(std::f64::consts::TAU);
+                    if d.min(std::f64::consts::TAU - d) <= half && !visit(b) {
+                        break;
                     }
                 }
                 (local, count)
@@ -194,8 +204,8 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
             .reduce(|| (TopK::new(k), 0), |(a, ca), (b, cb)| (a.merge(b), ca + cb));
         top = top.merge(found);
         evaluated += count;
-        for &a in &block {
-            index.insert(angle[a], a);
+        for (&a, &angle_a) in block.iter().zip(&block_angle) {
+            index.insert(angle_a, a);
         }
         block_size = (block_size * 2).min(MAX_BLOCK);
     }
@@ -213,11 +223,17 @@ mod tests {
         idx.insert(-3.1, 1);
         idx.insert(0.0, 2);
         let mut seen = Vec::new();
-        idx.for_each_in_window(std::f64::consts::PI, 0.1, |e| seen.push(e));
+        idx.for_each_in_window(std::f64::consts::PI, 0.1, |e| {
+            seen.push(e);
+            true
+        });
         seen.sort();
         assert_eq!(seen, vec![0, 1]);
         let mut all = Vec::new();
-        idx.for_each_in_window(0.0, 4.0, |e| all.push(e));
+        idx.for_each_in_window(0.0, 4.0, |e| {
+            all.push(e);
+            true
+        });
         assert_eq!(all.len(), 3);
     }
 

@@ -96,18 +96,29 @@ pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<
     out
 }
 
-/// Checks every sweep of [`grasp_sweeps`] against every edge of the polygon. Reports the obstacle
-/// met first along the first blocked sweep (in the order of [`grasp_sweeps`]).
+/// Checks every sweep of [`grasp_sweeps`] against every edge of the polygon, in one pass over
+/// the edges with bounding-box rejection. Reports the obstacle met first along the first blocked
+/// sweep (in the order of [`grasp_sweeps`]; ties by edge index).
 pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach {
     let r = gripper.finger_radius;
-    for sweep in grasp_sweeps(polygon, gripper, grasp) {
-        let lo = sweep.from.min(sweep.to) - DVec2::splat(r);
-        let hi = sweep.from.max(sweep.to) + DVec2::splat(r);
-        let mut first: Option<(f64, usize, DVec2)> = None;
-        for edge in polygon.edges() {
-            // Bounding-box rejection before the exact tests.
-            let (elo, ehi) = (edge.tail.min(edge.head), edge.tail.max(edge.head));
-            if ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y {
+    let sweeps = grasp_sweeps(polygon, gripper, grasp);
+    let boxes: Vec<(DVec2, DVec2)> = sweeps
+        .iter()
+        .map(|s| (s.from.min(s.to) - DVec2::splat(r), s.from.max(s.to) + DVec2::splat(r)))
+        .collect();
+    let (lo, hi) = boxes.iter().fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), b| {
+        (lo.min(b.0), hi.max(b.1))
+    });
+    let overlaps = |(lo, hi): (DVec2, DVec2), elo: DVec2, ehi: DVec2| !(ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y);
+    // First hit per sweep: (parameter along the sweep, edge index, nearest point on the edge).
+    let mut first: Vec<Option<(f64, usize, DVec2)>> = vec![None; sweeps.len()];
+    for edge in polygon.edges() {
+        let (elo, ehi) = (edge.tail.min(edge.head), edge.tail.max(edge.head));
+        if !overlaps((lo, hi), elo, ehi) {
+            continue;
+        }
+        for (k, sweep) in sweeps.iter().enumerate() {
+            if !overlaps(boxes[k], elo, ehi) {
                 continue;
             }
             let hit = segments_intersect(sweep.from, sweep.to, edge.tail, edge.head);
@@ -115,19 +126,20 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
             if hit || dist < r {
                 let x = sweep.from + t * (sweep.to - sweep.from);
                 let (_, s) = point_segment_closest(x, edge.tail, edge.head);
-                if first.is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
-                    first = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
+                if first[k].is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
+                    first[k] = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
                 }
             }
         }
-        if let Some((_, e, point)) = first {
+    }
+    for (sweep, hit) in sweeps.iter().zip(first) {
+        if let Some((_, e, point)) = hit {
             let edge = &polygon.edges()[e];
-            let ring = polygon.rings()[edge.ring].was_reversed();
-            let param = edge.param_of(point);
+            let backward = polygon.rings()[edge.ring].was_reversed();
             return Reach::Blocked(Obstacle {
                 finger: sweep.finger,
                 ring: edge.ring,
-                edge: polygon.input_edge_at(edge, param, ring),
+                edge: polygon.input_edge_at(edge, edge.param_of(point), backward),
                 point,
             });
         }

@@ -227,16 +227,16 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
         SearchMethod::Exhaustive => exhaustive(&ctx, options.top_k),
         SearchMethod::Pruned => crate::planar::pruned::search(&ctx, options.top_k),
     };
-    let mut rejected = 0;
-    let grasps = top
-        .into_iter()
-        .map(|c| to_grasp(&ctx, &c, true))
-        .filter(|g| {
-            let ok = verify_grasp(polygon, g).is_ok();
-            rejected += usize::from(!ok);
-            ok
+    let checked: Vec<(Grasp, bool)> = top
+        .into_par_iter()
+        .map(|c| {
+            let g = to_grasp(&ctx, &c, true);
+            let ok = verify_grasp(polygon, &g).is_ok();
+            (g, ok)
         })
         .collect();
+    let rejected = checked.iter().filter(|(_, ok)| !ok).count();
+    let grasps = checked.into_iter().filter_map(|(g, ok)| ok.then_some(g)).collect();
     Plan {
         grasps,
         stats: SearchStats {
