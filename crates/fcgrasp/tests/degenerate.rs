@@ -309,7 +309,7 @@ fn reflex_corner_walls_give_an_expand_grasp_iff_the_gap_angle_is_small() {
 fn zero_friction_gives_no_grasp() {
     let square = [v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)];
     let hole = vec![v(0.3, 0.3), v(0.3, 0.7), v(0.7, 0.7), v(0.7, 0.3)];
-    let frictionless = polygon(&square, &[hole.clone()], 0.0);
+    let frictionless = polygon(&square, std::slice::from_ref(&hole), 0.0);
     assert!(plan_all(&frictionless).grasps.is_empty());
     // One frictionless edge: no grasp uses it, the others still grasp.
     let mixed = Polygon::try_new(
@@ -423,7 +423,7 @@ fn tiny_and_huge_coordinates_scale_the_grasps() {
         v(0.2, 2.9),
         v(0.6, 1.2),
     ];
-    let hole = vec![v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
+    let hole = [v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
     let mu = Friction::PerEdge {
         outer: vec![0.3, 0.5, 0.8, 0.2, 1.1, 0.6, 0.4],
         holes: vec![vec![0.7, 0.9, 0.5]],
@@ -594,7 +594,7 @@ fn far_from_origin(offsets: &[f64]) {
         v(0.2, 2.9),
         v(0.6, 1.2),
     ];
-    let hole = vec![v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
+    let hole = [v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
     let make = |t: DVec2| {
         let map = |p: &DVec2| t + *p;
         Polygon::try_new(

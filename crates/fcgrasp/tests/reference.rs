@@ -23,10 +23,6 @@ fn v(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
 }
 
-fn edge(t: DVec2, h: DVec2, mu: f64) -> Edge {
-    Edge::try_from_points(t, h, mu).expect("non-degenerate test edge")
-}
-
 #[test]
 fn reference_square_sides_give_mu_times_side() {
     for (side, mu) in [(1.0, 0.5), (3.0, 0.2), (0.01, 0.9), (2.0, 1.0)] {

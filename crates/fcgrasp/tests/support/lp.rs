@@ -169,7 +169,7 @@ fn model(ei: &Side, ej: &Side, kind: GraspKind, direction: OptimizationDirection
                     if terms.is_empty() {
                         if rhs < -1e-12 {
                             // 0 ≤ rhs fails: impossible; encode as an infeasible row.
-                            problem.add_constraint(&[(a0, 1.0)], ComparisonOp::Le, -1.0);
+                            problem.add_constraint([(a0, 1.0)], ComparisonOp::Le, -1.0);
                         }
                         continue;
                     }
@@ -233,12 +233,12 @@ fn solve_kind(ei: &Side, ej: &Side, kind: GraspKind) -> Option<KindOptimum> {
     let mut m = model(ei, ej, kind, OptimizationDirection::Maximize);
     let s = m.problem.add_var(1.0, (0.0, ei.d.min(ej.d)));
     m.problem.add_constraint(
-        &[(m.a1, 1.0), (m.a0, -1.0), (s, -1.0)],
+        [(m.a1, 1.0), (m.a0, -1.0), (s, -1.0)],
         ComparisonOp::Ge,
         0.0,
     );
     m.problem.add_constraint(
-        &[(m.b1, 1.0), (m.b0, -1.0), (s, -1.0)],
+        [(m.b1, 1.0), (m.b0, -1.0), (s, -1.0)],
         ComparisonOp::Ge,
         0.0,
     );
@@ -262,11 +262,11 @@ fn solve_kind(ei: &Side, ej: &Side, kind: GraspKind) -> Option<KindOptimum> {
             };
             let obj = m.problem.add_var(1.0, (f64::NEG_INFINITY, f64::INFINITY));
             m.problem
-                .add_constraint(&[(x1, 1.0), (x0, -1.0), (obj, -1.0)], ComparisonOp::Eq, 0.0);
+                .add_constraint([(x1, 1.0), (x0, -1.0), (obj, -1.0)], ComparisonOp::Eq, 0.0);
             m.problem
-                .add_constraint(&[(m.a1, 1.0), (m.a0, -1.0)], ComparisonOp::Ge, bound);
+                .add_constraint([(m.a1, 1.0), (m.a0, -1.0)], ComparisonOp::Ge, bound);
             m.problem
-                .add_constraint(&[(m.b1, 1.0), (m.b0, -1.0)], ComparisonOp::Ge, bound);
+                .add_constraint([(m.b1, 1.0), (m.b0, -1.0)], ComparisonOp::Ge, bound);
             if let Some(sol) = solve(&m.problem) {
                 let w = sol.var_value(obj);
                 let iv = [
