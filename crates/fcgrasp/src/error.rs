@@ -30,7 +30,18 @@ pub enum PolygonError {
     /// A hole lies inside another hole.
     #[error("ring {ring}: the hole lies inside hole ring {container}")]
     HoleInsideHole { ring: usize, container: usize },
-    /// A friction coefficient is negative, NaN or infinite.
+    /// A coordinate's magnitude exceeds [`MAX_COORDINATE`](crate::polygon::MAX_COORDINATE), where
+    /// the exact predicates' products would overflow.
+    #[error("ring {ring}, vertex {vertex}: coordinate {value} is out of the supported range (|x| ≤ 1e120)")]
+    CoordinateOutOfRange { ring: usize, vertex: usize, value: f64 },
+    /// The outer ring's bounding box is smaller than
+    /// [`MIN_SCALE`](crate::polygon::MIN_SCALE), where products of coordinate differences underflow.
+    #[error("the object is too small to plan reliably (size {size:e}; rescale it to at least 1e-120)")]
+    TooSmall { size: f64 },
+    /// The single friction coefficient is negative, NaN or infinite.
+    #[error("friction coefficient {value} must be finite and non-negative")]
+    InvalidUniformFriction { value: f64 },
+    /// A per-edge friction coefficient is negative, NaN or infinite.
     #[error("ring {ring}, edge {edge}: friction coefficient {value} must be finite and non-negative")]
     InvalidFriction { ring: usize, edge: usize, value: f64 },
     /// A per-edge friction list does not have one entry per edge of its ring.

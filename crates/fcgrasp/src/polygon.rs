@@ -7,6 +7,13 @@ use crate::error::PolygonError;
 use crate::orientation::Orientation;
 use crate::validate;
 
+/// Largest accepted coordinate magnitude: products in the exact predicates stay finite.
+pub const MAX_COORDINATE: f64 = 1e120;
+
+/// Smallest accepted object size (bounding-box diagonal of the outer ring): products of coordinate
+/// differences stay normal floating-point numbers.
+pub const MIN_SCALE: f64 = 1e-120;
+
 /// Friction of a polygon: one coefficient for every edge, or one per input edge of each ring.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Friction {
@@ -129,7 +136,9 @@ impl Polygon {
 
         let per_edge: Vec<Option<&[f64]>> = match &friction {
             Friction::Uniform(mu) => {
-                check_mu(0, 0, *mu)?;
+                if !(mu.is_finite() && *mu >= 0.0) {
+                    return Err(PolygonError::InvalidUniformFriction { value: *mu });
+                }
                 vec![None; input_rings.len()]
             }
             Friction::PerEdge { outer, holes } => {
@@ -152,6 +161,9 @@ impl Polygon {
             for (v, p) in pts.iter().enumerate() {
                 if !p.is_finite() {
                     return Err(PolygonError::NonFiniteCoordinate { ring: r, vertex: v });
+                }
+                if let Some(value) = [p.x, p.y].into_iter().find(|c| c.abs() > MAX_COORDINATE) {
+                    return Err(PolygonError::CoordinateOutOfRange { ring: r, vertex: v, value });
                 }
             }
             let mu_of = |k: usize| -> f64 {
@@ -188,6 +200,9 @@ impl Polygon {
                 (lo.min(*p), hi.max(*p))
             });
         let scale = (hi - lo).length();
+        if scale < MIN_SCALE {
+            return Err(PolygonError::TooSmall { size: scale });
+        }
         let (area, centroid) = area_centroid(&rings);
         let max_radius = rings[0].points.iter().map(|p| (*p - centroid).length()).fold(0.0, f64::max);
         Ok(Polygon { rings, edges, notes, scale, centroid, area, max_radius })
@@ -487,7 +502,7 @@ mod tests {
         );
         assert_eq!(
             Polygon::try_new(tri.clone(), vec![], Friction::Uniform(-0.1)),
-            Err(PolygonError::InvalidFriction { ring: 0, edge: 0, value: -0.1 })
+            Err(PolygonError::InvalidUniformFriction { value: -0.1 })
         );
         assert_eq!(
             Polygon::try_new(tri.clone(), vec![], Friction::PerEdge { outer: vec![0.1; 2], holes: vec![] }),
@@ -497,6 +512,15 @@ mod tests {
             Polygon::try_new(tri.clone(), vec![], Friction::PerEdge { outer: vec![0.1; 3], holes: vec![vec![]] }),
             Err(PolygonError::FrictionHoleCountMismatch { expected: 0, found: 1 })
         );
+        let huge = vec![v(0.0, 0.0), v(1e121, 0.0), v(0.0, 1.0)];
+        assert_eq!(
+            Polygon::try_new(huge, vec![], Friction::Uniform(0.5)),
+            Err(PolygonError::CoordinateOutOfRange { ring: 0, vertex: 1, value: 1e121 })
+        );
+        let tiny = vec![v(0.0, 0.0), v(1e-130, 0.0), v(0.0, 1e-130)];
+        assert!(matches!(Polygon::try_new(tiny, vec![], Friction::Uniform(0.5)), Err(PolygonError::TooSmall { .. })));
+        let ok = vec![v(1e100, 1e100), v(1e100 + 1e90, 1e100), v(1e100, 1e100 + 1e90)];
+        assert!(Polygon::try_new(ok, vec![], Friction::Uniform(0.5)).is_ok());
         let bad = Friction::PerEdge { outer: vec![0.1, f64::INFINITY, 0.1], holes: vec![] };
         assert!(matches!(
             Polygon::try_new(tri, vec![], bad),
