@@ -694,6 +694,39 @@ fn check_plan(
     Ok(result.grasps.len())
 }
 
+/// Each contact names the input ring and input edge (as given, before normalisation) its start
+/// lies on, runs in that input edge's direction, and carries that edge's friction.
+fn check_input_terms(
+    polygon: &Polygon,
+    rings: &[Vec<DVec2>],
+    friction: &dyn Fn(usize, usize) -> f64,
+    grasps: &[fcgrasp::Grasp],
+) -> Result<(), TestCaseError> {
+    let tol = 1e-9 * polygon.scale();
+    for g in grasps {
+        for c in &g.contacts {
+            let ring = &rings[c.ring];
+            prop_assert!(c.input_edge < ring.len(), "{c:?}");
+            let (a, b) = (ring[c.input_edge], ring[(c.input_edge + 1) % ring.len()]);
+            let e = Edge::try_from_points(a, b, 0.0).unwrap();
+            let d = support::closure::distance_to_edge(&e, c.start);
+            prop_assert!(
+                d <= tol,
+                "start of {c:?} is {d:e} off input edge {} ({a:?} → {b:?})",
+                c.input_edge
+            );
+            if c.width() > tol {
+                prop_assert!(
+                    (c.end - c.start).dot(b - a) > 0.0,
+                    "{c:?} runs against input edge {a:?} → {b:?}"
+                );
+            }
+            prop_assert_eq!(c.friction, friction(c.ring, c.input_edge), "{:?}", c);
+        }
+    }
+    Ok(())
+}
+
 #[test]
 fn planner_matches_lp_on_random_polygons_with_holes() {
     use std::cell::Cell;
@@ -716,6 +749,18 @@ fn planner_matches_lp_on_random_polygons_with_holes() {
                 ..PlanOptions::default()
             },
         );
+        let input = spec.input_rings(|p| p);
+        let friction = |r: usize, k: usize| match spec.uniform {
+            Some(mu) => mu,
+            None => {
+                std::iter::once(&spec.outer)
+                    .chain(&spec.holes)
+                    .nth(r)
+                    .unwrap()
+                    .friction[k]
+            }
+        };
+        check_input_terms(&polygon, &input, &friction, &full.grasps)?;
         for kinds in [KindFilter::All, KindFilter::Squeeze, KindFilter::Expand] {
             let admitted: Vec<_> = full
                 .grasps

@@ -140,27 +140,36 @@ impl PolygonSpec {
         self.polygon_mapped(|p| p)
     }
 
+    /// The rings exactly as passed to `Polygon::try_new` (outer first, each possibly reversed),
+    /// every vertex mapped by `map`.
+    pub fn input_rings(&self, map: impl Fn(DVec2) -> DVec2) -> Vec<Vec<DVec2>> {
+        let specs: Vec<&StarRing> = std::iter::once(&self.outer).chain(&self.holes).collect();
+        self.rings()
+            .into_iter()
+            .zip(&specs)
+            .map(|(ring, spec)| {
+                let mut ring: Vec<DVec2> = ring.into_iter().map(&map).collect();
+                if spec.reversed {
+                    ring.reverse();
+                }
+                ring
+            })
+            .collect()
+    }
+
     /// The polygon with every input vertex mapped by `map` (e.g. a rigid motion or a mirror),
     /// keeping each input edge's friction.
     pub fn polygon_mapped(&self, map: impl Fn(DVec2) -> DVec2) -> Polygon {
-        let specs: Vec<&StarRing> = std::iter::once(&self.outer).chain(&self.holes).collect();
-        let mut rings: Vec<Vec<DVec2>> = self
-            .rings()
-            .into_iter()
-            .map(|r| r.into_iter().map(&map).collect())
+        let mut rings = self.input_rings(map);
+        let mut friction: Vec<Vec<f64>> = std::iter::once(&self.outer)
+            .chain(&self.holes)
+            .map(|r| r.friction.clone())
             .collect();
-        let mut friction = Vec::new();
-        for (ring, spec) in rings.iter_mut().zip(&specs) {
-            if spec.reversed {
-                ring.reverse();
-            }
-            friction.push(spec.friction.clone());
-        }
         let friction = match self.uniform {
             Some(mu) => Friction::Uniform(mu),
             None => Friction::PerEdge {
-                outer: friction[0].clone(),
-                holes: friction[1..].to_vec(),
+                outer: friction.remove(0),
+                holes: friction,
             },
         };
         let outer = rings.remove(0);
