@@ -341,7 +341,17 @@ fn parallel_pair() -> impl Strategy<Value = PairCase> {
         0.05f64..1.0,
         -1.0f64..1.0,
         prop_oneof![0.01f64..1.0, -1.0f64..-0.01, Just(0.5), Just(-0.5)],
-        prop_oneof![4 => Just(0.0), 1 => Just(1e-10), 1 => Just(-1e-9), 1 => Just(3e-7), 1 => Just(-1e-5), 1 => Just(1e-3)],
+        prop_oneof![
+            6 => Just(0.0),
+            1 => Just(5e-13),
+            1 => Just(-3e-12),
+            1 => Just(1e-11),
+            1 => Just(1e-10),
+            1 => Just(-1e-9),
+            1 => Just(3e-7),
+            1 => Just(-1e-5),
+            1 => Just(1e-3)
+        ],
         any::<bool>(),
         prop_oneof![5 => Just(false), 1 => Just(true)],
         mu(),
@@ -353,10 +363,17 @@ fn parallel_pair() -> impl Strategy<Value = PairCase> {
             let (a, b) = (v(0.0, 0.0), v(l1, 0.0));
             let mid = v(shift, h);
             let half = DVec2::from_angle(tilt).rotate(v(0.5 * l2, 0.0));
-            let (c, d) = if same { (mid - half, mid + half) } else { (mid + half, mid - half) };
+            let (c, d) = if same {
+                (mid - half, mid + half)
+            } else {
+                (mid + half, mid - half)
+            };
             let (a, b) = oriented(a, b, flip);
             let (c, d) = oriented(c, d, flip);
-            PairCase { e1: (place(pl, a), place(pl, b), m1), e2: (place(pl, c), place(pl, d), m2) }
+            PairCase {
+                e1: (place(pl, a), place(pl, b), m1),
+                e2: (place(pl, c), place(pl, d), m2),
+            }
         })
 }
 
