@@ -132,6 +132,8 @@ pub struct ConvexPiece {
     pub diameter: f64,
     /// Centroid of the outline's vertices, in space.
     pub center: DVec3,
+    /// Largest distance from `center` to the outline: the piece lies in this ball.
+    pub radius: f64,
 }
 
 /// The planar faces and convex pieces of a mesh.
@@ -367,6 +369,7 @@ fn make_piece(
         .collect();
     let diameter = diameter(&outline).map_or(0.0, |d| d.2);
     let c2 = outline.iter().copied().sum::<DVec2>() / outline.len() as f64;
+    let radius = outline.iter().map(|q| q.distance(c2)).fold(0.0, f64::max);
     ConvexPiece {
         face,
         shell: mesh.shell_of(triangles[0]),
@@ -374,6 +377,7 @@ fn make_piece(
         outline,
         diameter,
         center: frame.to_space(c2),
+        radius,
     }
 }
 

@@ -37,7 +37,8 @@
 //! **g** to **A**₂ = **A**₁ + λ(**A**₁)**g**, **B**₂ = **B**₁ + λ(**B**₁)**g**. The best result over the
 //! candidates and parts is kept per grasp kind (ranked by the smaller width, then the larger).
 //!
-//! Completeness fallback: when no candidate gave a grasp of a kind that Criterion 2 allows, the
+//! Completeness fallback: for a kind that Criterion 2 allows and that **g**_c does not cover (it is
+//! not inside G with the orientation of that kind; if it is, its matched chord realises the kind), the
 //! direction of G that contact differences **q** − **p** can realise with the largest cone margin is
 //! computed (a concave maximisation over a convex polygon, see `max_margin_direction`). If the
 //! margin is positive, projecting along it matches some **p** with a **q** such that **q** − **p** lies
@@ -126,7 +127,14 @@ pub fn criterion_1(n_a: DVec3, mu_a: f64, n_b: DVec3, mu_b: f64) -> bool {
 
 /// The best squeeze (`[0]`) and expand (`[1]`) regions on pieces `pa` (of face `fa`) and `pb`
 /// (of `fb`) whose smaller width exceeds `min_width`. `tol` is the distance tolerance (relative
-/// to the mesh scale) of the criteria and the coplanarity check.
+/// to the mesh scale) of the criteria and the coplanarity check. Chords shorter than `floor`
+/// are not solved (a search passes the K-th best width so far: nothing shorter can enter).
+///
+/// Before any construction, an exact angular test drops a kind that no contact pair can
+/// realise: every difference **q** − **p** lies within asin((r_A + r_B)/D) of **c**_B − **c**_A (pieces
+/// in balls of radii r about their centres **c**, D = |**c**_B − **c**_A| > r_A + r_B), so if that
+/// direction (negated for an expand) is farther than this from the cone of A or of B, G is out
+/// of reach.
 pub fn solve_piece_pair(
     pa: &ConvexPiece,
     fa: &PlanarFace,
@@ -134,6 +142,7 @@ pub fn solve_piece_pair(
     fb: &PlanarFace,
     min_width: f64,
     tol: f64,
+    floor: f64,
     counters: &mut PairCounters,
 ) -> [Option<PieceGrasp>; 2] {
     let mut best: [Option<PieceGrasp>; 2] = [None, None];
@@ -150,26 +159,45 @@ pub fn solve_piece_pair(
     let side_a: Vec<f64> = a_pts.iter().map(|v| nb.dot(*v) - db).collect();
     let min_of = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     let max_of = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let squeeze_possible = min_of(&side_b) < -tol && min_of(&side_a) < -tol;
-    let expand_possible = max_of(&side_b) > tol && max_of(&side_a) > tol;
+    let mut squeeze_possible = min_of(&side_b) < -tol && min_of(&side_a) < -tol;
+    let mut expand_possible = max_of(&side_b) > tol && max_of(&side_a) > tol;
+    let gc = pb.center - pa.center;
+    let dist = gc.length();
+    if dist > pa.radius + pb.radius {
+        let spread = ((pa.radius + pb.radius) / dist).asin() + 1e-9;
+        let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
+        let reachable = |dir: DVec3| {
+            angle(dir, -na) - mua.atan() < spread && angle(dir, nb) - mub.atan() < spread
+        };
+        squeeze_possible &= reachable(gc);
+        expand_possible &= reachable(-gc);
+    }
     if !squeeze_possible && !expand_possible {
         return best;
     }
     let cone_a = SpatialCone::of_face(na, mua);
     let cone_b = SpatialCone::of_face(nb, mub);
     let mut directions = candidate_directions(na, mua, nb, mub, pa.center, pb.center);
+    // Whether the centre-to-centre direction, oriented for `kind`, lies strictly inside G: then
+    // it is a candidate, and its matched chord already realises the kind (decided before any
+    // solve, so the result does not depend on `floor`).
+    let centre_covers = |gc: DVec3, kind: GraspKind| {
+        let w = if kind == GraspKind::Squeeze { gc } else { -gc };
+        let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
+        w.length_squared() > 0.0 && angle(w, -na) < mua.atan() && angle(w, nb) < mub.atan()
+    };
     let mut fallback_done = false;
     let mut k = 0;
     while k < directions.len() || !fallback_done {
         if k == directions.len() {
-            // Completeness fallback: for each kind still without a result (and not excluded by
-            // Criterion 2), the direction of G that the faces can realise with the largest margin.
+            // Completeness fallback: for each kind that Criterion 2 allows and g_c does not cover,
+            // the direction of G that the faces can realise with the largest margin.
             fallback_done = true;
-            for (slot, kind, possible) in [
-                (0, GraspKind::Squeeze, squeeze_possible),
-                (1, GraspKind::Expand, expand_possible),
+            for (kind, possible) in [
+                (GraspKind::Squeeze, squeeze_possible),
+                (GraspKind::Expand, expand_possible),
             ] {
-                if possible && best[slot].is_none() {
+                if possible && !centre_covers(gc, kind) {
                     if let Some(g) =
                         max_margin_direction(&a_pts, &b_pts, na, da, cone_a, cone_b, kind, tol)
                     {
@@ -214,7 +242,7 @@ pub fn solve_piece_pair(
                 let Some((i, j, len)) = diameter(&part) else {
                     continue;
                 };
-                if len <= min_width {
+                if len <= min_width || len < floor {
                     continue;
                 }
                 let (a1, b1) = (fa.frame.to_space(part[i]), fa.frame.to_space(part[j]));

@@ -9,8 +9,9 @@
 //!   hold for no other), and only partners after a in that order, so each pair is met once,
 //!   bounded by the partner's diameter (every region is a sub-segment of a chord of both
 //!   pieces, so min width ≤ min(diam a, diam b)). A partner whose bound is below the K-th best
-//!   smaller width so far is skipped, and the search stops at the first piece whose own
-//!   diameter is below it. Bounds equal to the threshold are still evaluated (ties are broken by
+//!   smaller width so far is skipped, and so is a piece whose own diameter is below it; chords
+//!   shorter than it are not solved. Workers share the best K-th width any of them has seen (a
+//!   lower bound of the final one), so the parallel search prunes as well as a sequential one. Bounds equal to the threshold are still evaluated (ties are broken by
 //!   the larger width and the indices), so the result is exactly that of the exhaustive search.
 //!
 //! Ranking (a total order, so the result does not depend on visiting order or thread count):
@@ -18,6 +19,7 @@
 //! before expand. Every grasp is re-checked by [`verify_spatial_grasp`] before it is returned.
 
 use std::cmp::Ordering;
+use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
@@ -169,6 +171,7 @@ fn evaluate(
     a: usize,
     b: usize,
     kinds: KindFilter,
+    floor: f64,
     top: &mut TopK,
     tally: &mut Tally,
 ) {
@@ -184,6 +187,7 @@ fn evaluate(
         &faces.faces[pb.face],
         min_width,
         tol,
+        floor,
         &mut counters,
     );
     tally.evaluated += 1;
@@ -264,7 +268,15 @@ fn exhaustive(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
                 for b in a + 1..n {
                     let pb = &faces.pieces[b];
                     if pb.shell == pa.shell && pb.face != pa.face {
-                        evaluate(faces, a, b, options.kinds, &mut top, &mut tally);
+                        evaluate(
+                            faces,
+                            a,
+                            b,
+                            options.kinds,
+                            f64::NEG_INFINITY,
+                            &mut top,
+                            &mut tally,
+                        );
                     }
                 }
                 (top, tally)
@@ -301,32 +313,57 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
         .collect();
     let phi_max = phi.iter().copied().fold(0.0, f64::max);
     let index = NormalIndex::new(&normals, &order);
-    let mut top = TopK::new(options.top_k);
-    let mut tally = Tally::default();
-    for &a in &order {
-        let pa = &faces.pieces[a];
-        if pa.diameter < top.threshold() {
-            break;
+    // The best K-th width any worker has seen: a lower bound of the final K-th best, shared so
+    // that every worker prunes with it (non-negative f64 bits order like the values).
+    let shared = AtomicU64::new(0);
+    let threshold = |top: &TopK| {
+        top.threshold()
+            .max(f64::from_bits(shared.load(AtomicOrdering::Relaxed)))
+    };
+    let raise = |top: &TopK| {
+        let t = top.threshold();
+        if t > 0.0 {
+            shared.fetch_max(t.to_bits(), AtomicOrdering::Relaxed);
         }
-        let radius = phi[a] + phi_max + 1e-9;
-        let cos_r = radius.min(std::f64::consts::PI).cos();
-        for bucket in index.buckets_near(-normals[a], radius) {
-            // Entries are in visiting order; start after a.
-            let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
-            for &b in &bucket[from..] {
-                let pb = &faces.pieces[b];
-                if pb.diameter < top.threshold() {
-                    break;
+    };
+    order
+        .par_iter()
+        .with_min_len(16)
+        .fold(
+            || (TopK::new(options.top_k), Tally::default()),
+            |(mut top, mut tally), &a| {
+                let pa = &faces.pieces[a];
+                if pa.diameter < threshold(&top) {
+                    return (top, tally);
                 }
-                if pb.shell != pa.shell || pb.face == pa.face || -normals[a].dot(normals[b]) < cos_r
-                {
-                    continue;
+                let radius = phi[a] + phi_max + 1e-9;
+                let cos_r = radius.min(std::f64::consts::PI).cos();
+                for bucket in index.buckets_near(-normals[a], radius) {
+                    // Entries are in visiting order; start after a.
+                    let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
+                    for &b in &bucket[from..] {
+                        let pb = &faces.pieces[b];
+                        let floor = threshold(&top);
+                        if pb.diameter < floor {
+                            break;
+                        }
+                        if pb.shell != pa.shell
+                            || pb.face == pa.face
+                            || -normals[a].dot(normals[b]) < cos_r
+                        {
+                            continue;
+                        }
+                        evaluate(faces, a, b, options.kinds, floor, &mut top, &mut tally);
+                        raise(&top);
+                    }
                 }
-                evaluate(faces, a, b, options.kinds, &mut top, &mut tally);
-            }
-        }
-    }
-    (top, tally)
+                (top, tally)
+            },
+        )
+        .reduce(
+            || (TopK::new(options.top_k), Tally::default()),
+            |(t1, s1), (t2, s2)| (t1.merge(t2), s1.add(s2)),
+        )
 }
 
 fn to_grasp(faces: &FaceSet, c: &Candidate) -> SpatialGrasp {
