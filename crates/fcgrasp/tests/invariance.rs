@@ -372,3 +372,85 @@ fn mirrored_input_is_reoriented() {
         );
     }
 }
+
+#[test]
+fn splitting_edges_at_exactly_collinear_points_changes_nothing() {
+    use fcgrasp::{Friction, Orientation};
+    let total_inserted = std::cell::Cell::new(0usize);
+    let mut runner = TestRunner::new(Config {
+        cases: 128,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    let splits = prop::collection::vec(any::<bool>(), 64);
+    let result = runner.run(&(polygon_spec(14), splits), |(spec, split)| {
+        let original = spec.polygon();
+        let rings = spec.input_rings(|p| p);
+        let specs: Vec<_> = std::iter::once(&spec.outer).chain(&spec.holes).collect();
+        let (mut new_rings, mut new_friction, mut inserted) = (Vec::new(), Vec::new(), 0);
+        for (r, ring) in rings.iter().enumerate() {
+            let (mut pts, mut mu) = (Vec::new(), Vec::new());
+            for k in 0..ring.len() {
+                let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+                let friction = specs[r].friction[k];
+                pts.push(a);
+                mu.push(friction);
+                let m = (a + b) * 0.5;
+                // Only midpoints that are exactly on the segment (rounding often moves them off).
+                if split[(r * 17 + k) % split.len()]
+                    && Orientation::of(a, m, b) == Orientation::Collinear
+                    && m != a
+                    && m != b
+                {
+                    pts.push(m);
+                    mu.push(friction);
+                    inserted += 1;
+                }
+            }
+            new_rings.push(pts);
+            new_friction.push(mu);
+        }
+        let friction = match spec.uniform {
+            Some(mu) => Friction::Uniform(mu),
+            None => Friction::PerEdge {
+                outer: new_friction[0].clone(),
+                holes: new_friction[1..].to_vec(),
+            },
+        };
+        total_inserted.set(total_inserted.get() + inserted);
+        let outer = new_rings.remove(0);
+        let split_poly = Polygon::try_new(outer, new_rings, friction).unwrap();
+        prop_assert_eq!(
+            split_poly.edges().len(),
+            original.edges().len(),
+            "{} exactly collinear points inserted",
+            inserted
+        );
+        for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+            let (a, b) = (plan_all(&original, method), plan_all(&split_poly, method));
+            prop_assert_eq!(a.grasps.len(), b.grasps.len());
+            for (x, y) in a.grasps.iter().zip(&b.grasps) {
+                prop_assert_eq!(x.kind, y.kind);
+                for (cx, cy) in x.contacts.iter().zip(&y.contacts) {
+                    prop_assert_eq!(
+                        (cx.edge, cx.ring, cx.friction),
+                        (cy.edge, cy.ring, cy.friction)
+                    );
+                    prop_assert!(
+                        (cx.midpoint() - cy.midpoint()).length() <= 1e-12 * original.scale()
+                    );
+                    prop_assert!((cx.width() - cy.width()).abs() <= 1e-12 * original.scale());
+                }
+            }
+        }
+        Ok(())
+    });
+    if let Err(e) = result {
+        panic!("{e}");
+    }
+    assert!(
+        total_inserted.get() > 100,
+        "only {} collinear points inserted",
+        total_inserted.get()
+    );
+}
