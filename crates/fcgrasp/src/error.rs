@@ -32,7 +32,7 @@ pub enum PolygonError {
     HoleInsideHole { ring: usize, container: usize },
     /// A coordinate's magnitude exceeds [`MAX_COORDINATE`](crate::polygon::MAX_COORDINATE), where
     /// the exact predicates' products would overflow.
-    #[error("ring {ring}, vertex {vertex}: coordinate {value} is out of the supported range (|x| ≤ 1e120)")]
+    #[error("ring {ring}, vertex {vertex}: coordinate {value:e} is out of the supported range (|x| ≤ 1e120)")]
     CoordinateOutOfRange { ring: usize, vertex: usize, value: f64 },
     /// The outer ring's bounding box is smaller than
     /// [`MIN_SCALE`](crate::polygon::MIN_SCALE), where products of coordinate differences underflow.
