@@ -63,8 +63,8 @@ fn reference_wedge_threshold() {
     let a = v(1.0, 0.0);
     let b = v(0.0, 0.0);
     let c = v(0.5, 0.75f64.sqrt());
-    // Edges c→b→a have the material on the left (counter-clockwise triangle a, c, b... check):
-    // the triangle (b, a, c) is counter-clockwise, so its edges are b→a, a→c, c→b.
+    // The triangle (b, a, c) is counter-clockwise, so its edges are b→a, a→c, c→b (material on
+    // the left); c→b and b→a meet at b with the 60° angle.
     let below = reference_segments(c, b, 0.55, b, a, 0.55)
         .best()
         .map_or(0.0, |k| k.min_width);
