@@ -10,8 +10,8 @@
 //!
 //! # Algorithm
 //!
-//! One plane sweep in the Shamos–Hoey manner, O(n log n) for n edges whatever the shape:
-//! vertices are visited in lexicographic (x, then y) order, which amounts to a vertical sweep
+//! One plane sweep in the Shamos–Hoey manner: O(n log n) exact predicate evaluations for n edges
+//! whatever the shape (plus the sort of the vertices). Vertices are visited in lexicographic (x, then y) order, which amounts to a vertical sweep
 //! line turned by an infinitesimal angle, so vertical edges need no special case. The sweep
 //! keeps the edges crossing the line sorted from bottom to top and tests, with the exact
 //! predicate [`Orientation::of`], every pair of edges that becomes adjacent in that order, every
@@ -21,6 +21,11 @@
 //! to end or cross before p), and they became adjacent at an earlier vertex, where they were
 //! tested. Before p the edges do not cross, so the bottom-to-top order that the binary searches
 //! rely on is consistent.
+//!
+//! The sweep line is a blocked sorted array (blocks of 128 to 256 edges plus an array of block
+//! fences), so an update moves O(B + s / B) words for s edges on the line: nothing for realistic
+//! contours, where a vertical line meets few edges, and little for stars and sideways combs,
+//! where it meets a fixed fraction of all edges.
 //!
 //! The same sweep nests the rings: at the leftmost vertex of a ring, the edge just below it on
 //! the sweep line either bounds a ring containing it (the region just above that edge is inside
@@ -49,9 +54,9 @@ use crate::polygon::Ring;
 /// which problems are reported.
 pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
     let net = RingNet::new(rings);
-    let events = net.sorted_vertices();
-    let mut nesting = Nesting::new(rings.len());
-    match sweep(&net, &events, |_| true, Some(&mut nesting)) {
+    let events = net.sorted_events();
+    let mut nesting = Nesting::new(&net);
+    match sweep(&events, |_| true, Some(&mut nesting)) {
         Outcome::Clean => containment(&nesting),
         Outcome::Touch(a, b) => Err(net.error(first_touching_pair(&net, &events, (a, b)))),
         Outcome::Inconsistent => {
@@ -106,15 +111,6 @@ impl<'a> RingNet<'a> {
         }
     }
 
-    fn prev(&self, v: u32) -> u32 {
-        let r = self.ring_of[v as usize] as usize;
-        if v == self.start[r] {
-            self.start[r + 1] - 1
-        } else {
-            v - 1
-        }
-    }
-
     fn point(&self, v: u32) -> DVec2 {
         self.points[v as usize]
     }
@@ -124,39 +120,61 @@ impl<'a> RingNet<'a> {
         (self.point(e), self.point(self.next(e)))
     }
 
-    /// Edge e as (left, right) endpoints in sweep order.
-    fn swept(&self, e: u32) -> (DVec2, DVec2) {
-        let (a, b) = self.segment(e);
-        if before(a, b) {
-            (a, b)
-        } else {
-            (b, a)
-        }
+    /// Edge e as the sweep sees it.
+    fn edge(&self, e: u32) -> Swept {
+        let (tail, head) = self.segment(e);
+        Swept::new(tail, head, e, self.next(e))
     }
 
-    /// Vertex indices in sweep order.
-    fn sorted_vertices(&self) -> Vec<u32> {
-        let mut keyed: Vec<(u64, u64, u32)> = (0..self.points.len() as u32)
-            .map(|v| {
-                let p = self.point(v);
-                (ordered_bits(p.x), ordered_bits(p.y), v)
+    /// The vertices in sweep order, each with its two edges.
+    fn sorted_events(&self) -> Vec<Event> {
+        // (x key, vertex, ring): the ring rides in what would be padding.
+        let mut keyed: Vec<(u64, u32, u32)> = Vec::with_capacity(self.points.len());
+        for r in 0..self.rings.len() {
+            for v in self.start[r]..self.start[r + 1] {
+                keyed.push((ordered_bits(self.point(v).x), v, r as u32));
+            }
+        }
+        // Sort by x alone, then put runs of equal x in y order.
+        keyed.sort_unstable_by_key(|&(x, _, _)| x);
+        let mut run = 0;
+        while run < keyed.len() {
+            let x = keyed[run].0;
+            let end = run + keyed[run..].iter().take_while(|item| item.0 == x).count();
+            if end - run > 1 {
+                // Replace the x keys of the run by y keys, sort, and restore them.
+                for item in &mut keyed[run..end] {
+                    item.0 = ordered_bits(self.point(item.1).y);
+                }
+                keyed[run..end].sort_unstable_by_key(|&(y, _, _)| y);
+                for item in &mut keyed[run..end] {
+                    item.0 = x;
+                }
+            }
+            run = end;
+        }
+        keyed
+            .into_iter()
+            .map(|(_, v, r)| {
+                let (first, end) = (self.start[r as usize], self.start[r as usize + 1]);
+                let prev = if v == first { end - 1 } else { v - 1 };
+                let next = if v + 1 == end { first } else { v + 1 };
+                Event {
+                    point: self.point(v),
+                    prev_point: self.point(prev),
+                    next_point: self.point(next),
+                    vertex: v,
+                    prev,
+                    next,
+                    ring: r,
+                }
             })
-            .collect();
-        keyed.sort_unstable();
-        keyed.into_iter().map(|(_, _, v)| v).collect()
+            .collect()
     }
 
     /// Whether edges a ≠ b share a point they are not allowed to share (exact).
     fn touch(&self, a: u32, b: u32) -> bool {
-        let (p, q) = self.segment(a);
-        let (r, s) = self.segment(b);
-        if self.next(a) == b {
-            folds_back(p, q, s)
-        } else if self.next(b) == a {
-            folds_back(r, s, q)
-        } else {
-            segments_intersect(p, q, r, s)
-        }
+        touch(&self.edge(a), &self.edge(b))
     }
 
     /// Position of each edge in (ring, input edge) order, and the edge at each position.
@@ -212,6 +230,100 @@ fn ordered_bits(x: f64) -> u64 {
         !bits
     } else {
         bits | 1 << 63
+    }
+}
+
+/// An edge with its endpoints in sweep order, as kept on the sweep line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Swept {
+    left: DVec2,
+    right: DVec2,
+    /// The edge's index.
+    id: u32,
+    /// The index of the edge that follows it in its ring.
+    next: u32,
+    /// Whether the ring traverses the edge from left to right.
+    forward: bool,
+}
+
+impl Swept {
+    fn new(tail: DVec2, head: DVec2, id: u32, next: u32) -> Swept {
+        if before(tail, head) {
+            Swept {
+                left: tail,
+                right: head,
+                id,
+                next,
+                forward: true,
+            }
+        } else {
+            Swept {
+                left: head,
+                right: tail,
+                id,
+                next,
+                forward: false,
+            }
+        }
+    }
+
+    fn tail(&self) -> DVec2 {
+        if self.forward {
+            self.left
+        } else {
+            self.right
+        }
+    }
+
+    fn head(&self) -> DVec2 {
+        if self.forward {
+            self.right
+        } else {
+            self.left
+        }
+    }
+
+    /// Where p lies relative to the edge directed left to right: `CounterClockwise` above.
+    fn side(&self, p: DVec2) -> Orientation {
+        Orientation::of(self.left, self.right, p)
+    }
+}
+
+/// A vertex with what the sweep needs to know about its two edges.
+#[derive(Clone, Copy, Debug)]
+struct Event {
+    point: DVec2,
+    prev_point: DVec2,
+    next_point: DVec2,
+    /// The vertex, also the index of its outgoing edge.
+    vertex: u32,
+    /// The previous vertex, also the index of the incoming edge.
+    prev: u32,
+    /// The next vertex, also the index of the edge after the outgoing one.
+    next: u32,
+    ring: u32,
+}
+
+impl Event {
+    /// The edge from the previous vertex to this one.
+    fn incoming(&self) -> Swept {
+        Swept::new(self.prev_point, self.point, self.prev, self.vertex)
+    }
+
+    /// The edge from this vertex to the next.
+    fn outgoing(&self) -> Swept {
+        Swept::new(self.point, self.next_point, self.vertex, self.next)
+    }
+}
+
+/// Whether two different edges share a point they are not allowed to share (exact).
+fn touch(a: &Swept, b: &Swept) -> bool {
+    if a.next == b.id {
+        folds_back(a.tail(), a.head(), b.head())
+    } else if b.next == a.id {
+        folds_back(b.tail(), b.head(), a.head())
+    } else {
+        segments_intersect(a.left, a.right, b.left, b.right)
     }
 }
 
@@ -274,71 +386,70 @@ struct Nesting {
     /// Whether ring r encloses the region on the left of its edges in ring order.
     inside_on_left: Vec<bool>,
     seen: Vec<bool>,
+    /// First edge of each ring, and the total at the end.
+    start: Vec<u32>,
 }
 
 impl Nesting {
-    fn new(rings: usize) -> Nesting {
+    fn new(net: &RingNet) -> Nesting {
+        let rings = net.rings.len();
         Nesting {
             parent: vec![NO_RING; rings],
             inside_on_left: vec![false; rings],
             seen: vec![false; rings],
+            start: net.start.clone(),
         }
+    }
+
+    fn ring_of(&self, edge: u32) -> usize {
+        self.start.partition_point(|&s| s <= edge) - 1
     }
 }
 
 /// Sweeps the edges for which `present` holds; `nesting`, when given (only with all edges
 /// present), receives the ring nesting of a clean sweep.
 fn sweep(
-    net: &RingNet,
-    events: &[u32],
+    events: &[Event],
     present: impl Fn(u32) -> bool,
     mut nesting: Option<&mut Nesting>,
 ) -> Outcome {
-    let mut status = SweepStatus::new();
-    let mut last: Option<(DVec2, u32)> = None;
-    for &v in events {
-        let p = net.point(v);
-        let incoming = net.prev(v);
-        let outgoing = v;
-        let incident = [incoming, outgoing];
-        let is_incident = |e: u32| e == incoming || e == outgoing;
-        let Some(&first_present) = incident.iter().find(|&&e| present(e)) else {
+    let mut status: SweepStatus<Swept> = SweepStatus::new();
+    let mut last: Option<&Event> = None;
+    for event in events {
+        let p = event.point;
+        let incident = [event.incoming(), event.outgoing()].map(|e| present(e.id).then_some(e));
+        let Some(first_present) = incident.iter().flatten().next().copied() else {
             continue;
         };
 
         // Two vertices at the same point: any edge at one touches any edge at the other.
-        if let Some((q, w)) = last {
-            if q == p {
-                let other = [net.prev(w), w]
+        if let Some(other) = last {
+            if other.point == p {
+                let earlier = [other.incoming(), other.outgoing()]
                     .into_iter()
-                    .find(|&e| present(e))
-                    .expect("only vertices with edges");
-                return verified(net, other, first_present);
+                    .find(|e| present(e.id))
+                    .expect("only vertices with edges are visited");
+                return verified(&earlier, &first_present);
             }
         }
-        last = Some((p, v));
+        last = Some(event);
 
         // Edges through p: those ending here, or an edge touched in its interior.
-        let at = status.partition_point(|t| {
-            let (a, b) = net.swept(t);
-            Orientation::of(a, b, p) == Orientation::CounterClockwise
-        });
+        let at = status.partition_point(|t| t.side(p) == Orientation::CounterClockwise);
         let mut ending = 0;
         let mut cursor = at;
         while let Some(t) = status.at(cursor) {
-            let (a, b) = net.swept(t);
-            if Orientation::of(a, b, p) != Orientation::Collinear {
+            if t.side(p) != Orientation::Collinear {
                 break;
             }
-            if !is_incident(t) {
-                return verified(net, t, first_present);
+            if t.id != event.prev && t.id != event.vertex {
+                return verified(&t, &first_present);
             }
             ending += 1;
             cursor = status.step(cursor);
         }
-        let ends_here = |e: u32| present(e) && before(net.swept(e).0, p);
-        let expected_ending = incident.iter().filter(|&&e| ends_here(e)).count();
-        if ending != expected_ending {
+        let ends_here = |e: &Swept| e.right == p;
+        if ending != incident.iter().flatten().filter(|e| ends_here(e)).count() {
             return Outcome::Inconsistent;
         }
         let mut at = at;
@@ -347,26 +458,23 @@ fn sweep(
         }
 
         // Edges starting at p, bottom to top.
-        let mut starting = [0; 2];
+        let mut starting = [first_present; 2];
         let mut count = 0;
-        for &e in &incident {
-            if present(e) && !ends_here(e) {
-                starting[count] = e;
-                count += 1;
-            }
+        for e in incident.iter().flatten().filter(|e| !ends_here(e)) {
+            starting[count] = *e;
+            count += 1;
         }
         let starting = &mut starting[..count];
-        if let [a, b] = *starting {
-            let far = |e: u32| net.swept(e).1;
-            match Orientation::of(p, far(a), far(b)) {
-                Orientation::Collinear => return verified(net, a, b),
-                Orientation::Clockwise => starting.swap(0, 1),
+        if let [a, b] = starting {
+            match Orientation::of(p, a.right, b.right) {
+                Orientation::Collinear => return verified(a, b),
+                Orientation::Clockwise => std::mem::swap(a, b),
                 Orientation::CounterClockwise => {}
             }
         }
         let below = status.before(at);
         if let Some(nesting) = nesting.as_deref_mut() {
-            let r = net.ring_of[v as usize] as usize;
+            let r = event.ring as usize;
             if !nesting.seen[r] {
                 nesting.seen[r] = true;
                 if starting.len() != 2 {
@@ -374,11 +482,10 @@ fn sweep(
                 }
                 // The ring's inside is the wedge above the lower edge, which the ring traverses
                 // away from p when it is the outgoing edge.
-                nesting.inside_on_left[r] = starting[0] == outgoing;
+                nesting.inside_on_left[r] = starting[0].id == event.vertex;
                 if let Some(t) = below {
-                    let owner = net.ring_of[t as usize] as usize;
-                    let (tail, head) = net.segment(t);
-                    let above_is_inside = before(tail, head) == nesting.inside_on_left[owner];
+                    let owner = nesting.ring_of(t.id);
+                    let above_is_inside = t.forward == nesting.inside_on_left[owner];
                     nesting.parent[r] = if above_is_inside {
                         owner as u32
                     } else {
@@ -391,26 +498,26 @@ fn sweep(
             status.at(at)
         } else {
             let mut lower = below;
-            for &e in starting.iter() {
+            for e in starting.iter() {
                 if let Some(t) = lower {
-                    if net.touch(t, e) {
-                        return Outcome::Touch(t, e);
+                    if touch(&t, e) {
+                        return Outcome::Touch(t.id, e.id);
                     }
                 }
-                at = status.insert_at(at, e);
-                lower = Some(e);
+                at = status.insert_at(at, *e);
+                lower = Some(*e);
             }
             let above = status.at(at);
-            if let (Some(t), Some(&e)) = (above, starting.last()) {
-                if net.touch(e, t) {
-                    return Outcome::Touch(e, t);
+            if let (Some(t), Some(e)) = (above, starting.last()) {
+                if touch(e, &t) {
+                    return Outcome::Touch(e.id, t.id);
                 }
             }
             None
         };
         if let (Some(t), Some(u)) = (below, above) {
-            if net.touch(t, u) {
-                return Outcome::Touch(t, u);
+            if touch(&t, &u) {
+                return Outcome::Touch(t.id, u.id);
             }
         }
     }
@@ -418,9 +525,9 @@ fn sweep(
 }
 
 /// `Touch(a, b)` after confirming it exactly.
-fn verified(net: &RingNet, a: u32, b: u32) -> Outcome {
-    if net.touch(a, b) {
-        Outcome::Touch(a, b)
+fn verified(a: &Swept, b: &Swept) -> Outcome {
+    if touch(a, b) {
+        Outcome::Touch(a.id, b.id)
     } else {
         Outcome::Inconsistent
     }
@@ -428,7 +535,7 @@ fn verified(net: &RingNet, a: u32, b: u32) -> Outcome {
 
 /// The touching pair (e, f), e before f in (ring, input edge) order, with the smallest f and then
 /// the smallest e, given one touching pair `witness`.
-fn first_touching_pair(net: &RingNet, events: &[u32], witness: (u32, u32)) -> (u32, u32) {
+fn first_touching_pair(net: &RingNet, events: &[Event], witness: (u32, u32)) -> (u32, u32) {
     let (rank, by_rank) = net.input_order();
     let (a, b) = witness;
     // Invariant: the edges of rank ≤ hi contain a touching pair; those of rank < lo do not.
@@ -436,7 +543,7 @@ fn first_touching_pair(net: &RingNet, events: &[u32], witness: (u32, u32)) -> (u
     let mut lo = 0;
     while lo < hi {
         let mid = lo + (hi - lo) / 2;
-        match sweep(net, events, |e| rank[e as usize] <= mid, None) {
+        match sweep(events, |e| rank[e as usize] <= mid, None) {
             Outcome::Clean => lo = mid + 1,
             Outcome::Touch(x, y) => hi = rank[x as usize].max(rank[y as usize]),
             Outcome::Inconsistent => {
@@ -544,12 +651,14 @@ fn containment(nesting: &Nesting) -> Result<(), PolygonError> {
 
 /// Edges crossing the sweep line, bottom to top, in blocks of at most 2 × [`BLOCK`] so that an
 /// insertion or removal moves O(√n)-ish memory at worst and searches stay O(log n).
-struct SweepStatus {
+struct SweepStatus<T> {
     /// Never empty; only the sole block may be empty.
-    blocks: Vec<Vec<u32>>,
+    blocks: Vec<Vec<T>>,
+    /// The last element of each non-empty block, contiguous for the block-level search.
+    fences: Vec<T>,
 }
 
-const BLOCK: usize = 256;
+const BLOCK: usize = 128;
 
 /// A position between two elements of a [`SweepStatus`]: before `blocks[block][offset]`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -558,25 +667,18 @@ struct Cursor {
     offset: usize,
 }
 
-impl SweepStatus {
-    fn new() -> SweepStatus {
+impl<T: Copy> SweepStatus<T> {
+    fn new() -> SweepStatus<T> {
         SweepStatus {
             blocks: vec![Vec::new()],
+            fences: Vec::new(),
         }
     }
 
     /// The position after every element for which `below` holds, `below` holding on a prefix.
-    fn partition_point(&self, mut below: impl FnMut(u32) -> bool) -> Cursor {
-        if self.blocks[0].is_empty() {
-            return Cursor {
-                block: 0,
-                offset: 0,
-            };
-        }
-        let block = self
-            .blocks
-            .partition_point(|b| below(*b.last().expect("blocks are not empty")));
-        if block == self.blocks.len() {
+    fn partition_point(&self, mut below: impl FnMut(&T) -> bool) -> Cursor {
+        let block = self.fences.partition_point(&mut below);
+        if block == self.fences.len() {
             let last = self.blocks.len() - 1;
             return Cursor {
                 block: last,
@@ -585,12 +687,12 @@ impl SweepStatus {
         }
         Cursor {
             block,
-            offset: self.blocks[block].partition_point(|&t| below(t)),
+            offset: self.blocks[block].partition_point(below),
         }
     }
 
     /// The element just after `c`.
-    fn at(&self, c: Cursor) -> Option<u32> {
+    fn at(&self, c: Cursor) -> Option<T> {
         match self.blocks[c.block].get(c.offset) {
             Some(&t) => Some(t),
             None => self.blocks.get(c.block + 1).map(|b| b[0]),
@@ -598,7 +700,7 @@ impl SweepStatus {
     }
 
     /// The element just before `c`.
-    fn before(&self, c: Cursor) -> Option<u32> {
+    fn before(&self, c: Cursor) -> Option<T> {
         if c.offset > 0 {
             Some(self.blocks[c.block][c.offset - 1])
         } else if c.block > 0 {
@@ -631,24 +733,38 @@ impl SweepStatus {
                 offset: 0,
             };
         }
-        self.blocks[c.block].remove(c.offset);
-        if self.blocks[c.block].is_empty() && self.blocks.len() > 1 {
-            self.blocks.remove(c.block);
-            if c.block == self.blocks.len() {
-                let last = c.block - 1;
-                return Cursor {
-                    block: last,
-                    offset: self.blocks[last].len(),
-                };
-            }
+        let block = &mut self.blocks[c.block];
+        block.remove(c.offset);
+        if let Some(&last) = block.last() {
+            self.fences[c.block] = last;
+            return c;
+        }
+        self.fences.remove(c.block);
+        if self.blocks.len() == 1 {
+            return c;
+        }
+        self.blocks.remove(c.block);
+        if c.block == self.blocks.len() {
+            let last = c.block - 1;
+            return Cursor {
+                block: last,
+                offset: self.blocks[last].len(),
+            };
         }
         c
     }
 
     /// Inserts `e` at `c`; returns the position just after it.
-    fn insert_at(&mut self, c: Cursor, e: u32) -> Cursor {
+    fn insert_at(&mut self, c: Cursor, e: T) -> Cursor {
         let block = &mut self.blocks[c.block];
         block.insert(c.offset, e);
+        let last = *block.last().expect("just inserted");
+        if self.fences.len() < self.blocks.len() {
+            self.fences.push(last);
+        } else {
+            self.fences[c.block] = last;
+        }
+        let block = &mut self.blocks[c.block];
         if block.len() <= 2 * BLOCK {
             return Cursor {
                 block: c.block,
@@ -656,6 +772,8 @@ impl SweepStatus {
             };
         }
         let tail = block.split_off(BLOCK);
+        self.fences[c.block] = block[BLOCK - 1];
+        self.fences.insert(c.block + 1, last);
         self.blocks.insert(c.block + 1, tail);
         if c.offset < BLOCK {
             Cursor {
@@ -1370,7 +1488,7 @@ mod tests {
     #[test]
     fn sweep_status_matches_a_plain_vector() {
         let mut rng = SplitMix64::new(11);
-        let mut status = SweepStatus::new();
+        let mut status: SweepStatus<u32> = SweepStatus::new();
         let mut model: Vec<u32> = Vec::new();
         for step in 0..20_000u32 {
             let grow = model.len() < 50 || rng.next_u64() % 10 < 6;
@@ -1380,7 +1498,7 @@ mod tests {
                 rng.next_u64() as usize % (model.len() + usize::from(grow))
             };
             // Element i holds i (relabelled below), so partition_point can locate `pos`.
-            let at = status.partition_point(|t| (t as usize) < pos);
+            let at = status.partition_point(|&t| (t as usize) < pos);
             if grow {
                 status.insert_at(at, u32::MAX);
                 model.insert(pos, u32::MAX);
@@ -1393,6 +1511,12 @@ mod tests {
             let flat: Vec<u32> = status.blocks.iter().flatten().copied().collect();
             assert_eq!(flat.len(), model.len(), "step {step}");
             let mut i = 0;
+            let fences: Vec<u32> = status
+                .blocks
+                .iter()
+                .filter_map(|b| b.last().copied())
+                .collect();
+            assert_eq!(status.fences, fences, "step {step}");
             for block in &mut status.blocks {
                 assert!(!block.is_empty() || model.is_empty());
                 assert!(block.len() <= 2 * BLOCK);
@@ -1404,6 +1528,11 @@ mod tests {
             for (i, t) in model.iter_mut().enumerate() {
                 *t = i as u32;
             }
+            status.fences = status
+                .blocks
+                .iter()
+                .filter_map(|b| b.last().copied())
+                .collect();
         }
     }
 }
