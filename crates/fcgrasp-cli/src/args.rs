@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fcgrasp::{KindFilter, PlanOptions, SearchMethod};
+use fcgrasp::{Gripper, KindFilter, PlanOptions, Ranking, SearchMethod};
 
 /// Two-finger force-closure grasps of polygons: for the best edge pairs, one region on each edge
 /// such that any fingertip placement within the two regions holds the object.
@@ -44,13 +44,46 @@ pub struct SearchArgs {
     /// Number of worker threads (default: one per core). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
+    /// Order of the report: width (the paper's: wider regions first), epsilon (larger
+    /// Ferrari–Canny ε first), mu (smaller friction needed first) or offset (grasp axis nearer
+    /// the centroid first). The top K is exact under each order.
+    #[arg(long, value_enum, default_value_t = RankArg::Width)]
+    pub rank: RankArg,
+    #[command(flatten)]
+    pub gripper: GripperArgs,
+    /// Report only grasps that disk fingers of --finger-radius can reach without hitting the
+    /// object.
+    #[arg(long)]
+    pub reachable_only: bool,
+}
+
+/// Gripper limits; unset means unconstrained. Checked by `fcgrasp::Gripper::try_new`.
+#[derive(Debug, Args)]
+pub struct GripperArgs {
+    /// Largest distance between the two contact points: regions are trimmed so that every
+    /// contact pair is at most W apart.
+    #[arg(long, value_name = "W", value_parser = parse_number, allow_negative_numbers = true)]
+    pub max_aperture: Option<f64>,
+    /// Smallest distance between the two contact points.
+    #[arg(long, value_name = "w", value_parser = parse_number, allow_negative_numbers = true)]
+    pub min_aperture: Option<f64>,
+    /// Radius of the disk fingertips, for the reachability check [default: 0, point fingers].
+    #[arg(long, value_name = "r", value_parser = parse_number, allow_negative_numbers = true)]
+    pub finger_radius: Option<f64>,
+    /// Gripper limits from a JSON file {"max_aperture": W, "min_aperture": w,
+    /// "finger_radius": r} (each optional); the flags above override its values.
+    #[arg(long = "gripper", value_name = "FILE.json")]
+    pub gripper_file: Option<PathBuf>,
 }
 
 impl SearchArgs {
-    /// The library's options, reporting the best `top` grasps.
-    pub fn plan_options(&self, top: u32) -> PlanOptions {
+    /// The library's options, reporting the best `top` grasps with the given gripper.
+    pub fn plan_options(&self, top: u32, gripper: Gripper) -> PlanOptions {
         PlanOptions {
             top_k: top as usize,
+            rank: self.rank.ranking(),
+            gripper,
+            reachable_only: self.reachable_only,
             kinds: match self.kind {
                 KindArg::All => KindFilter::All,
                 KindArg::Squeeze => KindFilter::Squeeze,
@@ -148,6 +181,26 @@ pub enum KindArg {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RankArg {
+    Width,
+    Epsilon,
+    Mu,
+    Offset,
+}
+
+impl RankArg {
+    /// The library's ranking.
+    pub fn ranking(self) -> Ranking {
+        match self {
+            RankArg::Width => Ranking::Width,
+            RankArg::Epsilon => Ranking::Epsilon,
+            RankArg::Mu => Ranking::MuRequired,
+            RankArg::Offset => Ranking::AxisOffset,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum FormatArg {
     Text,
     Json,
@@ -156,16 +209,20 @@ pub enum FormatArg {
 /// Default friction coefficient where neither the file nor `--friction` gives one.
 pub const DEFAULT_MU: f64 = 0.5;
 
-fn parse_mu(s: &str) -> Result<f64, String> {
-    let mu: f64 = s
-        .trim()
+/// A number; its range is checked later (gripper limits by `Gripper::try_new`).
+fn parse_number(s: &str) -> Result<f64, String> {
+    s.trim()
         .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
+        .map_err(|_| format!("{s:?} is not a number"))
+}
+
+fn parse_mu(s: &str) -> Result<f64, String> {
+    let mu = parse_number(s)?;
     if mu.is_finite() && mu >= 0.0 {
         Ok(mu)
     } else {
         Err(format!(
-            "the friction coefficient must be finite and non-negative, got {s}"
+            "friction coefficient {s} must be finite and non-negative"
         ))
     }
 }
@@ -206,11 +263,64 @@ mod tests {
         let Command::Plan(args) = cli.command else {
             panic!("plan expected")
         };
-        let opts = args.search.plan_options(args.top);
+        let opts = args.search.plan_options(args.top, Gripper::default());
         assert_eq!(opts.top_k, 3);
         assert_eq!(opts.kinds, KindFilter::Expand);
         assert_eq!(opts.method, SearchMethod::Exhaustive);
+        assert_eq!(opts.rank, Ranking::Width);
+        assert!(!opts.reachable_only);
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--top", "0"]).is_err());
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--threads", "0"]).is_err());
+    }
+
+    #[test]
+    fn gripper_and_rank_options() {
+        let cli = Cli::try_parse_from([
+            "fcgrasp",
+            "demo",
+            "--max-aperture",
+            "5",
+            "--min-aperture",
+            "-1",
+            "--finger-radius",
+            "0.4",
+            "--gripper",
+            "g.json",
+            "--reachable-only",
+            "--rank",
+            "mu",
+        ])
+        .unwrap();
+        let Command::Demo(args) = cli.command else {
+            panic!("demo expected")
+        };
+        let g = &args.search.gripper;
+        assert_eq!(
+            (g.max_aperture, g.min_aperture, g.finger_radius),
+            (Some(5.0), Some(-1.0), Some(0.4))
+        );
+        assert_eq!(
+            g.gripper_file.as_deref(),
+            Some(std::path::Path::new("g.json"))
+        );
+        let opts = args.search.plan_options(6, Gripper::default());
+        assert_eq!(opts.rank, Ranking::MuRequired);
+        assert!(opts.reachable_only);
+        for (name, ranking) in [
+            ("width", Ranking::Width),
+            ("epsilon", Ranking::Epsilon),
+            ("mu", Ranking::MuRequired),
+            ("offset", Ranking::AxisOffset),
+        ] {
+            let cli = Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--rank", name]).unwrap();
+            let Command::Plan(args) = cli.command else {
+                panic!("plan expected")
+            };
+            assert_eq!(args.search.rank.ranking(), ranking);
+        }
+        assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--rank", "best"]).is_err());
+        assert!(
+            Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--max-aperture", "wide"]).is_err()
+        );
     }
 }

@@ -9,6 +9,7 @@ use fcgrasp::{plan, Plan, PlanOptions, Polygon};
 use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
 use crate::demo;
 use crate::error::{CliError, InputError};
+use crate::gripper::resolve_gripper;
 use crate::input::parse_polygon;
 use crate::output::{compact_number_lists, plan_json, plan_text};
 use crate::svg::{render, SvgOptions};
@@ -70,15 +71,19 @@ pub fn stdout_text(text: &str) -> Result<(), CliError> {
         .map_err(CliError::Stdout)
 }
 
-fn note(path: &Path, message: &str) {
+/// Writes `fcgrasp: note: FILE: message` to standard error.
+pub fn note(path: &Path, message: &str) {
     stderr_line(&format!("fcgrasp: note: {}: {message}", path.display()));
 }
 
-/// Plans with the library, in a pool of `--threads` threads if given.
-pub fn run_search(polygon: &Polygon, search: &SearchArgs, top: u32) -> Result<Plan, CliError> {
-    let options: PlanOptions = search.plan_options(top);
-    let result = match search.threads {
-        None => plan(polygon, &options),
+/// Plans with the library, in a pool of `threads` threads if given.
+pub fn run_search(
+    polygon: &Polygon,
+    options: &PlanOptions,
+    threads: Option<u32>,
+) -> Result<Plan, CliError> {
+    let result = match threads {
+        None => plan(polygon, options),
         Some(n) => {
             let threads = n as usize;
             let pool = rayon::ThreadPoolBuilder::new()
@@ -88,7 +93,7 @@ pub fn run_search(polygon: &Polygon, search: &SearchArgs, top: u32) -> Result<Pl
                     threads,
                     message: e.to_string(),
                 })?;
-            pool.install(|| plan(polygon, &options))
+            pool.install(|| plan(polygon, options))
         }
     };
     if result.stats.rejected_by_verification > 0 {
@@ -101,16 +106,18 @@ pub fn run_search(polygon: &Polygon, search: &SearchArgs, top: u32) -> Result<Pl
 }
 
 fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
+    let options = search_options(&args.search, args.top)?;
     let polygon = load_polygon(&args.file, args.friction)?;
-    let result = run_search(&polygon, &args.search, args.top)?;
+    let result = run_search(&polygon, &options, args.search.threads)?;
     let title = args.file.display().to_string();
-    report(&title, &polygon, &result, args.search.format)?;
+    report(&title, &polygon, &result, &options, args.search.format)?;
     if let Some(svg) = &args.svg {
         let picture = render(
             &polygon,
             &result.grasps,
             &SvgOptions {
                 title: &title,
+                search: options,
                 ..SvgOptions::default()
             },
         );
@@ -120,10 +127,11 @@ fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
 }
 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
+    let options = search_options(&args.search, args.top)?;
     let polygon = demo::polygon();
-    let result = run_search(&polygon, &args.search, args.top)?;
+    let result = run_search(&polygon, &options, args.search.threads)?;
     let title = demo::TITLE;
-    report(title, &polygon, &result, args.search.format)?;
+    report(title, &polygon, &result, &options, args.search.format)?;
     let labels = demo::labels();
     let story = demo::story(&polygon, &result.grasps);
     let notes: Vec<&str> = story.notes.iter().map(String::as_str).collect();
@@ -132,6 +140,7 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
         labels: &labels,
         outlines: &story.outlines,
         notes: &notes,
+        search: options,
     };
     write_file(&args.svg, &render(&polygon, &result.grasps, &options))?;
     if args.search.format == FormatArg::Text {
@@ -144,14 +153,22 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// The library's options from the search arguments: the gripper from the flags and the
+/// gripper file, the best `top` grasps.
+fn search_options(search: &SearchArgs, top: u32) -> Result<PlanOptions, CliError> {
+    let gripper = resolve_gripper(&search.gripper)?;
+    Ok(search.plan_options(top, gripper))
+}
+
 fn report(
     title: &str,
     polygon: &Polygon,
     result: &Plan,
+    options: &PlanOptions,
     format: FormatArg,
 ) -> Result<(), CliError> {
     let text = match format {
-        FormatArg::Text => plan_text(title, result, polygon.scale()),
+        FormatArg::Text => plan_text(title, result, polygon.scale(), options),
         FormatArg::Json => {
             let doc = plan_json(result, polygon.notes());
             let pretty = serde_json::to_string_pretty(&doc)

@@ -204,7 +204,7 @@ fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, InputError> {
 
 /// The value of a JSON number as an f64; numbers beyond the f64 range (e.g. `1e999`) become
 /// ±∞, which the polygon check then reports with its ring and vertex or edge.
-fn as_number(value: &Value) -> Option<f64> {
+pub(crate) fn as_number(value: &Value) -> Option<f64> {
     match value {
         Value::Number(n) => Some(
             n.as_f64()
@@ -225,7 +225,7 @@ fn number(value: &Value, what: impl Fn() -> String) -> Result<f64, InputError> {
 }
 
 /// A short description of a JSON value for error messages.
-fn describe(value: &Value) -> String {
+pub(crate) fn describe(value: &Value) -> String {
     match value {
         Value::Null => "null".to_string(),
         Value::Bool(b) => format!("the boolean {b}"),

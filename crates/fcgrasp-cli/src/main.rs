@@ -3,7 +3,9 @@
 //! ```text
 //! fcgrasp plan part.json [--friction MU] [--top K] [--kind squeeze|expand|all]
 //!                        [--format text|json] [--svg OUT.svg] [--exhaustive] [--threads N]
-//! fcgrasp demo
+//!                        [--rank width|epsilon|mu|offset] [--max-aperture W] [--min-aperture w]
+//!                        [--finger-radius r] [--gripper FILE.json] [--reachable-only]
+//! fcgrasp demo [same search options]
 //! fcgrasp generate blob|star|comb|regular --edges N [--seed S] [--holes H] -o OUT.json
 //! ```
 //!
@@ -15,6 +17,7 @@ mod commands;
 mod demo;
 mod error;
 mod generate;
+mod gripper;
 mod input;
 mod output;
 mod svg;

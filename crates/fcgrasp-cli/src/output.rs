@@ -3,7 +3,9 @@
 //! The JSON field names are a contract other tools read:
 //!
 //! ```json
-//! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5, "unique": false,
+//! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5,
+//!              "aperture": 2, "mu_required": 0, "epsilon": 0.2236, "axis_offset": 0,
+//!              "unique": false, "reachable": true, "obstacle": null,
 //!              "contacts": [{"ring": 0, "edge": 0, "region": [[0.25, 0], [0.75, 0]],
 //!                            "point": [0.5, 0], "width": 0.5, "friction": 0.5}, …]}, …],
 //!  "stats": {"edges": 4, "edge_pairs": 6, "pairs_evaluated": 6, "elapsed_ms": 0.01},
@@ -12,12 +14,44 @@
 //!
 //! Ring 0 is the outer ring, ring r ≥ 1 is hole r − 1; `edge` is the input edge (of that ring)
 //! on which the region starts; `region` is [start, end] in the input ring's direction and
-//! `point` its midpoint. Grasps are sorted best first: larger smaller width, then larger larger
-//! width.
+//! `point` its midpoint. Grasps are sorted best first by the `--rank` order: `width` (default)
+//! larger smaller width, then larger larger width; `epsilon` larger ε; `mu` smaller
+//! `mu_required`; `offset` smaller `axis_offset` (ties by the widths).
+//!
+//! Quality measures of the centre grasp (both fingers at the `point`s, **p** and **q**):
+//! * `aperture` = |**q** − **p**|, the finger opening;
+//! * `mu_required`: the smallest friction coefficient, common to both contacts, at which the
+//!   centre pair is force-closure; `null` stands for +∞ (JSON has no infinity), which a reported
+//!   grasp does not have in practice;
+//! * `epsilon`: the Ferrari–Canny L1 measure of two hard fingers with friction: the radius of the
+//!   largest origin-centred ball in the convex hull of the four primitive wrenches
+//!   (f_x, f_y, τ/L), the forces **n** ± μ**u** (unit normal component, cone edges), torques
+//!   τ = (**c** − **o**) × **f** about the area centroid **o**, L the object's largest
+//!   centroid-to-vertex distance (`Polygon::max_radius`). 0 when not force-closure;
+//! * `axis_offset`: the distance from the area centroid to the grasp axis (line **p q**).
+//!
+//! Reachability (`fcgrasp::planar::reach`): fingers are disks of radius r (`--finger-radius`,
+//! 0 = points) centred at **c** − r**n** (outside the material). A squeeze grasp closes along
+//! its axis from the open gripper (`--max-aperture`, or twice the object's size, apart); an
+//! expand grasp opens from the midpoint of its contacts. The grasp is `"reachable": true` when
+//! the disks sweep to both contact points, and to every region end with the other finger at its
+//! point, without touching the object. Otherwise `"reachable": false` and `"obstacle"` names
+//! the first hit: `{"finger": 0 | 1 (index in "contacts"), "ring": r, "edge": k (input edge of
+//! that ring), "point": [x, y] (the point of that edge nearest the finger's path)}`;
+//! `"obstacle"` is `null` for a reachable grasp (always present, so the keys are the same for
+//! every grasp).
+//!
+//! With `--max-aperture` / `--min-aperture` every contact pair of the two regions is within the
+//! limits: the regions are shrunk about their centres by a common factor (conservative: a
+//! narrower but differently placed pair is not searched, and an edge pair whose centre grasp
+//! violates a limit is dropped; see `fcgrasp::planar::aperture`).
 
 use std::fmt::Write as _;
 
-use fcgrasp::{ContactRegion, DVec2, Grasp, Plan, PolygonNote};
+use fcgrasp::planar::reach::Obstacle;
+use fcgrasp::{
+    ContactRegion, DVec2, Grasp, Gripper, Plan, PlanOptions, PolygonNote, Ranking, Reach,
+};
 use serde::Serialize;
 
 /// The sentence printed when the search finds nothing.
@@ -35,8 +69,35 @@ pub struct GraspJson {
     pub kind: &'static str,
     pub min_width: f64,
     pub max_width: f64,
+    pub aperture: f64,
+    /// `None` (JSON `null`) for +∞.
+    pub mu_required: Option<f64>,
+    pub epsilon: f64,
+    pub axis_offset: f64,
     pub unique: bool,
+    pub reachable: bool,
+    /// `None` (JSON `null`) when reachable.
+    pub obstacle: Option<ObstacleJson>,
     pub contacts: [ContactJson; 2],
+}
+
+#[derive(Debug, Serialize)]
+pub struct ObstacleJson {
+    pub finger: usize,
+    pub ring: usize,
+    pub edge: usize,
+    pub point: [f64; 2],
+}
+
+impl From<&Obstacle> for ObstacleJson {
+    fn from(o: &Obstacle) -> ObstacleJson {
+        ObstacleJson {
+            finger: o.finger,
+            ring: o.ring,
+            edge: o.edge,
+            point: xy(o.point),
+        }
+    }
 }
 
 #[derive(Debug, Serialize)]
@@ -80,7 +141,16 @@ impl From<&Grasp> for GraspJson {
             kind: g.kind.as_str(),
             min_width: g.min_width(),
             max_width: g.max_width(),
+            aperture: g.quality.aperture,
+            mu_required: Some(g.quality.mu_required).filter(|m| m.is_finite()),
+            epsilon: g.quality.epsilon,
+            axis_offset: g.quality.axis_offset,
             unique: g.unique,
+            reachable: g.reach.is_reachable(),
+            obstacle: match &g.reach {
+                Reach::Reachable => None,
+                Reach::Blocked(o) => Some(ObstacleJson::from(o)),
+            },
             contacts: [
                 ContactJson::from(&g.contacts[0]),
                 ContactJson::from(&g.contacts[1]),
@@ -190,19 +260,83 @@ fn fmt_point(p: DVec2, scale: f64) -> String {
     format!("({}, {})", fmt_coord(p.x, scale), fmt_coord(p.y, scale))
 }
 
-/// The text report: a title line, the table (two rows per grasp, one per contact) and the stats.
-/// `scale` is the object's size ([`fcgrasp::Polygon::scale`]), for showing coordinates.
-pub fn plan_text(title: &str, plan: &Plan, scale: f64) -> String {
+/// The sentence printed when the search finds nothing: [`NO_GRASP`], and when gripper limits
+/// or `--reachable-only` applied, that they did.
+pub fn no_grasp_sentence(options: &PlanOptions) -> String {
+    let g = &options.gripper;
+    if g.limits_aperture() || options.reachable_only {
+        format!("{NO_GRASP} within the gripper's limits")
+    } else {
+        NO_GRASP.to_string()
+    }
+}
+
+/// The order of the report, for the title line.
+fn ranking_name(rank: Ranking) -> &'static str {
+    match rank {
+        Ranking::Width => "region widths",
+        Ranking::Epsilon => "largest ε",
+        Ranking::MuRequired => "least μ required",
+        Ranking::AxisOffset => "smallest axis offset",
+    }
+}
+
+/// The gripper, for people: `finger radius 0.4, aperture ≤ 5`; `None` for the default.
+pub fn gripper_summary(g: &Gripper) -> Option<String> {
+    let mut parts = Vec::new();
+    if g.finger_radius > 0.0 {
+        parts.push(format!("finger radius {}", fmt_num(g.finger_radius)));
+    } else {
+        parts.push("point fingers".to_string());
+    }
+    match (g.min_aperture.filter(|&w| w > 0.0), g.max_aperture) {
+        (Some(w), Some(big)) => parts.push(format!("aperture {} to {}", fmt_num(w), fmt_num(big))),
+        (Some(w), None) => parts.push(format!("aperture ≥ {}", fmt_num(w))),
+        (None, Some(big)) => parts.push(format!("aperture ≤ {}", fmt_num(big))),
+        (None, None) => {}
+    }
+    (*g != Gripper::default()).then(|| parts.join(", "))
+}
+
+/// `first` or `second`: a finger (0 or 1, the grasp's contact rows) for people.
+pub fn finger_name(finger: usize) -> &'static str {
+    if finger == 0 {
+        "first"
+    } else {
+        "second"
+    }
+}
+
+/// Why a grasp is not reachable, for people: `second finger hits ring 0, edge 5 near (1, 3)`
+/// (first and second as the grasp's contact rows; JSON's `"finger"` 0 and 1).
+pub fn obstacle_text(o: &Obstacle, scale: f64) -> String {
+    format!(
+        "{} finger hits ring {}, edge {} near {}",
+        finger_name(o.finger),
+        o.ring,
+        o.edge,
+        fmt_point(o.point, scale)
+    )
+}
+
+/// The text report: a title line, the table (per grasp one row per contact and a line of
+/// quality measures) and the stats. `scale` is the object's size
+/// ([`fcgrasp::Polygon::scale`]), for showing coordinates.
+pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
-        let _ = writeln!(out, "{title}: {NO_GRASP}");
+        let _ = writeln!(out, "{title}: {}", no_grasp_sentence(options));
     } else {
         let n = plan.grasps.len();
         let _ = writeln!(
             out,
-            "{title}: {n} force-closure grasp{}, best first",
-            if n == 1 { "" } else { "s" }
+            "{title}: {n} force-closure grasp{}, best first by {}",
+            if n == 1 { "" } else { "s" },
+            ranking_name(options.rank)
         );
+        if let Some(g) = gripper_summary(&options.gripper) {
+            let _ = writeln!(out, "gripper: {g}");
+        }
         let _ = writeln!(out);
         let header = [
             "rank",
@@ -266,6 +400,49 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64) -> String {
             }
             s.trim_end().to_string()
         };
+        // The quality line of each grasp, its labelled values aligned across grasps.
+        let quality: Vec<[String; 5]> = plan
+            .grasps
+            .iter()
+            .map(|g| {
+                let q = &g.quality;
+                [
+                    fmt_num(q.aperture),
+                    if q.mu_required.is_finite() {
+                        fmt_num(q.mu_required)
+                    } else {
+                        "∞".to_string()
+                    },
+                    fmt_num(q.epsilon),
+                    fmt_num(q.axis_offset),
+                    match &g.reach {
+                        Reach::Reachable => "yes".to_string(),
+                        Reach::Blocked(o) => format!("no, {}", obstacle_text(o, scale)),
+                    },
+                ]
+            })
+            .collect();
+        let labels = ["aperture", "μ req", "ε", "offset", "reach"];
+        let mut qwidths = [0usize; 5];
+        for cells in &quality {
+            for (w, cell) in qwidths.iter_mut().zip(cells) {
+                *w = (*w).max(cell.chars().count());
+            }
+        }
+        let indent = " ".repeat(widths[0] + 2);
+        let quality_line = |cells: &[String; 5]| {
+            let mut s = indent.clone();
+            for (i, cell) in cells.iter().enumerate() {
+                if i > 0 {
+                    s.push_str("   ");
+                }
+                s.push_str(labels[i]);
+                s.push(' ');
+                s.push_str(cell);
+                s.extend(std::iter::repeat_n(' ', qwidths[i] - cell.chars().count()));
+            }
+            s.trim_end().to_string()
+        };
         let _ = writeln!(out, "{}", line(&header));
         let rule: Vec<String> = widths.iter().map(|&w| "-".repeat(w)).collect();
         let _ = writeln!(
@@ -273,18 +450,27 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64) -> String {
             "{}",
             line(&rule.iter().map(String::as_str).collect::<Vec<_>>())
         );
-        for row in &rows {
+        for (k, row) in rows.iter().enumerate() {
             let _ = writeln!(
                 out,
                 "{}",
                 line(&row.iter().map(String::as_str).collect::<Vec<_>>())
             );
+            if k % 2 == 1 {
+                let _ = writeln!(out, "{}", quality_line(&quality[k / 2]));
+            }
         }
         let _ = writeln!(out);
         let _ = writeln!(
             out,
             "Each fingertip may be placed anywhere in its region (ring 0 = outer boundary, ring r = hole r-1; \
              edge k runs from vertex k to k+1)."
+        );
+        let _ = writeln!(
+            out,
+            "At the points: aperture = finger opening, μ req = least friction that holds, \
+             ε = Ferrari-Canny quality (larger is better), offset = centroid to grasp axis, \
+             reach = whether the fingers get there without hitting the object."
         );
     }
     let s = &plan.stats;
@@ -352,7 +538,7 @@ mod tests {
     #[test]
     fn text_table_has_two_rows_per_grasp() {
         let (_, p) = square_plan();
-        let text = plan_text("square.json", &p, 2.0);
+        let text = plan_text("square.json", &p, 2.0, &PlanOptions::default());
         assert!(
             text.starts_with("square.json: 2 force-closure grasps, best first"),
             "{text}"
@@ -386,6 +572,7 @@ mod tests {
             Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[], 0.0).unwrap();
         let p = plan(&tri, &PlanOptions::default());
         assert!(p.grasps.is_empty());
-        assert!(plan_text("t", &p, 1.0).starts_with(&format!("t: {NO_GRASP}\n")));
+        assert!(plan_text("t", &p, 1.0, &PlanOptions::default())
+            .starts_with(&format!("t: {NO_GRASP}\n")));
     }
 }

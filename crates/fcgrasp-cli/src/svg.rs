@@ -9,14 +9,21 @@
 //!   point without slipping (for squeeze and expand alike: it is the edge's cone);
 //! * for the best grasp, most prominently: arrows for the finger forces and its grasp
 //!   generating cone (GGC, see [`GraspCone`]);
-//! * a legend with μ, the kinds and widths of all grasps and a key to the symbols.
+//! * for every grasp, the fingers as disks of the gripper's radius r at its contact points,
+//!   centred at **c** − r**n** (outside the material; a dot for point fingers), and their
+//!   approach: the sweep of each finger centre to its contact
+//!   ([`fcgrasp::planar::reach::grasp_sweeps`] of the grasp at its points) as a translucent band
+//!   of width 2r, the area the finger passes over (a thin dashed line for r = 0);
+//! * unreachable grasps with grey dashed regions and fingers and a ✗ at the obstacle point;
+//! * a legend with μ, the gripper, the kinds and widths of all grasps and a key to the symbols.
 
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-use fcgrasp::{DVec2, Edge, Grasp, GraspKind, Polygon};
+use fcgrasp::planar::reach::grasp_sweeps;
+use fcgrasp::{DVec2, Edge, Grasp, GraspKind, PlanOptions, Polygon, Ranking, Reach};
 
-use crate::output::{fmt_num, NO_GRASP};
+use crate::output::{finger_name, fmt_num, gripper_summary, no_grasp_sentence};
 
 /// A text placed at a world point (e.g. a vertex name).
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +48,8 @@ pub struct SvgOptions<'a> {
     pub outlines: &'a [Outline],
     /// Extra lines for the legend, below the title.
     pub notes: &'a [&'a str],
+    /// The search's options: the gripper (finger radius, aperture) and the ranking.
+    pub search: PlanOptions,
 }
 
 /// The grasp generating cone of a grasp: the double cone v + (D ∪ −D), where D is the set of
@@ -210,6 +219,14 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         lo = lo.min(*p);
         hi = hi.max(*p);
     }
+    // Room for the finger disks.
+    let radius = options.search.gripper.finger_radius;
+    for g in grasps {
+        for centre in finger_centres(polygon, g, radius).into_iter().flatten() {
+            lo = lo.min(centre - DVec2::splat(radius));
+            hi = hi.max(centre + DVec2::splat(radius));
+        }
+    }
     // A margin in picture units leaves room for the arrows and labels outside the object.
     let size = (hi - lo).max(DVec2::splat((hi - lo).max_element() * 0.05));
     let inner = DRAW_MAX - 2.0 * MARGIN_PX;
@@ -226,7 +243,8 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
     let (draw_w, draw_h) = (span.x * scale, span.y * scale);
 
     let mut legend = String::new();
-    let legend_h = write_legend(&mut legend, polygon, grasps, options, draw_w + 16.0);
+    let dots = radius * scale < FINGER_DOT_PX;
+    let legend_h = write_legend(&mut legend, polygon, grasps, options, draw_w + 16.0, dots);
     let width = draw_w + 16.0 + LEGEND_W;
     let height = draw_h.max(legend_h);
 
@@ -299,9 +317,23 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         .map(|(rank, g)| rank_label_positions(&view, polygon, g, rank == 0, &mut taken))
         .collect();
 
-    // Grasps, worst first so that the best is on top.
+    // Grasps, worst first so that the best is on top; the fingers and their sweeps of all
+    // grasps first, under every grasp's regions and arrows.
+    let _ = writeln!(s, r##"<g class="fingers" clip-path="url(#drawing)">"##);
     for (rank, grasp) in grasps.iter().enumerate().rev() {
-        write_grasp(&mut s, &view, polygon, grasp, rank, &label_positions[rank]);
+        write_fingers(&mut s, &view, polygon, grasp, rank, &options.search);
+    }
+    let _ = writeln!(s, "</g>");
+    for (rank, grasp) in grasps.iter().enumerate().rev() {
+        write_grasp(
+            &mut s,
+            &view,
+            polygon,
+            grasp,
+            rank,
+            &label_positions[rank],
+            radius,
+        );
     }
 
     for label in options.labels {
@@ -414,6 +446,117 @@ fn rank_label_positions(
     out
 }
 
+/// The finger centres **c** − r**n** at the grasp's contact points (`None` for an edge index
+/// the polygon does not have).
+fn finger_centres(polygon: &Polygon, grasp: &Grasp, radius: f64) -> [Option<DVec2>; 2] {
+    let points = grasp.points();
+    [0, 1].map(|k| {
+        let edge = polygon.edges().get(grasp.contacts[k].edge)?;
+        Some(points[k] - radius * edge.normal())
+    })
+}
+
+const UNREACHABLE: &str = "#8a8a8a";
+/// Finger disks smaller than this (in picture units) are drawn as dots in the contact markers.
+const FINGER_DOT_PX: f64 = 4.0;
+
+/// The fingers of `grasp` as disks at its contact points and the bands their centres sweep on
+/// the way there (see the module documentation).
+fn write_fingers(
+    s: &mut String,
+    view: &View,
+    polygon: &Polygon,
+    grasp: &Grasp,
+    rank: usize,
+    search: &PlanOptions,
+) {
+    let best = rank == 0;
+    let reachable = grasp.reach.is_reachable();
+    let col = if reachable { color(rank) } else { UNREACHABLE };
+    let radius = search.gripper.finger_radius;
+    let r_px = radius * view.scale;
+    let _ = writeln!(s, r##"<g class="approach" id="approach-{}">"##, rank + 1);
+    // The sweeps of the grasp at its points (the first two of grasp_sweeps).
+    for sweep in grasp_sweeps(polygon, &search.gripper, grasp).iter().take(2) {
+        let (a, b) = (view.px(sweep.from), view.px(sweep.to));
+        if r_px >= 1.0 {
+            let _ = writeln!(
+                s,
+                r##"<line class="sweep" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="{}" stroke-linecap="round"/>"##,
+                f(a.x),
+                f(a.y),
+                f(b.x),
+                f(b.y),
+                if best && reachable { "0.14" } else { "0.06" },
+                f(2.0 * r_px)
+            );
+        }
+        let _ = writeln!(
+            s,
+            r##"<line class="sweep-centre" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
+            f(a.x),
+            f(a.y),
+            f(b.x),
+            f(b.y),
+            if best { "0.8" } else { "0.5" }
+        );
+    }
+    // Point fingers (or disks smaller than a contact marker) are drawn as dots in the contact
+    // markers, by `write_grasp`.
+    if r_px < FINGER_DOT_PX {
+        let _ = writeln!(s, "</g>");
+        return;
+    }
+    for centre in finger_centres(polygon, grasp, radius).into_iter().flatten() {
+        let c = view.px(centre);
+        // Disks filled lightly (more for the best grasp), unreachable ones as dashed outlines.
+        let (fill_op, stroke_op, dash) = match (reachable, best) {
+            (true, true) => ("0.2", "1", ""),
+            (true, false) => ("0.07", "0.7", ""),
+            (false, _) => ("0", "0.9", r##" stroke-dasharray="4 3""##),
+        };
+        let _ = writeln!(
+            s,
+            r##"<circle class="finger-disk" cx="{}" cy="{}" r="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="{}"{dash}/>"##,
+            f(c.x),
+            f(c.y),
+            f(r_px),
+            if best { "1.6" } else { "1" }
+        );
+    }
+    let _ = writeln!(s, "</g>");
+}
+
+/// A ✗ at the obstacle of an unreachable grasp.
+fn write_obstacle(s: &mut String, view: &View, grasp: &Grasp, rank: usize) {
+    let Reach::Blocked(o) = grasp.reach else {
+        return;
+    };
+    let c = view.px(o.point);
+    let h = if rank == 0 { 7.0 } else { 5.5 };
+    let _ = writeln!(
+        s,
+        r##"<path class="obstacle-halo" d="M{} L{} M{} L{}" stroke="white" stroke-width="5.5" stroke-linecap="round"/>"##,
+        pt(c + DVec2::new(-h, -h)),
+        pt(c + DVec2::new(h, h)),
+        pt(c + DVec2::new(-h, h)),
+        pt(c + DVec2::new(h, -h))
+    );
+    let _ = writeln!(
+        s,
+        r##"<path class="obstacle" d="M{} L{} M{} L{}" stroke="{}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits ring {}, edge {}</title></path>"##,
+        pt(c + DVec2::new(-h, -h)),
+        pt(c + DVec2::new(h, h)),
+        pt(c + DVec2::new(-h, h)),
+        pt(c + DVec2::new(h, -h)),
+        color(rank),
+        rank + 1,
+        finger_name(o.finger),
+        o.ring,
+        o.edge
+    );
+}
+
 fn write_grasp(
     s: &mut String,
     view: &View,
@@ -421,6 +564,7 @@ fn write_grasp(
     grasp: &Grasp,
     rank: usize,
     labels: &[Option<DVec2>; 2],
+    radius: f64,
 ) {
     let best = rank == 0;
     let col = color(rank);
@@ -473,12 +617,18 @@ fn write_grasp(
         if best { "0.95" } else { "0.7" }
     );
 
-    // The regions.
+    // The regions; grey and dashed when the fingers cannot reach them.
+    let reachable = grasp.reach.is_reachable();
+    let (region_col, region_dash) = if reachable {
+        (col, "")
+    } else {
+        (UNREACHABLE, r##" stroke-dasharray="6 4""##)
+    };
     for c in &grasp.contacts {
         let (a, b) = (view.px(c.start), view.px(c.end));
         let _ = writeln!(
             s,
-            r##"<line class="region" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}" stroke-opacity="{}" stroke-linecap="butt"/>"##,
+            r##"<line class="region" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{region_col}" stroke-width="{}" stroke-opacity="{}" stroke-linecap="butt"{region_dash}/>"##,
             f(a.x),
             f(a.y),
             f(b.x),
@@ -494,7 +644,7 @@ fn write_grasp(
                 let (t0, t1) = (e - tick * n, e + tick * n);
                 let _ = writeln!(
                     s,
-                    r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="1.6"/>"##,
+                    r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{region_col}" stroke-width="1.6"/>"##,
                     f(t0.x),
                     f(t0.y),
                     f(t1.x),
@@ -561,6 +711,26 @@ fn write_grasp(
             f(m.x),
             f(m.y)
         );
+        if radius * view.scale < FINGER_DOT_PX {
+            // A point finger (a dot-size disk) at the contact.
+            let centre = polygon
+                .edges()
+                .get(c.edge)
+                .map_or(c.midpoint(), |e| c.midpoint() - radius * e.normal());
+            let d = view.px(centre);
+            let _ = writeln!(
+                s,
+                r##"<circle class="finger-disk" cx="{}" cy="{}" r="{}" fill="{}"/>"##,
+                f(d.x),
+                f(d.y),
+                if best { "2.5" } else { "1.8" },
+                if grasp.reach.is_reachable() {
+                    col
+                } else {
+                    UNREACHABLE
+                }
+            );
+        }
         if let Some(at) = labels.get(k).copied().flatten() {
             let _ = writeln!(
                 s,
@@ -572,6 +742,7 @@ fn write_grasp(
             );
         }
     }
+    write_obstacle(s, view, grasp, rank);
     let _ = writeln!(s, "</g>");
 }
 
@@ -621,6 +792,16 @@ fn friction_summary(polygon: &Polygon) -> String {
     }
 }
 
+/// What the legend's grasp list shows and is sorted by.
+fn rank_heading(rank: Ranking) -> &'static str {
+    match rank {
+        Ranking::Width => "region widths",
+        Ranking::Epsilon => "largest ε; region widths",
+        Ranking::MuRequired => "least μ required; widths",
+        Ranking::AxisOffset => "least axis offset; widths",
+    }
+}
+
 /// Writes the legend at x = `x0`; returns its height.
 fn write_legend(
     s: &mut String,
@@ -628,6 +809,7 @@ fn write_legend(
     grasps: &[Grasp],
     options: &SvgOptions,
     x0: f64,
+    dots: bool,
 ) -> f64 {
     let mut y = 30.0;
     let line = 21.0;
@@ -647,13 +829,17 @@ fn write_legend(
     }
     text(s, x0, y, 13, "normal", "#333", &friction_summary(polygon));
     y += line;
+    if let Some(g) = gripper_summary(&options.search.gripper) {
+        text(s, x0, y, 13, "normal", "#333", &format!("gripper: {g}"));
+        y += line;
+    }
     for part in options.notes.iter().flat_map(|note| wrap_words(note, 48)) {
         text(s, x0, y, 12, "normal", "#333", &part);
         y += line * 0.85;
     }
     y += line * 0.4;
     if grasps.is_empty() {
-        for part in wrap_words(NO_GRASP, 36) {
+        for part in wrap_words(&no_grasp_sentence(&options.search), 36) {
             text(s, x0, y, 14, "bold", BEST, &part);
             y += line;
         }
@@ -665,7 +851,7 @@ fn write_legend(
             13,
             "bold",
             "#111",
-            "grasps, best first (region widths)",
+            &format!("grasps, best first ({})", rank_heading(options.search.rank)),
         );
         y += line;
         for (rank, g) in grasps.iter().enumerate() {
@@ -679,8 +865,14 @@ fn write_legend(
                 f(y - 5.0),
                 if rank == 0 { 8 } else { 5 }
             );
+            let key = match options.search.rank {
+                Ranking::Width => String::new(),
+                Ranking::Epsilon => format!("  ε {}", fmt_num(g.quality.epsilon)),
+                Ranking::MuRequired => format!("  μ req {}", fmt_num(g.quality.mu_required)),
+                Ranking::AxisOffset => format!("  offset {}", fmt_num(g.quality.axis_offset)),
+            };
             let body = format!(
-                "{}  {}  {} / {}{}",
+                "{}  {}  {} / {}{key}{}",
                 rank + 1,
                 g.kind,
                 fmt_num(g.min_width()),
@@ -696,6 +888,23 @@ fn write_legend(
                 "#111",
                 &body,
             );
+            if let Reach::Blocked(o) = g.reach {
+                y += line * 0.8;
+                text(
+                    s,
+                    x0 + 44.0,
+                    y,
+                    12,
+                    "normal",
+                    "#555",
+                    &format!(
+                        "✗ unreachable: {} finger hits ring {}, edge {}",
+                        finger_name(o.finger),
+                        o.ring,
+                        o.edge
+                    ),
+                );
+            }
             y += line;
         }
     }
@@ -704,17 +913,31 @@ fn write_legend(
         let _ = writeln!(s, "</g>");
         return y + 10.0;
     }
-    let key: [(&str, &str); 9] = [
+    let mut key: Vec<(&str, &str)> = vec![
         ("region", "contact region: a fingertip anywhere on it"),
         ("finger", "finger force (black: grasp 1)"),
         ("cone", "friction cone (half-angle atan μ)"),
         ("axis", "grasp axis between the contact points"),
         ("ggc", "grasp generating cone of grasp 1"),
+    ];
+    if dots {
+        key.push(("dot", "finger (a point, in the contact marker)"));
+        key.push(("sweep", "approach: path of the finger to its contact"));
+    } else {
+        key.push(("disk", "finger (disk of the finger radius)"));
+        key.push(("band", "approach: path of the finger centre, band"));
+        key.push(("", "    = area the finger passes over"));
+    }
+    if grasps.iter().any(|g| !g.reach.is_reachable()) {
+        key.push(("unreachable", "unreachable: a finger would hit the"));
+        key.push(("", "    object at ✗ on its way to the contact"));
+    }
+    key.extend([
         ("", "squeeze: fingers press towards each other"),
         ("", "expand: fingers press apart (e.g. in a hole)"),
         ("", "not unique: on parallel edges both regions may"),
         ("", "    shift together by the same amount"),
-    ];
+    ]);
     for (symbol, body) in key {
         let (a, b) = (DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0));
         match symbol {
@@ -768,6 +991,57 @@ fn write_legend(
                     pt(DVec2::new(x0, y + 2.0)),
                     pt(DVec2::new(x0, y - 12.0)),
                     pt(DVec2::new(x0, y - 12.0)),
+                );
+            }
+            "disk" => {
+                let _ = writeln!(
+                    s,
+                    r##"<circle cx="{}" cy="{}" r="8" fill="{BEST}" fill-opacity="0.22" stroke="{BEST}" stroke-width="1.6"/>"##,
+                    f(x0 + 11.0),
+                    f(y - 5.0)
+                );
+            }
+            "dot" => {
+                let _ = writeln!(
+                    s,
+                    r##"<circle cx="{x}" cy="{y}" r="5" fill="white" stroke="{BEST}" stroke-width="2"/><circle cx="{x}" cy="{y}" r="2.5" fill="{BEST}"/>"##,
+                    x = f(x0 + 11.0),
+                    y = f(y - 5.0)
+                );
+            }
+            "sweep" | "band" => {
+                let band = if symbol == "band" {
+                    format!(
+                        r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-opacity="0.16" stroke-width="12" stroke-linecap="round"/>"##,
+                        f(a.x + 6.0),
+                        f(a.y),
+                        f(b.x - 6.0),
+                        f(b.y)
+                    )
+                } else {
+                    String::new()
+                };
+                let _ = writeln!(
+                    s,
+                    r##"{band}<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-opacity="0.8" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x),
+                    f(b.y)
+                );
+            }
+            "unreachable" => {
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{UNREACHABLE}" stroke-width="6" stroke-dasharray="6 4"/><path d="M{} L{} M{} L{}" stroke="{BEST}" stroke-width="2.6" stroke-linecap="round"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x),
+                    f(b.y),
+                    pt(DVec2::new(x0 + 5.0, y - 11.0)),
+                    pt(DVec2::new(x0 + 17.0, y + 1.0)),
+                    pt(DVec2::new(x0 + 5.0, y + 1.0)),
+                    pt(DVec2::new(x0 + 17.0, y - 11.0))
                 );
             }
             _ => {}

@@ -355,8 +355,28 @@ fn json_report_of_a_square() {
     for g in grasps {
         assert_eq!(
             keys(g),
-            ["contacts", "kind", "max_width", "min_width", "unique"]
+            [
+                "aperture",
+                "axis_offset",
+                "contacts",
+                "epsilon",
+                "kind",
+                "max_width",
+                "min_width",
+                "mu_required",
+                "obstacle",
+                "reachable",
+                "unique"
+            ]
         );
+        // Centre grasp across opposite sides through the centre: opening 2, no friction
+        // needed, axis through the centroid; point fingers reach it.
+        assert!((g["aperture"].as_f64().unwrap() - 2.0).abs() < 1e-12, "{g}");
+        assert!(g["mu_required"].as_f64().unwrap().abs() < 1e-12, "{g}");
+        assert!(g["axis_offset"].as_f64().unwrap().abs() < 1e-12, "{g}");
+        assert!(g["epsilon"].as_f64().unwrap() > 0.0, "{g}");
+        assert_eq!(g["reachable"], true);
+        assert_eq!(g["obstacle"], Value::Null);
         assert_eq!(g["kind"], "squeeze");
         // Opposite sides of a square: the fingers may slip by μ·side.
         assert!(
@@ -995,7 +1015,8 @@ fn closed_stdout_is_not_a_panic() {
 
 #[test]
 fn extreme_scales_give_finite_pictures_and_readable_tables() {
-    for (name, s) in [("huge", 1e150), ("tiny", 1e-150)] {
+    // Near the supported range: |x| ≤ 1e120 and object size ≥ 1e-120.
+    for (name, s) in [("huge", 1e119), ("tiny", 1e-119)] {
         let dir = scratch(&format!("scale_{name}"));
         let ring = format!("[[{m},{m}],[{s},{m}],[{s},{s}],[{m},{s}]]", m = -s);
         let file = write(
