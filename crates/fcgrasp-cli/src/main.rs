@@ -19,6 +19,7 @@ mod error;
 mod generate;
 mod gripper;
 mod input;
+mod mesh_io;
 mod output;
 mod svg;
 

@@ -1,0 +1,454 @@
+//! Readers on hand-written files of every format, error paths, and the polyhedra geomview
+//! ships (read from /usr/share/geomview when the Debian package is installed).
+
+use std::path::{Path, PathBuf};
+
+use fcgrasp::spatial::{
+    plan_faces, verify_spatial_grasp, FaceOptions, FaceSet, MeshError, MeshFriction, MeshNote,
+    MeshOptions, SpatialPlanOptions,
+};
+use fcgrasp::{KindFilter, SearchMethod};
+
+use super::*;
+
+const CUBE_V: [[f64; 3]; 8] = [
+    [0.0, 0.0, 0.0],
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 0.0, 1.0],
+    [0.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0],
+];
+/// Outward quads (counter-clockwise seen from outside).
+const CUBE_Q: [[usize; 4]; 6] = [
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
+];
+
+fn parse(text: &[u8], format: MeshFormat) -> Result<RawTriangles, MeshReadError> {
+    parse_triangles(text, format, Path::new("test.mesh"))
+}
+
+fn validate(raw: RawTriangles) -> Result<TriangleMesh, MeshError> {
+    TriangleMesh::try_new(raw.positions, raw.triangles, MeshOptions::default())
+}
+
+fn best_width(mesh: &TriangleMesh, mu: f64) -> f64 {
+    let faces = FaceSet::build(
+        mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(mu),
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap();
+    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    plan.grasps[0].min_width()
+}
+
+fn off_cube(header: &str, extra: &str) -> String {
+    let mut s = format!("# a cube\n{header}\n8 6 12\n");
+    for v in CUBE_V {
+        s += &format!("{} {} {} {extra}\n", v[0], v[1], v[2]);
+    }
+    for q in CUBE_Q {
+        s += &format!("4 {} {} {} {}  # quad\n", q[0], q[1], q[2], q[3]);
+    }
+    s
+}
+
+#[test]
+fn off_cube_with_quads_comments_and_colours() {
+    for (header, extra) in [("OFF", ""), ("COFF", "0.1 0.2 0.3 1.0"), ("NOFF", "0 0 1")] {
+        let raw = parse(off_cube(header, extra).as_bytes(), MeshFormat::Off).unwrap();
+        assert_eq!(raw.triangles.len(), 12);
+        assert_eq!(raw.source_face, vec![0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5]);
+        let mesh = validate(raw).unwrap();
+        assert!(mesh.notes().is_empty());
+        assert!((best_width(&mesh, 0.5) - 0.5).abs() < 1e-9);
+    }
+    // Counts on the header line.
+    let same_line = off_cube("OFF", "").replace("OFF\n8 6 12", "OFF 8 6 12");
+    assert_eq!(
+        parse(same_line.as_bytes(), MeshFormat::Off)
+            .unwrap()
+            .triangles
+            .len(),
+        12
+    );
+    // The keyword is optional.
+    let bare = off_cube("OFF", "").replace("OFF\n", "");
+    assert_eq!(
+        parse(bare.as_bytes(), MeshFormat::Off)
+            .unwrap()
+            .triangles
+            .len(),
+        12
+    );
+}
+
+#[test]
+fn off_errors_name_the_line_or_face() {
+    let e = parse(b"4OFF\n1 0 0\n0 0 0 0\n", MeshFormat::Off)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 1") && e.contains("3-D"), "{e}");
+    let e = parse(b"appearance { }\nOFF\n", MeshFormat::Off)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 1") && e.contains("OFF"), "{e}");
+    let bad = off_cube("OFF", "").replace("4 1 3 7 5", "4 1 3 7 9");
+    let e = parse(bad.as_bytes(), MeshFormat::Off).unwrap_err();
+    assert!(matches!(e, MeshReadError::Face { face: 5, .. }), "{e}");
+    assert!(e.to_string().contains("out of range"), "{e}");
+    let short = off_cube("OFF", "");
+    let cut = &short[..short.len() - 40];
+    let e = parse(cut.as_bytes(), MeshFormat::Off)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("ends after"), "{e}");
+    let e = parse(b"OFF\n1 1 0\n0 0 x\n1 0\n", MeshFormat::Off)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 3") && e.contains("vertex 0"), "{e}");
+}
+
+#[test]
+fn obj_with_split_vertices_is_welded() {
+    // Each face has its own four vertices, as exporters write at normal seams.
+    let mut s = String::from("o cube\n");
+    let mut next = 1;
+    for q in CUBE_Q {
+        for &i in &q {
+            let v = CUBE_V[i];
+            s += &format!("v {} {} {}\n", v[0], v[1], v[2]);
+        }
+        s += "vn 0 0 1\n";
+        s += &format!(
+            "f {}//1 {}//1 {}//1 {}//1\n",
+            next,
+            next + 1,
+            next + 2,
+            next + 3
+        );
+        next += 4;
+    }
+    let raw = parse(s.as_bytes(), MeshFormat::Obj).unwrap();
+    assert_eq!(raw.positions.len(), 24);
+    assert_eq!(raw.triangles.len(), 12);
+    let mesh = validate(raw).unwrap();
+    assert_eq!(mesh.positions().len(), 8);
+    assert!(matches!(
+        mesh.notes()[0],
+        MeshNote::Welded {
+            before: 24,
+            after: 8
+        }
+    ));
+    assert!((best_width(&mesh, 0.3) - 0.3).abs() < 1e-9);
+    let e = parse(b"v 0 0 0\nf 1 2 3\n", MeshFormat::Obj)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("test.mesh"), "{e}");
+}
+
+fn stl_triangles() -> Vec<[[f32; 3]; 3]> {
+    CUBE_Q
+        .iter()
+        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
+        .map(|t| t.map(|i| CUBE_V[i].map(|c| c as f32)))
+        .collect()
+}
+
+fn binary_stl(tris: &[[[f32; 3]; 3]]) -> Vec<u8> {
+    let mut b = vec![0u8; 80];
+    b[..5].copy_from_slice(b"solid"); // binary files may start with "solid" too
+    b.extend((tris.len() as u32).to_le_bytes());
+    for t in tris {
+        b.extend([0f32; 3].iter().flat_map(|c| c.to_le_bytes()));
+        for v in t {
+            b.extend(v.iter().flat_map(|c| c.to_le_bytes()));
+        }
+        b.extend([0u8, 0]);
+    }
+    b
+}
+
+#[test]
+fn stl_ascii_and_binary() {
+    let tris = stl_triangles();
+    let mut ascii = String::from("solid cube\n");
+    for t in &tris {
+        ascii += "facet normal 0 0 0\n outer loop\n";
+        for v in t {
+            ascii += &format!("  vertex {} {} {}\n", v[0], v[1], v[2]);
+        }
+        ascii += " endloop\nendfacet\n";
+    }
+    ascii += "endsolid cube\n";
+    for bytes in [ascii.into_bytes(), binary_stl(&tris)] {
+        let raw = parse(&bytes, MeshFormat::Stl).unwrap();
+        assert_eq!(raw.triangles.len(), 12);
+        let mesh = validate(raw).unwrap();
+        assert!(mesh.shells()[0].closed);
+        assert!((best_width(&mesh, 0.5) - 0.5).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn stl_error_paths() {
+    let full = binary_stl(&stl_triangles());
+    let e = parse(&full[..full.len() - 30], MeshFormat::Stl)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("truncated") && e.contains("12 triangles") && e.contains("11 complete"),
+        "{e}"
+    );
+    let e = parse(&full[..50], MeshFormat::Stl).unwrap_err().to_string();
+    assert!(e.contains("truncated"), "{e}");
+    assert!(matches!(
+        parse(b"", MeshFormat::Stl),
+        Err(MeshReadError::EmptyFile { .. })
+    ));
+    assert!(matches!(
+        parse(b"  \n", MeshFormat::Off),
+        Err(MeshReadError::EmptyFile { .. })
+    ));
+    // Zero triangles.
+    let e = parse(&binary_stl(&[]), MeshFormat::Stl).unwrap_err();
+    assert!(matches!(e, MeshReadError::NoTriangles { .. }), "{e}");
+}
+
+#[test]
+fn ply_ascii_and_binary() {
+    let header = |format: &str| {
+        format!(
+            "ply\nformat {format} 1.0\ncomment cube\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n"
+        )
+    };
+    let mut ascii = header("ascii");
+    for v in CUBE_V {
+        ascii += &format!("{} {} {} 255\n", v[0], v[1], v[2]);
+    }
+    for q in CUBE_Q {
+        ascii += &format!("4 {} {} {} {}\n", q[0], q[1], q[2], q[3]);
+    }
+    let mut binary = header("binary_little_endian").into_bytes();
+    for v in CUBE_V {
+        for c in v {
+            binary.extend((c as f32).to_le_bytes());
+        }
+        binary.push(255);
+    }
+    for q in CUBE_Q {
+        binary.push(4);
+        for i in q {
+            binary.extend((i as i32).to_le_bytes());
+        }
+    }
+    for bytes in [ascii.clone().into_bytes(), binary.clone()] {
+        let raw = parse(&bytes, MeshFormat::Ply).unwrap();
+        assert_eq!(raw.triangles.len(), 12);
+        let mesh = validate(raw).unwrap();
+        assert!((best_width(&mesh, 0.5) - 0.5).abs() < 1e-9);
+    }
+    let e = parse(&binary[..binary.len() - 3], MeshFormat::Ply)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("truncated") && e.contains("face 5"), "{e}");
+    let bad = ascii.replace("4 1 3 7 5", "4 1 3 7 8");
+    assert!(matches!(
+        parse(bad.as_bytes(), MeshFormat::Ply),
+        Err(MeshReadError::Face { face: 5, .. })
+    ));
+}
+
+#[test]
+fn invalid_meshes_are_rejected_with_the_mesh_error() {
+    // Open: a cube without its top; non-manifold: an extra fin; inverted: all faces reversed.
+    let open: String = off_cube("OFF", "")
+        .replace("8 6 12", "8 5 12")
+        .replace("4 4 5 7 6  # quad\n", "");
+    let dir = std::env::temp_dir().join(format!("fcgrasp-mesh-io-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| -> PathBuf {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let p = write("open.off", &open);
+    let e = load_mesh(&p, MeshOptions::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            MeshReadError::Invalid {
+                source: MeshError::OpenEdge { .. },
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("open.off") && e.to_string().contains("--allow-open"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("file face"), "{e}");
+    let m = load_mesh(
+        &p,
+        MeshOptions {
+            allow_open: true,
+            ..MeshOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(!m.shells()[0].closed);
+
+    let fin = off_cube("OFF", "").replace("8 6 12", "9 7 12").replacen(
+        "4 0 2 3 1",
+        "0.5 -1 0.5\n4 0 2 3 1",
+        1,
+    ) + "3 0 1 8\n";
+    let e = load_mesh(&write("fin.off", &fin), MeshOptions::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            MeshReadError::Invalid {
+                source: MeshError::NonManifoldEdge { .. },
+                ..
+            }
+        ),
+        "{e}"
+    );
+
+    let mut inverted = String::from("OFF\n8 6 12\n");
+    for v in CUBE_V {
+        inverted += &format!("{} {} {}\n", v[0], v[1], v[2]);
+    }
+    for q in CUBE_Q {
+        inverted += &format!("4 {} {} {} {}\n", q[3], q[2], q[1], q[0]);
+    }
+    let m = load_mesh(&write("inverted.off", &inverted), MeshOptions::default()).unwrap();
+    assert_eq!(m.notes(), &[MeshNote::Flipped { shell: 0 }]);
+    assert!((best_width(&m, 0.5) - 0.5).abs() < 1e-9);
+
+    let e = load_mesh(&write("empty.stl", ""), MeshOptions::default()).unwrap_err();
+    assert!(
+        matches!(e, MeshReadError::EmptyFile { .. }) && e.to_string().contains("empty.stl"),
+        "{e}"
+    );
+    let e = load_mesh(&dir.join("missing.obj"), MeshOptions::default()).unwrap_err();
+    assert!(
+        matches!(e, MeshReadError::Io { .. }) && e.to_string().contains("missing.obj"),
+        "{e}"
+    );
+    assert!(matches!(
+        load_mesh(Path::new("x.dxf"), MeshOptions::default()),
+        Err(MeshReadError::UnknownFormat { .. })
+    ));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+fn off_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut entries: Vec<_> = entries.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            off_files(&p, out);
+        } else if p.extension().is_some_and(|e| e == "off") {
+            out.push(p);
+        }
+    }
+}
+
+/// The polyhedra of the Debian package `geomview` (installed by `.ci/run`).
+#[test]
+fn geomview_polyhedra() {
+    let root = Path::new("/usr/share/geomview");
+    if !root.exists() {
+        eprintln!("skipped: /usr/share/geomview is missing (apt-get install geomview)");
+        return;
+    }
+    let mut files = Vec::new();
+    off_files(root, &mut files);
+    assert!(files.len() >= 10, "{files:?}");
+    let mut planned = Vec::new();
+    for path in &files {
+        match load_mesh(path, MeshOptions::default()) {
+            Err(e) => {
+                // Every failure is a clear, located message, never a panic.
+                let msg = e.to_string();
+                assert!(msg.starts_with(&path.display().to_string()), "{msg}");
+                eprintln!("{msg}");
+            }
+            Ok(mesh) => {
+                let faces = FaceSet::build(
+                    &mesh,
+                    &FaceOptions {
+                        friction: MeshFriction::Uniform(0.5),
+                        ..FaceOptions::default()
+                    },
+                )
+                .unwrap();
+                let opts = |method| SpatialPlanOptions {
+                    top_k: 10,
+                    kinds: KindFilter::All,
+                    method,
+                };
+                let pruned = plan_faces(&faces, &opts(SearchMethod::Pruned));
+                let full = plan_faces(&faces, &opts(SearchMethod::Exhaustive));
+                assert_eq!(pruned.grasps, full.grasps, "{}", path.display());
+                for g in &pruned.grasps {
+                    assert_eq!(verify_spatial_grasp(&faces, g), Ok(()));
+                }
+                eprintln!(
+                    "{}: {} triangles, {} faces, {} grasps, best {:.4}",
+                    path.display(),
+                    mesh.triangles().len(),
+                    faces.faces.len(),
+                    pruned.grasps.len(),
+                    pruned.grasps.first().map_or(0.0, |g| g.min_width())
+                );
+                planned.push((
+                    path.file_name().unwrap().to_string_lossy().to_string(),
+                    faces,
+                    pruned,
+                ));
+            }
+        }
+    }
+    let get = |name: &str| {
+        planned
+            .iter()
+            .find(|p| p.0 == name)
+            .unwrap_or_else(|| panic!("{name} did not load"))
+    };
+    // cube.off: a rotated cube of edge 2·1.632993/√2 = 2.309401: opposite faces, width μ·edge.
+    let (_, faces, plan) = get("cube.off");
+    assert_eq!(faces.faces.len(), 6);
+    assert_eq!(plan.grasps.len(), 3);
+    for g in &plan.grasps {
+        assert!(
+            (g.min_width() - 0.5 * 2.309401).abs() < 1e-5,
+            "{}",
+            g.min_width()
+        );
+    }
+    // The other Platonic solids: dodecahedron and icosahedron have parallel opposite faces,
+    // the tetrahedron has no pair within 2·atan 0.5 ≈ 53° of opposite.
+    for name in ["dodec.off", "icosa.off", "octa.off"] {
+        let (_, faces, plan) = get(name);
+        assert!(!plan.grasps.is_empty(), "{name}");
+        assert!(faces.faces.len() >= 8);
+    }
+    assert!(get("tetra.off").2.grasps.is_empty());
+}
