@@ -67,5 +67,35 @@ fn degenerate_families(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, blobs, blobs_with_holes, degenerate_families);
+fn rejected(c: &mut Criterion) {
+    // A 10⁵-edge blob with vertex 0 moved beyond the far side: its edges cross the contour, and
+    // finding the first offending pair in input order takes a binary search of sweeps.
+    let mut blob = NoisyBlob::new(100_000, 3).generate().expect("n ≥ 3");
+    blob.outer[0] = -1.5 * blob.outer[0];
+    let mut group = c.benchmark_group("try_new/rejected_noisy_blob");
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(3));
+    let Err(err) = Polygon::try_new(blob.outer.clone(), vec![], Friction::Uniform(0.5)) else {
+        panic!("the bent blob must be rejected");
+    };
+    eprintln!("rejected blob: {err}");
+    group.bench_function("100000", |b| {
+        b.iter_batched(
+            || blob.clone(),
+            |s| Polygon::try_new(s.outer, s.holes, Friction::Uniform(0.5)).err(),
+            BatchSize::LargeInput,
+        )
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    blobs,
+    blobs_with_holes,
+    degenerate_families,
+    rejected
+);
 criterion_main!(benches);
