@@ -102,7 +102,11 @@ const WIDTH_REL: f64 = 1e-9;
 ///
 /// For crossing pairs (`crossing`), both kinds may exist; the closed form returns the better, so
 /// it is compared with the LP's best over both kinds.
-fn compare_pair(e1: &Edge, e2: &Edge, crossing: bool) -> Result<Option<GraspKind>, TestCaseError> {
+fn compare_pair(
+    e1: &Edge,
+    e2: &Edge,
+    crossing: bool,
+) -> Result<Option<(GraspKind, TheoremCase)>, TestCaseError> {
     let scale = pair_scale(e1, e2);
     let tol = MIN_WIDTH_REL * scale;
     let closed = solve_edge_pair(e1, e2, tol);
@@ -202,7 +206,15 @@ fn compare_pair(e1: &Edge, e2: &Edge, crossing: bool) -> Result<Option<GraspKind
                 "closed-form regions {c:?} fail: {}",
                 regions.unwrap_err()
             );
-            Ok(Some(c.kind))
+            // Which case of Theorem 2 the optimum is: both edges whole (1), one whole (2, 3),
+            // neither (4a, 4b).
+            let whole = |(x0, x1): (f64, f64), e: &Edge| x1 - x0 >= e.length * (1.0 - 1e-12);
+            let case = match (whole(c.intervals[0], e1), whole(c.intervals[1], e2)) {
+                (true, true) => TheoremCase::BothWhole,
+                (false, false) => TheoremCase::NeitherWhole,
+                _ => TheoremCase::OneWhole,
+            };
+            Ok(Some((c.kind, case)))
         }
     }
 }
@@ -474,6 +486,17 @@ struct Outcomes {
     none: usize,
     squeeze: usize,
     expand: usize,
+    /// Grasps by case of Theorem 2: both regions whole edges, one, neither.
+    both_whole: usize,
+    one_whole: usize,
+    neither_whole: usize,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum TheoremCase {
+    BothWhole,
+    OneWhole,
+    NeitherWhole,
 }
 
 /// Runs `compare_pair` on `cases` pairs from `strategy` and returns what happened.
@@ -505,8 +528,17 @@ fn run_pairs_of(
         let mut o = outcomes.borrow_mut();
         match kind {
             None => o.none += 1,
-            Some(GraspKind::Squeeze) => o.squeeze += 1,
-            Some(GraspKind::Expand) => o.expand += 1,
+            Some((kind, case)) => {
+                match kind {
+                    GraspKind::Squeeze => o.squeeze += 1,
+                    GraspKind::Expand => o.expand += 1,
+                }
+                match case {
+                    TheoremCase::BothWhole => o.both_whole += 1,
+                    TheoremCase::OneWhole => o.one_whole += 1,
+                    TheoremCase::NeitherWhole => o.neither_whole += 1,
+                }
+            }
         }
         Ok(())
     });
@@ -521,9 +553,13 @@ fn run_pairs_of(
 #[test]
 fn closed_form_matches_lp_on_generic_pairs() {
     let o = run_pairs("generic", generic_pair(), 20000);
-    // The sample must exercise both kinds and the no-grasp branches.
+    // The sample must exercise both kinds, the no-grasp branches and every case of Theorem 2.
     assert!(
         o.squeeze > 1500 && o.expand > 1500 && o.none > 1500,
+        "{o:?}"
+    );
+    assert!(
+        o.both_whole > 30 && o.one_whole > 150 && o.neither_whole > 2000,
         "{o:?}"
     );
 }
@@ -532,6 +568,8 @@ fn closed_form_matches_lp_on_generic_pairs() {
 fn closed_form_matches_lp_on_pairs_of_very_different_lengths() {
     let o = run_pairs("lopsided", lopsided_pair(), 5000);
     assert!(o.squeeze > 500 && o.expand > 500 && o.none > 500, "{o:?}");
+    // A short edge often fits whole into the cone: cases (1), (2) and (3) of Theorem 2.
+    assert!(o.both_whole > 20 && o.one_whole > 300, "{o:?}");
 }
 
 #[test]
