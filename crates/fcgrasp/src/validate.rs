@@ -69,13 +69,12 @@ pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
     }
 }
 
-/// All rings' vertices in one array; edge e runs from vertex e to the next vertex of its ring.
+/// All rings' vertices numbered consecutively, ring after ring; edge e runs from vertex e to
+/// the next vertex of its ring.
 struct RingNet<'a> {
     rings: &'a [Ring],
-    points: Vec<DVec2>,
     /// `start[r]` … `start[r + 1]` are the vertices (and edges) of ring r.
     start: Vec<u32>,
-    ring_of: Vec<u32>,
 }
 
 /// Marks "no ring" in parent links.
@@ -85,25 +84,26 @@ impl<'a> RingNet<'a> {
     fn new(rings: &'a [Ring]) -> RingNet<'a> {
         let total: usize = rings.iter().map(Ring::len).sum();
         assert!(total < u32::MAX as usize, "more than 2³² − 1 edges");
-        let mut points = Vec::with_capacity(total);
-        let mut ring_of = Vec::with_capacity(total);
         let mut start = Vec::with_capacity(rings.len() + 1);
-        for (r, ring) in rings.iter().enumerate() {
-            start.push(points.len() as u32);
-            points.extend_from_slice(&ring.points);
-            ring_of.extend(std::iter::repeat(r as u32).take(ring.len()));
+        start.push(0);
+        for ring in rings {
+            start.push(start.last().copied().unwrap_or(0) + ring.len() as u32);
         }
-        start.push(points.len() as u32);
-        RingNet {
-            rings,
-            points,
-            start,
-            ring_of,
-        }
+        RingNet { rings, start }
+    }
+
+    fn len(&self) -> u32 {
+        self.start[self.rings.len()]
+    }
+
+    /// The ring of vertex (or edge) v and v's index in it.
+    fn locate(&self, v: u32) -> (usize, usize) {
+        let r = self.start.partition_point(|&s| s <= v) - 1;
+        (r, (v - self.start[r]) as usize)
     }
 
     fn next(&self, v: u32) -> u32 {
-        let r = self.ring_of[v as usize] as usize;
+        let (r, _) = self.locate(v);
         if v + 1 == self.start[r + 1] {
             self.start[r]
         } else {
@@ -112,7 +112,8 @@ impl<'a> RingNet<'a> {
     }
 
     fn point(&self, v: u32) -> DVec2 {
-        self.points[v as usize]
+        let (r, k) = self.locate(v);
+        self.rings[r].points[k]
     }
 
     /// Edge e as (tail, head) in ring order.
@@ -128,15 +129,21 @@ impl<'a> RingNet<'a> {
 
     /// The vertices in sweep order, each with its two edges.
     fn sorted_events(&self) -> Vec<Event> {
-        // (x key, vertex, ring): the ring rides in what would be padding.
-        let mut keyed: Vec<(u64, u32, u32)> = Vec::with_capacity(self.points.len());
-        for r in 0..self.rings.len() {
-            for v in self.start[r]..self.start[r + 1] {
-                keyed.push((ordered_bits(self.point(v).x), v, r as u32));
-            }
+        // (x key, index in ring, ring): the ring rides in what would be padding.
+        let mut keyed: Vec<(u64, u32, u32)> = Vec::with_capacity(self.len() as usize);
+        for (r, ring) in self.rings.iter().enumerate() {
+            keyed.extend(
+                ring.points
+                    .iter()
+                    .enumerate()
+                    .map(|(k, p)| (ordered_bits(p.x), k as u32, r as u32)),
+            );
         }
         // Sort by x alone, then put runs of equal x in y order.
         keyed.sort_unstable_by_key(|&(x, _, _)| x);
+        let y_of = |&(_, k, r): &(u64, u32, u32)| {
+            ordered_bits(self.rings[r as usize].points[k as usize].y)
+        };
         let mut run = 0;
         while run < keyed.len() {
             let x = keyed[run].0;
@@ -144,7 +151,7 @@ impl<'a> RingNet<'a> {
             if end - run > 1 {
                 // Replace the x keys of the run by y keys, sort, and restore them.
                 for item in &mut keyed[run..end] {
-                    item.0 = ordered_bits(self.point(item.1).y);
+                    item.0 = y_of(item);
                 }
                 keyed[run..end].sort_unstable_by_key(|&(y, _, _)| y);
                 for item in &mut keyed[run..end] {
@@ -155,17 +162,21 @@ impl<'a> RingNet<'a> {
         }
         keyed
             .into_iter()
-            .map(|(_, v, r)| {
-                let (first, end) = (self.start[r as usize], self.start[r as usize + 1]);
-                let prev = if v == first { end - 1 } else { v - 1 };
-                let next = if v + 1 == end { first } else { v + 1 };
+            .map(|(_, k, r)| {
+                let points = &self.rings[r as usize].points;
+                let m = points.len() as u32;
+                let (prev, next) = (
+                    if k == 0 { m - 1 } else { k - 1 },
+                    if k + 1 == m { 0 } else { k + 1 },
+                );
+                let first = self.start[r as usize];
                 Event {
-                    point: self.point(v),
-                    prev_point: self.point(prev),
-                    next_point: self.point(next),
-                    vertex: v,
-                    prev,
-                    next,
+                    point: points[k as usize],
+                    prev_point: points[prev as usize],
+                    next_point: points[next as usize],
+                    vertex: first + k,
+                    prev: first + prev,
+                    next: first + next,
                     ring: r,
                 }
             })
@@ -179,7 +190,7 @@ impl<'a> RingNet<'a> {
 
     /// Position of each edge in (ring, input edge) order, and the edge at each position.
     fn input_order(&self) -> (Vec<u32>, Vec<u32>) {
-        let mut by_rank: Vec<u32> = (0..self.points.len() as u32).collect();
+        let mut by_rank: Vec<u32> = (0..self.len()).collect();
         for (r, ring) in self.rings.iter().enumerate() {
             let lo = self.start[r] as usize;
             by_rank[lo..self.start[r + 1] as usize]
@@ -193,8 +204,8 @@ impl<'a> RingNet<'a> {
     }
 
     fn input_edge(&self, e: u32) -> (usize, usize) {
-        let r = self.ring_of[e as usize] as usize;
-        (r, self.rings[r].input_edge[(e - self.start[r]) as usize])
+        let (r, k) = self.locate(e);
+        (r, self.rings[r].input_edge[k])
     }
 
     /// The error for touching edges a and b, a before b in (ring, input edge) order.
