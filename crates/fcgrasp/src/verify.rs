@@ -22,6 +22,16 @@ use crate::polygon::Polygon;
 /// Relative slack (to |**q** − **p**|) allowed for region end points on the cone boundary.
 pub const BOUNDARY_REL_TOL: f64 = 1e-9;
 
+/// Rounding slack of points with coordinates up to magnitude `m`: each coordinate of **p**, **q**
+/// and of **q** − **p** carries an error of at most a few ulps of m, i.e. ≈ 8 ε m.
+fn rounding_slack(m: f64) -> f64 {
+    8.0 * f64::EPSILON * m
+}
+
+fn max_abs(points: &[DVec2]) -> f64 {
+    points.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max)
+}
+
 /// Whether contacts **p** (cone `cone_p`) and **q** (cone `cone_q`) form a force-closure grasp of
 /// the given kind: the segment lies strictly inside both cones.
 pub fn is_force_closure(kind: GraspKind, p: DVec2, cone_p: &FrictionCone, q: DVec2, cone_q: &FrictionCone) -> bool {
@@ -32,7 +42,10 @@ pub fn is_force_closure(kind: GraspKind, p: DVec2, cone_p: &FrictionCone, q: DVe
     cone_p.contains_strictly(w) && cone_q.contains_strictly(-w)
 }
 
-/// Closed version of [`is_force_closure`] with relative slack `rel_tol`.
+/// Closed version of [`is_force_closure`]: the segment lies in both closed cones up to a slack of
+/// `rel_tol`·|**w**| plus the rounding error of the coordinates themselves, (1 + μ)·8 ε·m with m
+/// the largest coordinate magnitude of **p** and **q** (so that thin features and objects far
+/// from the origin are judged by their geometry, not by their last bits).
 pub fn is_force_closure_closed(
     kind: GraspKind,
     p: DVec2,
@@ -45,7 +58,12 @@ pub fn is_force_closure_closed(
         GraspKind::Squeeze => q - p,
         GraspKind::Expand => p - q,
     };
-    w != DVec2::ZERO && cone_p.contains_closed(w, rel_tol) && cone_q.contains_closed(-w, rel_tol)
+    let abs = rounding_slack(max_abs(&[p, q]));
+    let within = |cone: &FrictionCone, w: DVec2| {
+        let slack = rel_tol * w.length() + (1.0 + cone.mu) * abs;
+        cone.margin(w) >= -slack && cone.normal.dot(w) >= -slack
+    };
+    w != DVec2::ZERO && within(cone_p, w) && within(cone_q, -w)
 }
 
 /// Why a grasp failed verification.
@@ -60,11 +78,11 @@ pub enum VerificationFailure {
 
 /// Re-checks a grasp reported on `polygon` by the definition.
 pub fn verify_grasp(polygon: &Polygon, grasp: &Grasp) -> Result<(), VerificationFailure> {
-    let tol = 1e-9 * polygon.scale();
     let mut samples = [[DVec2::ZERO; 3]; 2];
     let mut cones = [FrictionCone::new(DVec2::X, 0.0); 2];
     for (c, region) in grasp.contacts.iter().enumerate() {
         let edge = &polygon.edges()[region.edge];
+        let tol = 1e-9 * polygon.scale() + rounding_slack(max_abs(&[edge.tail, edge.head]));
         for p in [region.start, region.end] {
             let t = edge.param_of(p);
             let off = edge.normal().dot(p - edge.tail).abs();

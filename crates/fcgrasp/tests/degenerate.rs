@@ -350,7 +350,7 @@ fn nearly_touching_edges_give_tiny_but_correct_grasps() {
 /// boundary by rounding (5.6e-17, one ulp of 0.6) while the slack is 1e-9 · 1e-8, so the
 /// correct grasp is rejected and silently dropped (`rejected_by_verification == 1`).
 #[test]
-#[ignore = "verify.rs boundary tolerance ignores coordinate rounding; see the doc comment"]
+
 fn nearly_touching_edges_at_1e_8() {
     nearly_touching(&[1e-8, 1e-9]);
 }
@@ -572,13 +572,10 @@ fn objects_far_from_the_origin_plan_like_at_the_origin() {
     far_from_origin(&[1e3, 1e5, 1e6, 1e7]);
 }
 
-/// Fails while the planner works in input coordinates and `fcgrasp::verify` allows an off-edge
-/// and boundary slack relative to the object's scale only: a unit-size object at 1e8 has its
-/// coordinates rounded to 1.5e-8 (4e-9 of its scale), above the 1e-9 · scale slack, so every
-/// grasp is rejected and the plan comes back empty (`rejected_by_verification` = 17).
-/// Planning in a frame centred on the object (and a slack that includes ε·|coordinates|) fixes it.
+/// A unit-size object at 1e8 has its coordinates rounded to 1.5e-8 (4e-9 of its scale);
+/// `fcgrasp::verify` includes that rounding (ε·|coordinates|) in its off-edge and boundary
+/// slack, so its grasps are kept.
 #[test]
-#[ignore = "planner/verify.rs tolerances ignore the rounding of far-off coordinates; see the doc comment"]
 fn objects_at_1e8_from_the_origin() {
     far_from_origin(&[1e8]);
 }

@@ -28,7 +28,8 @@
 //!    Criterion 2 fails (ERRATA §5: the double cone −C_P ∩ C_Q = −(C_P ∩ −C_Q) has the same boundary
 //!    lines, and every formula below only intersects lines).
 //! 3. Parallel edges (|**u**₁ × **u**₂| ≤ 10⁻¹²): **u**₂ = **u**₁ already failed Criterion 1. For
-//!    **u**₂ = −**u**₁, h = **n**₁·(**t**₂ − **t**₁): h > 0 squeeze with **f**_P = **t**₁, **c**_P = head₁,
+//!    **u**₂ = −**u**₁, h = **n**₁·(**t**₂ − **t**₁) (zero up to 16 ε times the largest coordinate
+//!    magnitude): h > 0 squeeze with **f**_P = **t**₁, **c**_P = head₁,
 //!    **c**_Q = **t**₂, **f**_Q = head₂; h < 0 expand with both reversed; h = 0 no grasp.
 //! 4. Sec. V-A: **u**_l = −**u**_lQ if **u**_lQ × **u**_lP < 0 else **u**_lP;
 //!    **u**_r = −**u**_rQ if **u**_rP × **u**_rQ < 0 else **u**_rP.
@@ -233,7 +234,10 @@ fn parallel_configuration(e1: &Edge, e2: &Edge) -> Configuration {
         return Configuration::NoGrasp; // same direction: Criterion 1 already excludes this
     }
     let h = e1.normal().dot(e2.tail - e1.tail);
-    let tol = SNAP_REL * e1.length.max(e2.length);
+    // Collinear up to the rounding of the coordinates (not of the edge lengths: a wall 10⁻⁹
+    // thick is still a wall). Pairs this close have widths μ·|h| far below any reported width.
+    let magnitude = [e1.tail, e1.head, e2.tail, e2.head].iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
+    let tol = 16.0 * f64::EPSILON * magnitude;
     let kind = if h > tol {
         GraspKind::Squeeze
     } else if h < -tol {
