@@ -141,16 +141,11 @@ const FRICTION_FORMS: &str =
 
 fn parse_friction(value: &Value) -> Result<Friction, InputError> {
     match value {
-        Value::Number(n) => {
-            let mu = number(value, || "\"friction\"".to_string())?;
-            if mu.is_finite() && mu >= 0.0 {
-                Ok(Friction::Uniform(mu))
-            } else {
-                Err(shape(format!(
-                    "\"friction\": {n} must be a finite, non-negative number"
-                )))
-            }
-        }
+        // The range is checked by `Polygon::try_new` (`PolygonError::InvalidUniformFriction`),
+        // with the same wording as for per-edge coefficients and `--friction`.
+        Value::Number(_) => Ok(Friction::Uniform(number(value, || {
+            "\"friction\"".to_string()
+        })?)),
         Value::Object(fields) => {
             let outer = match fields.get("outer") {
                 Some(v) => parse_mu_list(v, 0)?,
@@ -332,13 +327,20 @@ mod tests {
             input.into_polygon(0.5).unwrap_err().to_string(),
             "ring 1, vertex 2: coordinate is not finite"
         );
+        let polygon_err = |text: &str| {
+            parse_polygon(text)
+                .unwrap()
+                .into_polygon(0.5)
+                .unwrap_err()
+                .to_string()
+        };
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": 1e999}"#),
-            "\"friction\": 1e+999 must be a finite, non-negative number"
+            polygon_err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": 1e999}"#),
+            "friction coefficient inf must be finite and non-negative"
         );
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": -0.5}"#),
-            "\"friction\": -0.5 must be a finite, non-negative number"
+            polygon_err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": -0.5}"#),
+            "friction coefficient -0.5 must be finite and non-negative"
         );
     }
 

@@ -180,16 +180,6 @@ fn wrong_shapes_say_where() {
             format!("{{\"outer\": {TRIANGLE}, \"friction\": {{\"outer\": [0.5, null, 0.5]}}}}"),
             "friction of ring 0, edge 1: expected a number, found null",
         ),
-        (
-            "friction_negative",
-            format!("{{\"outer\": {TRIANGLE}, \"friction\": -0.5}}"),
-            "\"friction\": -0.5 must be a finite, non-negative number",
-        ),
-        (
-            "friction_huge",
-            format!("{{\"outer\": {TRIANGLE}, \"friction\": 1e999}}"),
-            "\"friction\": 1e+999 must be a finite, non-negative number",
-        ),
     ];
     for (name, contents, want) in cases {
         assert_eq!(plan_error(name, &contents), want, "case {name}");
@@ -257,6 +247,31 @@ fn every_polygon_error_variant() {
             "ring 0, edge 2: friction coefficient inf must be finite and non-negative",
         ),
         (
+            "invalid_uniform_friction",
+            format!("{{\"outer\": {square}, \"friction\": -0.5}}"),
+            "friction coefficient -0.5 must be finite and non-negative",
+        ),
+        (
+            "invalid_uniform_friction_huge",
+            format!("{{\"outer\": {square}, \"friction\": 1e999}}"),
+            "friction coefficient inf must be finite and non-negative",
+        ),
+        (
+            "coordinate_out_of_range",
+            "{\"outer\": [[0,0],[1e121,0],[0,1]]}".to_string(),
+            "ring 0, vertex 1: coordinate 1e121 is out of the supported range (|x| ≤ 1e120)",
+        ),
+        (
+            "coordinate_out_of_range_hole",
+            format!("{{\"outer\": {square}, \"holes\": [[[1,1],[1,2],[-2e150,2]]]}}"),
+            "ring 1, vertex 2: coordinate -2e150 is out of the supported range (|x| ≤ 1e120)",
+        ),
+        (
+            "too_small",
+            "{\"outer\": [[0,0],[1e-130,0],[1e-130,1e-130],[0,1e-130]]}".to_string(),
+            "the object is too small to plan reliably (size 1.4142135623730952e-130; rescale it to at least 1e-120)",
+        ),
+        (
             "friction_count",
             format!("{{\"outer\": {square}, \"friction\": {{\"outer\": [0.5, 0.5, 0.5]}}}}"),
             "ring 0: 3 friction coefficients for 4 edges",
@@ -306,9 +321,10 @@ fn usage_errors_exit_2() {
         assert!(stderr(&out).contains("error"), "{args:?}");
         assert!(!stderr(&out).contains("panicked"), "{args:?}");
     }
+    // The same wording as the file's friction coefficients.
     let out = run(&["plan", &square, "--friction", "-1"]);
     assert!(
-        stderr(&out).contains("must be finite and non-negative"),
+        stderr(&out).contains("friction coefficient -1 must be finite and non-negative"),
         "{}",
         stderr(&out)
     );
@@ -1202,4 +1218,742 @@ fn every_reported_grasp_is_force_closure_by_an_independent_check() {
     }
     assert!(total > 100, "{total} grasps checked");
     assert_eq!(kinds.len(), 2, "both kinds checked");
+}
+
+// ---------------------------------------------------------------- gripper, ranking, reach
+
+/// The C-shaped part of the brief: a 1-unit-thick C around a 3 × 2 slot open to the right.
+/// Input edges: 0 bottom, 1 bottom arm's end, 2 slot floor (y = 1), 3 slot back (x = 1),
+/// 4 slot ceiling (y = 3), 5 top arm's end, 6 top, 7 left side.
+const C_SHAPE: &str = r#"{"outer": [[0,0],[4,0],[4,1],[1,1],[1,3],[4,3],[4,4],[0,4]]}"#;
+
+/// A 10 × 1 bar: the end-to-end grasp is 10 wide.
+const BAR: &str = r#"{"outer": [[0,0],[10,0],[10,1],[0,1]]}"#;
+
+fn grasps(doc: &Value) -> &Vec<Value> {
+    doc["grasps"].as_array().unwrap()
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+fn dist(a: P, b: P) -> f64 {
+    dot(sub(a, b), sub(a, b)).sqrt()
+}
+
+/// The region end points of both contacts of a JSON grasp.
+fn region_ends(g: &Value) -> [[P; 2]; 2] {
+    [0, 1].map(|k| {
+        [
+            xy(&g["contacts"][k]["region"][0]),
+            xy(&g["contacts"][k]["region"][1]),
+        ]
+    })
+}
+
+/// Distance from `p` to segment [a, b].
+fn point_segment(p: P, a: P, b: P) -> f64 {
+    let ab = sub(b, a);
+    let t = (dot(sub(p, a), ab) / dot(ab, ab)).clamp(0.0, 1.0);
+    dist(p, [a[0] + t * ab[0], a[1] + t * ab[1]])
+}
+
+/// Runs `plan FILE --format json` with `extra` arguments.
+fn plan_json_with(file: &str, extra: &[&str]) -> Value {
+    let mut args = vec!["plan", file, "--format", "json"];
+    args.extend_from_slice(extra);
+    json(&run(&args))
+}
+
+/// The input edge numbers of a grasp's two contacts, sorted.
+fn edge_pair(g: &Value) -> [u64; 2] {
+    let mut e = [0, 1].map(|k| g["contacts"][k]["edge"].as_u64().unwrap());
+    e.sort();
+    e
+}
+
+#[test]
+fn gripper_flags_and_file_give_the_same_plan() {
+    let dir = scratch("gripper_flags_and_file");
+    let bar = write(&dir, "bar.json", BAR.as_bytes());
+    let grip = write(
+        &dir,
+        "grip.json",
+        br#"{"max_aperture": 5, "min_aperture": null, "finger_radius": 0.4}"#,
+    );
+    let from_flags = plan_json_with(&bar, &["--max-aperture", "5", "--finger-radius", "0.4"]);
+    let out = run(&["plan", &bar, "--format", "json", "--gripper", &grip]);
+    assert!(stderr(&out).is_empty(), "{}", stderr(&out));
+    let from_file = json(&out);
+    assert!(!grasps(&from_file).is_empty());
+    assert_eq!(from_file["grasps"], from_flags["grasps"]);
+    // The limits change the answer: without them the end-to-end grasp is first.
+    let free = plan_json_with(&bar, &[]);
+    assert_ne!(free["grasps"], from_flags["grasps"]);
+    // An empty file is an unconstrained gripper.
+    let none = write(&dir, "none.json", b"{}");
+    assert_eq!(
+        plan_json_with(&bar, &["--gripper", &none])["grasps"],
+        free["grasps"]
+    );
+    // The text report names the gripper.
+    let text = stdout(&run(&["plan", &bar, "--gripper", &grip]));
+    assert!(
+        text.lines()
+            .any(|l| l == "gripper: finger radius 0.4, aperture ≤ 5"),
+        "{text}"
+    );
+}
+
+#[test]
+fn flags_override_the_gripper_file_with_a_note() {
+    let dir = scratch("gripper_override");
+    let bar = write(&dir, "bar.json", BAR.as_bytes());
+    let grip = write(
+        &dir,
+        "grip.json",
+        br#"{"max_aperture": 5, "finger_radius": 0.4}"#,
+    );
+    let out = run(&[
+        "plan",
+        &bar,
+        "--format",
+        "json",
+        "--gripper",
+        &grip,
+        "--max-aperture",
+        "3",
+    ]);
+    assert_eq!(
+        stderr(&out),
+        format!(
+            "fcgrasp: note: {grip}: --max-aperture 3 overrides \"max_aperture\": 5 of the file\n"
+        )
+    );
+    let overridden = json(&out);
+    let flags = plan_json_with(&bar, &["--max-aperture", "3", "--finger-radius", "0.4"]);
+    assert_eq!(overridden["grasps"], flags["grasps"]);
+    assert!(grasps(&overridden)
+        .iter()
+        .all(|g| num(&g["aperture"]) <= 3.0 + 1e-12));
+    // A flag for a field the file leaves out is no override: no note.
+    let out = run(&[
+        "plan",
+        &bar,
+        "--format",
+        "json",
+        "--gripper",
+        &grip,
+        "--min-aperture",
+        "0.5",
+    ]);
+    assert!(stderr(&out).is_empty(), "{}", stderr(&out));
+}
+
+#[test]
+fn bad_gripper_files_name_the_file_and_exit_1() {
+    let dir = scratch("bad_gripper_files");
+    let square = data("square.json");
+    let cases: [(&str, &[u8], &str); 9] = [
+        ("invalid.json", b"{\"max_aperture\": 5,", "invalid JSON: EOF while parsing"),
+        ("empty.json", b" \n", "the file is empty (expected a gripper such as {\"max_aperture\": W, \"min_aperture\": w, \"finger_radius\": r})"),
+        ("list.json", b"[5, 1, 0.4]", "expected a JSON object {\"max_aperture\": W, \"min_aperture\": w, \"finger_radius\": r}, found a list of 3 values"),
+        (
+            "unknown.json",
+            b"{\"max_aperture\": 5, \"max_width\": 3}",
+            "unknown field \"max_width\" (a gripper file has \"max_aperture\", \"min_aperture\", \"finger_radius\")",
+        ),
+        ("string.json", b"{\"finger_radius\": \"0.4\"}", "\"finger_radius\": expected a number, found the string \"0.4\""),
+        ("negative.json", b"{\"finger_radius\": -1}", "\"finger_radius\" -1 must be finite and non-negative"),
+        ("huge.json", b"{\"max_aperture\": 1e999}", "\"max_aperture\" inf must be finite and non-negative"),
+        (
+            "empty_range.json",
+            b"{\"max_aperture\": 5, \"min_aperture\": 6}",
+            "\"min_aperture\" 6 exceeds \"max_aperture\" 5 (the aperture range is empty)",
+        ),
+        ("not_utf8.json", b"{\"max_aperture\": \xff}", "not UTF-8 text (invalid byte at offset 17)"),
+    ];
+    for (name, contents, want) in cases {
+        let grip = write(&dir, name, contents);
+        let out = run(&["plan", &square, "--gripper", &grip]);
+        assert_eq!(out.status.code(), Some(1), "{name}: {}", stderr(&out));
+        assert!(out.stdout.is_empty(), "{name}");
+        let err = stderr(&out);
+        assert_eq!(err.lines().count(), 1, "{name}: {err}");
+        let prefix = format!("fcgrasp: error: {grip}: ");
+        assert!(err.starts_with(&prefix), "{name}: {err}");
+        let msg = err.trim_end()[prefix.len()..].to_string();
+        assert!(msg.starts_with(want), "{name}: {msg}");
+    }
+    let missing = dir.join("nope.json").display().to_string();
+    let out = run(&["plan", &square, "--gripper", &missing]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        format!("fcgrasp: error: {missing}: no such file\n")
+    );
+    // The same on demo, which has no input file of its own.
+    let grip = write(&dir, "neg.json", b"{\"max_aperture\": -2}");
+    let out = run_in(Some(&dir), &["demo", "--gripper", &grip]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        format!("fcgrasp: error: {grip}: \"max_aperture\" -2 must be finite and non-negative\n")
+    );
+}
+
+#[test]
+fn bad_gripper_flags_exit_2() {
+    let dir = scratch("bad_gripper_flags");
+    let square = data("square.json");
+    let grip = write(&dir, "grip.json", b"{\"max_aperture\": 5}");
+    let cases: [(&[&str], &str); 9] = [
+        (&["--max-aperture", "-1"], "--max-aperture -1 must be finite and non-negative"),
+        (&["--min-aperture", "-0.5"], "--min-aperture -0.5 must be finite and non-negative"),
+        (&["--finger-radius", "nan"], "--finger-radius NaN must be finite and non-negative"),
+        (&["--finger-radius", "inf"], "--finger-radius inf must be finite and non-negative"),
+        (
+            &["--min-aperture", "6", "--max-aperture", "5"],
+            "--min-aperture 6 exceeds --max-aperture 5 (the aperture range is empty)",
+        ),
+        (
+            &["--min-aperture", "6", "--gripper", &grip],
+            &format!("--min-aperture 6 exceeds \"max_aperture\" 5 (the aperture range is empty); {grip} gives the other"),
+        ),
+        (&["--max-aperture", "wide"], "invalid value 'wide' for '--max-aperture <W>'"),
+        (&["--rank", "best"], "invalid value 'best' for '--rank <RANK>'"),
+        (&["--finger-radius"], "a value is required for '--finger-radius <r>'"),
+    ];
+    for (extra, want) in cases {
+        let mut args = vec!["plan", square.as_str()];
+        args.extend_from_slice(extra);
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{extra:?}: {}", stderr(&out));
+        assert!(out.stdout.is_empty(), "{extra:?}");
+        let err = stderr(&out);
+        assert!(err.contains(want), "{extra:?}: {err}");
+        assert!(!err.contains("panicked"));
+    }
+    // Flags are checked before any file is read.
+    let out = run(&["plan", "no-such-file.json", "--max-aperture", "-1"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+}
+
+#[test]
+fn max_aperture_drops_the_end_to_end_grasp_of_a_long_bar() {
+    let dir = scratch("max_aperture_bar");
+    let bar = write(&dir, "bar.json", BAR.as_bytes());
+    let free = plan_json_with(&bar, &["--top", "50"]);
+    // Unconstrained, the best grasp is end to end (edges 1 and 3, 10 apart).
+    assert_eq!(edge_pair(&grasps(&free)[0]), [1, 3]);
+    assert!((num(&grasps(&free)[0]["aperture"]) - 10.0).abs() < 1e-12);
+    for extra in [&[][..], &["--exhaustive"]] {
+        let mut args = vec!["--top", "50", "--max-aperture", "5"];
+        args.extend_from_slice(extra);
+        let doc = plan_json_with(&bar, &args);
+        let list = grasps(&doc);
+        assert!(!list.is_empty());
+        for g in list {
+            assert_ne!(edge_pair(g), [1, 3], "end-to-end grasp kept: {g}");
+            assert!(num(&g["aperture"]) <= 5.0 + 1e-12, "{g}");
+            // Every contact pair of the regions, so every corner pair, is within 5.
+            let [a, b] = region_ends(g);
+            for p in a {
+                for q in b {
+                    assert!(dist(p, q) <= 5.0 * (1.0 + 1e-12), "{g}: {p:?} {q:?}");
+                }
+            }
+            // The aperture is the distance of the contact points.
+            let (p, q) = (
+                xy(&g["contacts"][0]["point"]),
+                xy(&g["contacts"][1]["point"]),
+            );
+            assert!((num(&g["aperture"]) - dist(p, q)).abs() < 1e-12);
+        }
+        assert!(recheck(&bar, &doc) > 0);
+    }
+    // The long sides' grasps (1 apart) are trimmed to a 5-wide opening, not dropped.
+    let doc = plan_json_with(&bar, &["--max-aperture", "5"]);
+    assert_eq!(edge_pair(&grasps(&doc)[0]), [0, 2]);
+}
+
+#[test]
+fn min_aperture_keeps_every_contact_pair_apart() {
+    let dir = scratch("min_aperture_bar");
+    let bar = write(&dir, "bar.json", BAR.as_bytes());
+    let doc = plan_json_with(&bar, &["--top", "50", "--min-aperture", "2"]);
+    let list = grasps(&doc);
+    assert!(!list.is_empty());
+    for g in list {
+        // The long sides are 1 apart: every grasp across them is gone.
+        assert_ne!(edge_pair(g), [0, 2], "{g}");
+        let [a, b] = region_ends(g);
+        // Distance of two non-crossing segments: the least end-to-segment distance.
+        let gap = a
+            .iter()
+            .map(|p| point_segment(*p, b[0], b[1]))
+            .chain(b.iter().map(|q| point_segment(*q, a[0], a[1])))
+            .fold(f64::INFINITY, f64::min);
+        assert!(gap >= 2.0 * (1.0 - 1e-12), "{g}: gap {gap}");
+    }
+    assert!(recheck(&bar, &doc) > 0);
+}
+
+#[test]
+fn slot_grasps_of_the_c_shape_need_thin_fingers() {
+    let dir = scratch("c_shape_reach");
+    let part = write(&dir, "c.json", C_SHAPE.as_bytes());
+    let slot = |doc: &Value| -> Vec<Value> {
+        grasps(doc)
+            .iter()
+            .filter(|g| g["kind"] == "expand" && edge_pair(g) == [2, 4])
+            .cloned()
+            .collect()
+    };
+    let thick = plan_json_with(&part, &["--top", "100", "--finger-radius", "1.2"]);
+    let thick_slot = slot(&thick);
+    assert!(!thick_slot.is_empty(), "{thick}");
+    let outer: Vec<P> = serde_json::from_str::<Value>(C_SHAPE).unwrap()["outer"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(xy)
+        .collect();
+    for g in &thick_slot {
+        // The 2.4-wide fingers do not fit in the 2-high slot.
+        assert_eq!(g["reachable"], false, "{g}");
+        let o = &g["obstacle"];
+        let keys: Vec<&str> = o.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(keys, ["edge", "finger", "point", "ring"]);
+        assert!(o["finger"] == 0 || o["finger"] == 1, "{o}");
+        assert_eq!(o["ring"], 0);
+        // The point lies on the edge it names.
+        let k = o["edge"].as_u64().unwrap() as usize;
+        let (a, b) = (outer[k], outer[(k + 1) % outer.len()]);
+        assert!(point_segment(xy(&o["point"]), a, b) < 1e-9, "{o}");
+    }
+    let thin = plan_json_with(&part, &["--top", "100", "--finger-radius", "0.4"]);
+    let thin_slot = slot(&thin);
+    assert!(!thin_slot.is_empty());
+    for g in &thin_slot {
+        assert_eq!(g["reachable"], true, "{g}");
+        assert_eq!(g["obstacle"], Value::Null, "{g}");
+    }
+    // The finger radius does not change the grasps themselves, only the verdict.
+    let strip = |doc: &Value| -> Vec<Value> {
+        grasps(doc)
+            .iter()
+            .map(|g| {
+                let mut g = g.clone();
+                g.as_object_mut().unwrap().remove("reachable");
+                g.as_object_mut().unwrap().remove("obstacle");
+                g
+            })
+            .collect()
+    };
+    assert_eq!(strip(&thick), strip(&thin));
+    // Every grasp reports reachable and obstacle, the obstacle exactly when unreachable.
+    for g in grasps(&thick).iter().chain(grasps(&thin)) {
+        assert_eq!(g["reachable"] == false, g["obstacle"].is_object(), "{g}");
+        assert!(g["reachable"].is_boolean());
+    }
+    // --reachable-only: the reachable grasps of the full list, in the same order.
+    for (r, full) in [("1.2", &thick), ("0.4", &thin)] {
+        for method in [&[][..], &["--exhaustive"]] {
+            let mut args = vec!["--top", "100", "--finger-radius", r, "--reachable-only"];
+            args.extend_from_slice(method);
+            let only = plan_json_with(&part, &args);
+            let want: Vec<Value> = grasps(full)
+                .iter()
+                .filter(|g| g["reachable"] == true)
+                .cloned()
+                .collect();
+            assert!(!want.is_empty());
+            assert!(want.len() < grasps(full).len() || r == "0.4");
+            assert_eq!(grasps(&only), &want, "r = {r} {method:?}");
+        }
+    }
+    let only = plan_json_with(
+        &part,
+        &[
+            "--finger-radius",
+            "1.2",
+            "--reachable-only",
+            "--kind",
+            "expand",
+        ],
+    );
+    assert!(grasps(&only).is_empty(), "{only}");
+    let text = stdout(&run(&[
+        "plan",
+        &part,
+        "--finger-radius",
+        "1.2",
+        "--reachable-only",
+        "--kind",
+        "expand",
+    ]));
+    assert!(
+        text.contains(&format!("{NO_GRASP} within the gripper's limits")),
+        "{text}"
+    );
+}
+
+#[test]
+fn exhaustive_matches_pruned_under_every_rank_and_gripper() {
+    let dir = scratch("rank_exhaustive");
+    let part = write(&dir, "c.json", C_SHAPE.as_bytes());
+    let blob = dir.join("blob.json").display().to_string();
+    let out = run(&[
+        "generate",
+        "blob",
+        "--edges",
+        "120",
+        "--seed",
+        "5",
+        "--holes",
+        "2",
+        "--hole-edges",
+        "8",
+        "-o",
+        &blob,
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let grippers: [&[&str]; 4] = [
+        &[],
+        &["--max-aperture", "3.5", "--finger-radius", "0.4"],
+        &[
+            "--min-aperture",
+            "1.5",
+            "--finger-radius",
+            "1.2",
+            "--reachable-only",
+        ],
+        &[
+            "--min-aperture",
+            "0.5",
+            "--max-aperture",
+            "4",
+            "--finger-radius",
+            "0.2",
+            "--reachable-only",
+        ],
+    ];
+    let mut compared = 0;
+    for file in [part.as_str(), &data("plate_hole.json"), &blob] {
+        for rank in ["width", "epsilon", "mu", "offset"] {
+            for gripper in grippers {
+                let mut args = vec!["--top", "12", "--rank", rank];
+                args.extend_from_slice(gripper);
+                let pruned = plan_json_with(file, &args);
+                args.push("--exhaustive");
+                let exhaustive = plan_json_with(file, &args);
+                assert_eq!(
+                    pruned["grasps"], exhaustive["grasps"],
+                    "{file} --rank {rank} {gripper:?}"
+                );
+                compared += grasps(&pruned).len();
+            }
+        }
+    }
+    assert!(compared > 200, "{compared} grasps compared");
+}
+
+#[test]
+fn rank_orders_by_the_chosen_measure() {
+    let dir = scratch("rank_order");
+    let part = write(&dir, "c.json", C_SHAPE.as_bytes());
+    let mu = |g: &Value| g["mu_required"].as_f64().unwrap_or(f64::INFINITY);
+    for file in [
+        part.as_str(),
+        &data("plate_hole.json"),
+        &data("per_edge.json"),
+    ] {
+        let all = plan_json_with(file, &["--top", "1000"]);
+        let n = grasps(&all).len();
+        assert!(n >= 2, "{file}");
+        let canonical = |doc: &Value| {
+            let mut v: Vec<String> = grasps(doc).iter().map(|g| g.to_string()).collect();
+            v.sort();
+            v
+        };
+        for (rank, key, descending) in [
+            (
+                "epsilon",
+                (|g: &Value| num(&g["epsilon"])) as fn(&Value) -> f64,
+                true,
+            ),
+            ("mu", mu, false),
+            ("offset", |g: &Value| num(&g["axis_offset"]), false),
+        ] {
+            let doc = plan_json_with(file, &["--top", "1000", "--rank", rank]);
+            // With every grasp reported, the ranking only reorders.
+            assert_eq!(canonical(&doc), canonical(&all), "{file} --rank {rank}");
+            for pair in grasps(&doc).windows(2) {
+                let (a, b) = (key(&pair[0]), key(&pair[1]));
+                if descending {
+                    assert!(a >= b, "{file} --rank {rank}: {a} before {b}");
+                } else {
+                    assert!(a <= b, "{file} --rank {rank}: {a} before {b}");
+                }
+                if a == b {
+                    // Ties by the widths.
+                    let w = |g: &Value| (num(&g["min_width"]), num(&g["max_width"]));
+                    assert!(
+                        w(&pair[0]) >= w(&pair[1]),
+                        "{file} --rank {rank}: tie order"
+                    );
+                }
+            }
+            // The top K is the first K of the full order.
+            let top = plan_json_with(file, &["--top", "2", "--rank", rank]);
+            assert_eq!(grasps(&top)[..], grasps(&doc)[..2], "{file} --rank {rank}");
+        }
+    }
+    // The demo takes the same options.
+    let dir = scratch("rank_demo");
+    let out = run_in(
+        Some(&dir),
+        &[
+            "demo",
+            "--format",
+            "json",
+            "--rank",
+            "epsilon",
+            "--finger-radius",
+            "0.5",
+        ],
+    );
+    let doc = json(&out);
+    let eps: Vec<f64> = grasps(&doc).iter().map(|g| num(&g["epsilon"])).collect();
+    assert!(
+        eps.len() > 2 && eps.windows(2).all(|w| w[0] >= w[1]),
+        "{eps:?}"
+    );
+}
+
+/// The area centroid of the material and the largest centroid-to-outer-vertex distance,
+/// from the rings of a polygon file (outer minus holes, any orientation).
+fn centroid_and_radius(rings: &[Vec<P>]) -> (P, f64) {
+    let (mut area, mut cx, mut cy) = (0.0, 0.0, 0.0);
+    for (r, ring) in rings.iter().enumerate() {
+        let (mut a, mut x, mut y) = (0.0, 0.0, 0.0);
+        for i in 0..ring.len() {
+            let (p, q) = (ring[i], ring[(i + 1) % ring.len()]);
+            let c = cross(p, q);
+            a += c / 2.0;
+            x += (p[0] + q[0]) * c / 6.0;
+            y += (p[1] + q[1]) * c / 6.0;
+        }
+        // Outer counts positive, holes negative, whatever the input orientation.
+        let sign = if (a > 0.0) == (r == 0) { 1.0 } else { -1.0 };
+        area += sign * a;
+        cx += sign * x;
+        cy += sign * y;
+    }
+    let o = [cx / area, cy / area];
+    let radius = rings[0].iter().map(|p| dist(*p, o)).fold(0.0, f64::max);
+    (o, radius)
+}
+
+/// ε of four planar wrenches: the distance from the origin to the nearest face of their
+/// tetrahedron when the origin is strictly inside, else 0 (computed by solving for the
+/// barycentric coordinates of the origin, not by the library's face orientation).
+fn epsilon_of(w: [[f64; 3]; 4]) -> f64 {
+    let sub3 = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross3 = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot3 = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let det = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| dot3(a, cross3(b, c));
+    // Origin = Σ λᵢ wᵢ with Σ λᵢ = 1: signed volumes.
+    let total = det(sub3(w[1], w[0]), sub3(w[2], w[0]), sub3(w[3], w[0]));
+    let o = [0.0; 3];
+    let lambda = |k: usize| {
+        let mut v = w;
+        v[k] = o;
+        det(sub3(v[1], v[0]), sub3(v[2], v[0]), sub3(v[3], v[0])) / total
+    };
+    if (0..4).any(|k| lambda(k) <= 0.0) {
+        return 0.0;
+    }
+    (0..4)
+        .map(|skip| {
+            let f: Vec<[f64; 3]> = (0..4).filter(|&k| k != skip).map(|k| w[k]).collect();
+            let n = cross3(sub3(f[1], f[0]), sub3(f[2], f[0]));
+            dot3(n, f[0]).abs() / dot3(n, n).sqrt()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn quality_measures_match_their_definitions() {
+    let dir = scratch("quality_definitions");
+    let part = write(&dir, "c.json", C_SHAPE.as_bytes());
+    let mixed = write(
+        &dir,
+        "mixed.json",
+        br#"{"outer": [[0,0],[10,0],[10,6],[6,6],[6,3],[4,3],[4,6],[0,6]],
+             "holes": [[[1,1],[1,2.5],[3,2.5],[3,1]], [[7,1],[9,1],[9,4],[7,4]]],
+             "friction": {"outer": [0.3, 0.6, 0.2, 0.9, 0.4, 0.9, 0.25, 0.5], "holes": [[0.7, 0.1, 0.5, 0.8], [0.4, 0.4, 0.6, 0.3]]}}"#,
+    );
+    let mut checked = 0;
+    for file in [
+        part,
+        mixed,
+        data("plate_hole.json"),
+        data("clockwise_repeated.json"),
+    ] {
+        let doc: Value = serde_json::from_slice(&std::fs::read(&file).unwrap()).unwrap();
+        let mut rings: Vec<Vec<P>> =
+            vec![doc["outer"].as_array().unwrap().iter().map(xy).collect()];
+        if let Some(holes) = doc["holes"].as_array() {
+            rings.extend(
+                holes
+                    .iter()
+                    .map(|h| h.as_array().unwrap().iter().map(xy).collect()),
+            );
+        }
+        let (o, length) = centroid_and_radius(&rings);
+        let report = plan_json_with(&file, &["--top", "60"]);
+        for g in grasps(&report) {
+            let squeeze = g["kind"] == "squeeze";
+            let mut frames = Vec::new();
+            for c in g["contacts"].as_array().unwrap() {
+                let ring = &rings[c["ring"].as_u64().unwrap() as usize];
+                let k = c["edge"].as_u64().unwrap() as usize;
+                let (a, b) = (ring[k], ring[(k + 1) % ring.len()]);
+                let len = dist(a, b);
+                let u = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+                let area2: f64 = (0..ring.len())
+                    .map(|i| cross(ring[i], ring[(i + 1) % ring.len()]))
+                    .sum();
+                let left = (area2 > 0.0) == std::ptr::eq(ring, &rings[0]);
+                let n = if left { [-u[1], u[0]] } else { [u[1], -u[0]] };
+                frames.push((xy(&c["point"]), u, n, num(&c["friction"])));
+            }
+            let (p, q) = (frames[0].0, frames[1].0);
+            let aperture = dist(p, q);
+            assert!(
+                (num(&g["aperture"]) - aperture).abs() <= 1e-12 * aperture,
+                "{g}"
+            );
+            let axis = sub(q, p);
+            let offset = cross(axis, sub(o, p)).abs() / aperture;
+            assert!(
+                (num(&g["axis_offset"]) - offset).abs() <= 1e-9 * length,
+                "{g}: {offset}"
+            );
+            // μ needed at each contact for the force along the axis: |u·w| / (n·w).
+            let w = if squeeze { axis } else { [-axis[0], -axis[1]] };
+            let need = |(_, u, n, _): (P, P, P, f64), w: P| dot(u, w).abs() / dot(n, w);
+            let mu = need(frames[0], w).max(need(frames[1], [-w[0], -w[1]]));
+            assert!((num(&g["mu_required"]) - mu).abs() <= 1e-9, "{g}: {mu}");
+            assert!(
+                mu <= frames[0].3.min(frames[1].3) + 1e-12,
+                "the centre pair holds"
+            );
+            // ε from the four primitive wrenches (n ± μu, torque about o over L).
+            let mut wrenches = [[0.0; 3]; 4];
+            for (k, (c, u, n, m)) in frames.iter().enumerate() {
+                for (s, sign) in [1.0, -1.0].into_iter().enumerate() {
+                    let f = [n[0] + sign * m * u[0], n[1] + sign * m * u[1]];
+                    wrenches[2 * k + s] = [f[0], f[1], cross(sub(*c, o), f) / length];
+                }
+            }
+            let eps = epsilon_of(wrenches);
+            assert!(eps > 0.0, "{g}");
+            assert!(
+                (num(&g["epsilon"]) - eps).abs() <= 1e-9 * eps.max(1.0),
+                "{g}: {eps}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 40, "{checked} grasps checked");
+}
+
+#[test]
+fn pictures_show_finger_disks_sweeps_and_obstacles() {
+    let dir = scratch("gripper_pictures");
+    let part = write(&dir, "c.json", C_SHAPE.as_bytes());
+    let attr = |line: &str, name: &str| -> f64 {
+        let at = line.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+        line[at..at + line[at..].find('"').unwrap()]
+            .parse()
+            .unwrap()
+    };
+    for (r, top) in [("1.2", "10"), ("0.4", "10"), ("0", "4")] {
+        let svg_path = dir.join(format!("c{r}.svg")).display().to_string();
+        let doc = plan_json_with(
+            &part,
+            &["--finger-radius", r, "--top", top, "--svg", &svg_path],
+        );
+        let n = grasps(&doc).len();
+        let unreachable = grasps(&doc)
+            .iter()
+            .filter(|g| g["reachable"] == false)
+            .count();
+        let svg = std::fs::read_to_string(&svg_path).unwrap();
+        check_svg(&svg, 2 * n);
+        let disks: Vec<&str> = svg
+            .lines()
+            .filter(|l| l.contains("class=\"finger-disk\""))
+            .collect();
+        assert_eq!(disks.len(), 2 * n, "r = {r}: one finger per contact");
+        // One approach path per finger: a band of width 2r (none for point fingers) over a
+        // dotted centre line.
+        let bands: Vec<&str> = svg
+            .lines()
+            .filter(|l| l.contains("class=\"sweep\""))
+            .collect();
+        assert_eq!(
+            svg.matches("class=\"sweep-centre\"").count(),
+            2 * n,
+            "r = {r}"
+        );
+        assert_eq!(
+            svg.matches("class=\"obstacle\"").count(),
+            unreachable,
+            "r = {r}"
+        );
+        if r == "0" {
+            assert!(bands.is_empty());
+            assert!(svg.contains("finger (a point, in the contact marker)"));
+        } else {
+            assert_eq!(bands.len(), 2 * n, "r = {r}");
+            // Disk radius r and band width 2r in picture units: the same scale for all.
+            let radii: Vec<f64> = disks.iter().map(|l| attr(l, "r")).collect();
+            let widths: Vec<f64> = bands.iter().map(|l| attr(l, "stroke-width")).collect();
+            for (d, b) in radii.iter().zip(&widths) {
+                assert!((b - 2.0 * d).abs() < 0.02, "r = {r}: band {b} disk {d}");
+                assert!((d - radii[0]).abs() < 0.01);
+            }
+            assert!(svg.contains("gripper: finger radius"), "r = {r}");
+        }
+        if unreachable > 0 {
+            assert!(svg.contains("unreachable: a finger would hit the"));
+            assert_eq!(svg.matches("✗ unreachable: ").count(), unreachable);
+            // Unreachable regions are grey and dashed.
+            let grey = svg
+                .lines()
+                .filter(|l| {
+                    l.contains("class=\"region\"")
+                        && l.contains("stroke=\"#8a8a8a\"")
+                        && l.contains("stroke-dasharray")
+                })
+                .count();
+            assert_eq!(grey, 2 * unreachable);
+        } else {
+            assert!(!svg.contains("unreachable"), "r = {r}");
+        }
+        if r == "1.2" {
+            assert!(unreachable > 0);
+        }
+    }
 }
