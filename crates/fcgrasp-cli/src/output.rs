@@ -4,7 +4,7 @@
 //!
 //! ```json
 //! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5,
-//!              "aperture": 2, "mu_required": 0, "epsilon": 0.2236, "axis_offset": 0,
+//!              "aperture": 1, "mu_required": 0, "epsilon": 0.27735, "axis_offset": 0,
 //!              "unique": false, "reachable": true, "obstacle": null,
 //!              "contacts": [{"ring": 0, "edge": 0, "region": [[0.25, 0], [0.75, 0]],
 //!                            "point": [0.5, 0], "width": 0.5, "friction": 0.5}, …]}, …],
