@@ -36,6 +36,8 @@ fn run(label: &str, rings: usize, segments: usize, exhaustive: bool) {
         pruned.stats.segment_pairs,
         pruned.grasps.first().map_or(0.0, |g| g.min_width())
     );
+    let widths: Vec<String> = pruned.grasps.iter().map(|g| format!("{:.4}/{:.4}", g.min_width(), g.max_width())).collect();
+    println!("  top widths (min/max): {}", widths.join(" "));
     if exhaustive {
         let full = plan_faces(&faces, &options(SearchMethod::Exhaustive));
         println!(

@@ -134,6 +134,10 @@ pub struct ConvexPiece {
     pub center: DVec3,
     /// Largest distance from `center` to the outline: the piece lies in this ball.
     pub radius: f64,
+    /// The outline's vertices in space (on the face's plane).
+    pub points: Vec<DVec3>,
+    /// Bounding box of `outline` (lower and upper corner).
+    pub bounds: [DVec2; 2],
 }
 
 /// The planar faces and convex pieces of a mesh.
@@ -370,7 +374,14 @@ fn make_piece(
     let diameter = diameter(&outline).map_or(0.0, |d| d.2);
     let c2 = outline.iter().copied().sum::<DVec2>() / outline.len() as f64;
     let radius = outline.iter().map(|q| q.distance(c2)).fold(0.0, f64::max);
+    let points = outline.iter().map(|&q| frame.to_space(q)).collect();
+    let bounds = outline.iter().fold(
+        [DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)],
+        |[lo, hi], &q| [lo.min(q), hi.max(q)],
+    );
     ConvexPiece {
+        points,
+        bounds,
         face,
         shell: mesh.shell_of(triangles[0]),
         triangles,

@@ -152,15 +152,18 @@ pub fn solve_piece_pair(
         return best;
     }
     let (da, db) = (fa.frame.offset(), fb.frame.offset());
-    let a_pts: Vec<DVec3> = pa.outline.iter().map(|&q| fa.frame.to_space(q)).collect();
-    let b_pts: Vec<DVec3> = pb.outline.iter().map(|&q| fb.frame.to_space(q)).collect();
+    let (a_pts, b_pts) = (&pa.points[..], &pb.points[..]);
     // Criterion 2.
-    let side_b: Vec<f64> = b_pts.iter().map(|v| na.dot(*v) - da).collect();
-    let side_a: Vec<f64> = a_pts.iter().map(|v| nb.dot(*v) - db).collect();
-    let min_of = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
-    let max_of = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let mut squeeze_possible = min_of(&side_b) < -tol && min_of(&side_a) < -tol;
-    let mut expand_possible = max_of(&side_b) > tol && max_of(&side_a) > tol;
+    let range = |pts: &[DVec3], n: DVec3, d: f64| {
+        pts.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                let s = n.dot(*v) - d;
+                (lo.min(s), hi.max(s))
+            })
+    };
+    let (side_b, side_a) = (range(b_pts, na, da), range(a_pts, nb, db));
+    let mut squeeze_possible = side_b.0 < -tol && side_a.0 < -tol;
+    let mut expand_possible = side_b.1 > tol && side_a.1 > tol;
     let gc = pb.center - pa.center;
     let dist = gc.length();
     if dist > pa.radius + pb.radius {
@@ -199,7 +202,7 @@ pub fn solve_piece_pair(
             ] {
                 if possible && !centre_covers(gc, kind) {
                     if let Some(g) =
-                        max_margin_direction(&a_pts, &b_pts, na, da, cone_a, cone_b, kind, tol)
+                        max_margin_direction(a_pts, b_pts, na, da, cone_a, cone_b, kind, tol)
                     {
                         directions.push(g);
                     }
@@ -217,6 +220,23 @@ pub fn solve_piece_pair(
             .iter()
             .map(|v| fa.frame.to_plane(*v - ((na.dot(*v) - da) / nag) * g))
             .collect();
+        // Cheap bound: the overlap lies in the intersection of the two bounding boxes, so no
+        // chord of it is longer than that box's diagonal.
+        let [lo, hi] = pa.bounds;
+        let (plo, phi) = projected.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(l, h), &q| (l.min(q), h.max(q)),
+        );
+        let box_size = (hi.min(phi) - lo.max(plo)).max(DVec2::ZERO);
+        if box_size.x < 0.0
+            || hi.x < plo.x
+            || phi.x < lo.x
+            || hi.y < plo.y
+            || phi.y < lo.y
+            || box_size.length() < floor
+        {
+            continue;
+        }
         if signed_area2(&projected) < 0.0 {
             projected.reverse();
         }

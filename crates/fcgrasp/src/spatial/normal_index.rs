@@ -70,6 +70,60 @@ impl NormalIndex {
     }
 }
 
+impl NormalIndex {
+    /// The same buckets as [`buckets_near`](Self::buckets_near) (empty ones left out), nearest
+    /// bucket centre first (ties in grid order), so that a search meets its best partners early.
+    pub fn buckets_near_sorted(&self, dir: DVec3, radius: f64) -> Vec<&[usize]> {
+        let (theta, psi) = polar(dir);
+        let mut cells: Vec<(f64, usize)> = Vec::new();
+        let (r0, r1, c0, span) = window(theta, psi, radius);
+        for r in r0..=r1 {
+            for k in 0..span {
+                let c = (c0 + k) % COLS;
+                let idx = r * COLS + c;
+                if self.buckets[idx].is_empty() {
+                    continue;
+                }
+                let t = (r as f64 + 0.5) * PI / ROWS as f64;
+                let p = (c as f64 + 0.5) * TAU / COLS as f64 - PI;
+                let centre = DVec3::new(t.sin() * p.cos(), t.sin() * p.sin(), t.cos());
+                cells.push((-centre.dot(dir), idx));
+            }
+        }
+        cells.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        cells
+            .into_iter()
+            .map(|(_, i)| self.buckets[i].as_slice())
+            .collect()
+    }
+}
+
+/// Rows r0..=r1 and `span` columns from c0 (wrapping) covering the cap.
+fn window(theta: f64, psi: f64, radius: f64) -> (usize, usize, usize, usize) {
+    let lo = theta - radius;
+    let hi = theta + radius;
+    let r0 = if lo <= 0.0 { 0 } else { cell(lo, 0.0).0 };
+    let r1 = if hi >= PI { ROWS - 1 } else { cell(hi, 0.0).0 };
+    let s = if lo <= 0.0 || hi >= PI {
+        2.0
+    } else {
+        radius.sin() / theta.sin()
+    };
+    if s >= 1.0 {
+        return (r0, r1, 0, COLS);
+    }
+    let dpsi = s.asin();
+    let width = TAU / COLS as f64;
+    let first = ((psi - dpsi + PI) / width).floor() as i64;
+    let last = ((psi + dpsi + PI) / width).floor() as i64;
+    (
+        r0,
+        r1,
+        first.rem_euclid(COLS as i64) as usize,
+        ((last - first + 1) as usize).min(COLS),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -338,7 +338,7 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
                 }
                 let radius = phi[a] + phi_max + 1e-9;
                 let cos_r = radius.min(std::f64::consts::PI).cos();
-                for bucket in index.buckets_near(-normals[a], radius) {
+                for bucket in index.buckets_near_sorted(-normals[a], radius) {
                     // Entries are in visiting order; start after a.
                     let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
                     for &b in &bucket[from..] {
