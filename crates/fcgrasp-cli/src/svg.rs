@@ -335,6 +335,10 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
             radius,
         );
     }
+    // The obstacles of unreachable grasps, over every grasp so that none hides them.
+    for (rank, grasp) in grasps.iter().enumerate().rev() {
+        write_obstacle(&mut s, &view, grasp, rank);
+    }
 
     for label in options.labels {
         let p = view.px(label.at);
@@ -742,7 +746,6 @@ fn write_grasp(
             );
         }
     }
-    write_obstacle(s, view, grasp, rank);
     let _ = writeln!(s, "</g>");
 }
 
