@@ -94,7 +94,6 @@ impl SearchArgs {
             } else {
                 SearchMethod::Pruned
             },
-            ..PlanOptions::default()
         }
     }
 }

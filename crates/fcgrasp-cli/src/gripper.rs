@@ -150,16 +150,15 @@ pub fn resolve_gripper(args: &GripperArgs) -> Result<Gripper, CliError> {
     };
     let file = load_gripper_file(path)?;
     let mut merged = file;
-    for k in 0..FIELDS.len() {
+    for (k, field) in FIELDS.iter().enumerate() {
         if let Some(value) = flags.get(k) {
             if let Some(old) = file.get(k) {
                 crate::commands::note(
                     path,
                     &format!(
-                        "{} {} overrides \"{}\": {} of the file",
+                        "{} {} overrides \"{field}\": {} of the file",
                         name(k, Source::Flag),
                         fmt_num(value),
-                        FIELDS[k],
                         fmt_num(old)
                     ),
                 );
