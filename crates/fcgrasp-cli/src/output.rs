@@ -556,6 +556,87 @@ mod tests {
     }
 
     #[test]
+    fn infinite_mu_is_null_and_obstacles_are_reported() {
+        let (_, p) = square_plan();
+        let mut blocked = p.clone();
+        let o = Obstacle {
+            finger: 1,
+            ring: 0,
+            edge: 3,
+            point: DVec2::new(0.0, 1.5),
+        };
+        blocked.grasps[0].quality.mu_required = f64::INFINITY;
+        blocked.grasps[0].reach = Reach::Blocked(o);
+        let doc = serde_json::to_value(plan_json(&blocked, &[])).unwrap();
+        let (g, h) = (&doc["grasps"][0], &doc["grasps"][1]);
+        assert_eq!(g["mu_required"], serde_json::Value::Null);
+        assert_eq!(g["reachable"], false);
+        assert_eq!(
+            g["obstacle"],
+            serde_json::json!({"finger": 1, "ring": 0, "edge": 3, "point": [0.0, 1.5]})
+        );
+        assert_eq!(h["reachable"], true);
+        assert_eq!(h["obstacle"], serde_json::Value::Null);
+        assert_eq!(h["mu_required"], 0.0);
+        assert_eq!(h["aperture"], 2.0);
+        let text = plan_text("sq", &blocked, 2.0, &PlanOptions::default());
+        let quality: Vec<&str> = text
+            .lines()
+            .filter(|l| l.trim_start().starts_with("aperture "))
+            .collect();
+        assert_eq!(quality.len(), 2, "one quality line per grasp: {text}");
+        assert!(
+            quality[0].contains("μ req ∞")
+                && quality[0]
+                    .ends_with("reach no, second finger hits ring 0, edge 3 near (0, 1.5)"),
+            "{text}"
+        );
+        assert!(
+            quality[1].contains("μ req 0 ") && quality[1].ends_with("reach yes"),
+            "{text}"
+        );
+        // The labelled values line up across grasps (in characters).
+        let column = |line: &str, label: &str| line[..line.find(label).unwrap()].chars().count();
+        for label in ["μ req", "ε", "offset", "reach"] {
+            assert_eq!(
+                column(quality[0], label),
+                column(quality[1], label),
+                "{label}: {text}"
+            );
+        }
+    }
+
+    #[test]
+    fn gripper_and_ranking_in_the_title() {
+        let (_, p) = square_plan();
+        let options = PlanOptions {
+            rank: Ranking::Epsilon,
+            gripper: Gripper::try_new(Some(5.0), Some(0.5), Some(0.25)).unwrap(),
+            ..PlanOptions::default()
+        };
+        let text = plan_text("sq", &p, 2.0, &options);
+        assert!(
+            text.starts_with(
+                "sq: 2 force-closure grasps, best first by largest ε\n\
+                 gripper: finger radius 0.25, aperture 0.5 to 5\n"
+            ),
+            "{text}"
+        );
+        assert_eq!(gripper_summary(&Gripper::default()), None);
+        let points = Gripper::try_new(None, Some(1.0), None).unwrap();
+        assert_eq!(
+            gripper_summary(&points).as_deref(),
+            Some("point fingers, aperture ≥ 1")
+        );
+        let empty = Plan {
+            grasps: vec![],
+            stats: p.stats,
+        };
+        assert!(plan_text("sq", &empty, 2.0, &options)
+            .starts_with(&format!("sq: {NO_GRASP} within the gripper's limits\n")));
+    }
+
+    #[test]
     fn number_lists_go_on_one_line() {
         let doc = serde_json::json!({"point": [1.5, -2], "region": [[0, 0], [1, 1e-7]], "notes": ["a [1,\n 2] \"q\" μ"], "empty": []});
         let pretty = serde_json::to_string_pretty(&doc).unwrap();
