@@ -3,24 +3,37 @@
 //!
 //! ```text
 //! cargo bench -p fcgrasp --bench spatial            # 50k triangles, pruned and exhaustive
-//! cargo bench -p fcgrasp --bench spatial -- --quick # pruned only (and a 5k-triangle exhaustive check)
+//! cargo bench -p fcgrasp --bench spatial -- --quick # exhaustive only on the 5k meshes
+//! FCGRASP_BENCH_CASE="scan sphere 50k" cargo bench -p fcgrasp --bench spatial   # one case
 //! ```
 
 use std::time::Instant;
 
-use fcgrasp::spatial::shapes::noisy_sphere;
-use fcgrasp::spatial::{plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialPlanOptions, TriangleMesh};
+use fcgrasp::spatial::shapes::scan_like_sphere;
+use fcgrasp::spatial::{
+    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialPlanOptions, TriangleMesh,
+};
 use fcgrasp::{KindFilter, SearchMethod};
 
-fn run(label: &str, rings: usize, segments: usize, exhaustive: bool) {
+fn run(label: &str, rings: usize, segments: usize, jitter: f64, exhaustive: bool) {
     let t0 = Instant::now();
-    let raw = noisy_sphere(1.0, rings, segments, 0.002, 42);
+    let raw = scan_like_sphere(1.0, rings, segments, 0.002, jitter, 42);
     let n_tri = raw.1.len();
     let mesh = TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).expect("closed mesh");
-    let faces = FaceSet::build(&mesh, &FaceOptions { friction: MeshFriction::Uniform(0.5), ..FaceOptions::default() })
-        .expect("faces");
+    let faces = FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(0.5),
+            ..FaceOptions::default()
+        },
+    )
+    .expect("faces");
     let prep = t0.elapsed();
-    let options = |method| SpatialPlanOptions { top_k: 10, kinds: KindFilter::All, method };
+    let options = |method| SpatialPlanOptions {
+        top_k: 10,
+        kinds: KindFilter::All,
+        method,
+    };
     let pruned = plan_faces(&faces, &options(SearchMethod::Pruned));
     println!(
         "{label}: {n_tri} triangles, {} faces, {} pieces; mesh + faces {:.3} s",
@@ -36,7 +49,11 @@ fn run(label: &str, rings: usize, segments: usize, exhaustive: bool) {
         pruned.stats.segment_pairs,
         pruned.grasps.first().map_or(0.0, |g| g.min_width())
     );
-    let widths: Vec<String> = pruned.grasps.iter().map(|g| format!("{:.4}/{:.4}", g.min_width(), g.max_width())).collect();
+    let widths: Vec<String> = pruned
+        .grasps
+        .iter()
+        .map(|g| format!("{:.4}/{:.4}", g.min_width(), g.max_width()))
+        .collect();
     println!("  top widths (min/max): {}", widths.join(" "));
     if exhaustive {
         let full = plan_faces(&faces, &options(SearchMethod::Exhaustive));
@@ -53,7 +70,19 @@ fn run(label: &str, rings: usize, segments: usize, exhaustive: bool) {
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
-    run("sphere 5k", 50, 51, true);
-    // 2·158·(159 − 1) ≈ 50k triangles.
-    run("sphere 50k", 159, 158, !quick);
+    let only: Option<String> = std::env::var("FCGRASP_BENCH_CASE").ok();
+    let want = |name: &str| only.as_deref().is_none_or(|o| name.contains(o));
+    // 2·segments·(rings − 1) triangles. "uv": a regular UV grid (every piece about the same
+    // size: the worst case for the diameter bound); "scan": vertices jittered along the sphere
+    // by up to 0.45 of the spacing, so that triangle sizes vary as in a scan.
+    for (name, rings, segments, jitter, full) in [
+        ("uv sphere 5k", 50, 51, 0.0, true),
+        ("scan sphere 5k", 50, 51, 0.45, true),
+        ("scan sphere 50k", 159, 158, 0.45, !quick),
+        ("uv sphere 50k", 159, 158, 0.0, !quick),
+    ] {
+        if want(name) {
+            run(name, rings, segments, jitter, full);
+        }
+    }
 }

@@ -201,6 +201,20 @@ pub fn convex_hull(points: &[DVec3]) -> Option<RawMesh> {
 /// (2·segments·(rings − 1) triangles), every vertex moved radially by a deterministic
 /// pseudo-random amount in [−noise, noise]·r.
 pub fn noisy_sphere(r: f64, rings: usize, segments: usize, noise: f64, seed: u64) -> RawMesh {
+    scan_like_sphere(r, rings, segments, noise, 0.0, seed)
+}
+
+/// Like [`noisy_sphere`], and every vertex off the poles also moved along the sphere by up to
+/// `jitter` (a fraction of the grid spacing, < 0.5) in latitude and longitude, so that the
+/// triangles vary in size and shape as in a scan.
+pub fn scan_like_sphere(
+    r: f64,
+    rings: usize,
+    segments: usize,
+    noise: f64,
+    jitter: f64,
+    seed: u64,
+) -> RawMesh {
     let mut state = seed
         .wrapping_mul(6364136223846793005)
         .wrapping_add(1442695040888963407);
@@ -212,9 +226,9 @@ pub fn noisy_sphere(r: f64, rings: usize, segments: usize, noise: f64, seed: u64
     };
     let mut p = vec![DVec3::new(0.0, 0.0, -r * (1.0 + noise * rnd()))];
     for i in 1..rings {
-        let theta = std::f64::consts::PI * i as f64 / rings as f64;
         for j in 0..segments {
-            let phi = std::f64::consts::TAU * j as f64 / segments as f64;
+            let theta = std::f64::consts::PI * (i as f64 + jitter * rnd()) / rings as f64;
+            let phi = std::f64::consts::TAU * (j as f64 + jitter * rnd()) / segments as f64;
             let rr = r * (1.0 + noise * rnd());
             p.push(
                 rr * DVec3::new(
