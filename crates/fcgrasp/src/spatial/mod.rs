@@ -7,9 +7,11 @@ pub mod face_pair;
 pub mod grasp;
 pub mod mesh;
 pub mod normal_index;
+pub mod scene;
 pub mod search;
 pub mod shapes;
 pub mod verify;
+pub mod view;
 pub mod weld;
 
 pub use cone::SpatialCone;
@@ -19,5 +21,7 @@ pub use face::{
 pub use face_pair::{criterion_1, solve_piece_pair, solve_segment_pair, PieceGrasp};
 pub use grasp::{SpatialContact, SpatialGrasp};
 pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh};
+pub use scene::{scene, Scene};
 pub use search::{plan_faces, plan_mesh, SpatialPlan, SpatialPlanOptions, SpatialStats};
 pub use verify::{verify_spatial_grasp, SpatialVerificationFailure};
+pub use view::{view_grasp, view_mesh, GraspView, MeshView, OrthoView, ViewTriangle};
