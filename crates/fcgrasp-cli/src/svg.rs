@@ -219,12 +219,15 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
         lo = lo.min(*p);
         hi = hi.max(*p);
     }
-    // Room for the finger disks.
+    // Room for the finger disks, up to the object's size on each side (larger fingers are
+    // clipped, so that the object stays visible).
     let radius = options.search.gripper.finger_radius;
+    let reach = DVec2::splat((hi - lo).max_element());
+    let (box_lo, box_hi) = (lo - reach, hi + reach);
     for g in grasps {
         for centre in finger_centres(polygon, g, radius).into_iter().flatten() {
-            lo = lo.min(centre - DVec2::splat(radius));
-            hi = hi.max(centre + DVec2::splat(radius));
+            lo = lo.min((centre - DVec2::splat(radius)).max(box_lo));
+            hi = hi.max((centre + DVec2::splat(radius)).min(box_hi));
         }
     }
     // A margin in picture units leaves room for the arrows and labels outside the object.

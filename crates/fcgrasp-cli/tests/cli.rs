@@ -1956,4 +1956,25 @@ fn pictures_show_finger_disks_sweeps_and_obstacles() {
             assert!(unreachable > 0);
         }
     }
+    // Fingers far larger than the object are clipped: the picture keeps its size and the
+    // object in view.
+    let svg_path = dir.join("huge_fingers.svg").display().to_string();
+    let doc = plan_json_with(&part, &["--finger-radius", "1e10", "--svg", &svg_path]);
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    check_svg(&svg, 2 * grasps(&doc).len());
+    let first = svg.lines().next().unwrap();
+    assert!(attr(first, "width") < 1100.0, "{first}");
+    let object = svg
+        .lines()
+        .find(|l| l.contains("class=\"object\""))
+        .unwrap();
+    let d = &object[object.find(" d=\"").unwrap() + 4..];
+    let xs: Vec<f64> = d[..d.find('"').unwrap()]
+        .split(['M', 'L', 'Z', ' '])
+        .filter(|t| !t.is_empty())
+        .map(|t| t.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    let extent = xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - xs.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(extent > 150.0, "the object is {extent} px wide");
 }
