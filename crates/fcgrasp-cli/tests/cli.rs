@@ -337,6 +337,19 @@ fn help_and_version_exit_0() {
     assert!(stdout(&out).contains("plan") && stdout(&out).contains("demo"));
     let out = run(&["plan", "--help"]);
     assert!(stdout(&out).contains("--exhaustive") && stdout(&out).contains("--threads"));
+    for command in ["plan", "demo"] {
+        let help = stdout(&run(&[command, "--help"]));
+        for option in [
+            "--rank <RANK>",
+            "--max-aperture <W>",
+            "--min-aperture <w>",
+            "--finger-radius <r>",
+            "--gripper <FILE.json>",
+            "--reachable-only",
+        ] {
+            assert!(help.contains(option), "{command} --help lacks {option}");
+        }
+    }
 }
 
 // ---------------------------------------------------------------- reports
