@@ -1219,7 +1219,26 @@ fn every_reported_grasp_is_force_closure_by_an_independent_check() {
         blob,
         mixed,
     ] {
-        for extra in [&["--kind", "all"][..], &["--exhaustive"]] {
+        for extra in [
+            &["--kind", "all"][..],
+            &["--exhaustive"],
+            &["--rank", "epsilon"],
+            &[
+                "--rank",
+                "mu",
+                "--max-aperture",
+                "5",
+                "--min-aperture",
+                "0.5",
+            ],
+            &[
+                "--rank",
+                "offset",
+                "--finger-radius",
+                "0.1",
+                "--reachable-only",
+            ],
+        ] {
             let mut args = vec!["plan", file.as_str(), "--format", "json", "--top", "60"];
             args.extend_from_slice(extra);
             let report = json(&run(&args));
