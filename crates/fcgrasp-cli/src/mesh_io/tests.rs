@@ -452,3 +452,17 @@ fn geomview_polyhedra() {
     }
     assert!(get("tetra.off").2.grasps.is_empty());
 }
+
+#[test]
+fn scene_ply_reads_back() {
+    let raw = parse(off_cube("OFF", "").as_bytes(), MeshFormat::Off).unwrap();
+    let mesh = validate(raw).unwrap();
+    let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    let scene = fcgrasp::spatial::scene(&mesh, &plan.grasps);
+    let mut out = Vec::new();
+    write_scene_ply(&mut out, &scene).unwrap();
+    let back = parse(&out, MeshFormat::Ply).unwrap();
+    assert_eq!(back.positions.len(), scene.positions.len());
+    assert_eq!(back.triangles, scene.triangles);
+}
