@@ -303,3 +303,101 @@ fn random_convex_hulls_pruned_equals_exhaustive_and_every_grasp_holds() {
         }
     }
 }
+
+/// A hexahedron: the unit cube with its top face tilted by `tilt` radians about the x-axis
+/// through its centre line.
+fn tilted_top_box(tilt: f64) -> RawMesh {
+    let (mut p, t) = cuboid(DVec3::ONE);
+    for v in p.iter_mut().filter(|v| v.z > 0.5) {
+        v.z += (v.y - 0.5) * tilt.tan();
+    }
+    (p, t)
+}
+
+#[test]
+fn nearly_parallel_faces_approach_the_parallel_result() {
+    let base = plan(
+        &faces_of(&tilted_top_box(0.0), MeshFriction::Uniform(0.5)),
+        10,
+        SearchMethod::Pruned,
+    );
+    for tilt in [1e-12, 1e-9, 1e-6] {
+        let faces = faces_of(&tilted_top_box(tilt), MeshFriction::Uniform(0.5));
+        let p = plan(&faces, 10, SearchMethod::Pruned);
+        assert_eq!(p.grasps, plan(&faces, 10, SearchMethod::Exhaustive).grasps);
+        assert_eq!(p.grasps.len(), base.grasps.len(), "tilt {tilt}");
+        for (a, b) in p.grasps.iter().zip(&base.grasps) {
+            assert!(
+                (a.min_width() - b.min_width()).abs() < 1e-5,
+                "tilt {tilt}: {} vs {}",
+                a.min_width(),
+                b.min_width()
+            );
+            assert_holds_densely(a, 8);
+        }
+    }
+    // A visible tilt: the top/bottom pair narrows, and everything still holds.
+    let faces = faces_of(&tilted_top_box(0.2), MeshFriction::Uniform(0.5));
+    for g in &plan(&faces, 10, SearchMethod::Exhaustive).grasps {
+        assert_holds_densely(g, 8);
+    }
+}
+
+#[test]
+fn adjacent_faces_grasp_iff_the_dihedral_angle_is_below_twice_phi() {
+    // A wedge: the prism over a triangle with a 40° corner. Its two faces at that edge can be
+    // pinched iff 2·atan μ > 40°, i.e. μ > tan 20° ≈ 0.364.
+    let a = 40f64.to_radians();
+    let ring = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(2.0, 0.0),
+        DVec2::new(2.0 * a.cos(), 2.0 * a.sin()),
+    ];
+    let wedge = |mu| faces_of(&extrude(&ring, 1.0), MeshFriction::Uniform(mu));
+    let corner_pair = |faces: &FaceSet| {
+        let all = plan(faces, 1000, SearchMethod::Exhaustive);
+        all.grasps.iter().any(|g| {
+            let ns = [g.contacts[0].normal, g.contacts[1].normal];
+            // The faces at the 40° corner: y = 0 (normal −y) and the slanted one.
+            ns.iter().any(|n| (n.y + 1.0).abs() < 1e-9)
+                && ns
+                    .iter()
+                    .any(|n| (n.dot(DVec3::new(-a.sin(), a.cos(), 0.0)) - 1.0).abs() < 1e-9)
+        })
+    };
+    assert!(!corner_pair(&wedge(0.35)));
+    assert!(corner_pair(&wedge(0.38)));
+    for g in &plan(&wedge(0.38), 1000, SearchMethod::Exhaustive).grasps {
+        assert_holds_densely(g, 8);
+    }
+}
+
+mod property {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+        /// Pruned search = exhaustive search on hulls of random points with mixed friction.
+        #[test]
+        fn pruned_equals_exhaustive(
+            pts in proptest::collection::vec((-2.0f64..2.0, -1.0f64..1.0, -1.5f64..1.5), 6..30),
+            mus in proptest::collection::vec(0.1f64..1.2, 64),
+            k in 1usize..12,
+        ) {
+            let points: Vec<DVec3> = pts.iter().map(|&(x, y, z)| DVec3::new(x, y, z)).collect();
+            let Some(raw) = convex_hull(&points) else { return Ok(()) };
+            let Ok(mesh) = TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()) else { return Ok(()) };
+            let friction = (0..mesh.triangles().len()).map(|t| mus[t % mus.len()]).collect();
+            let faces = FaceSet::build(&mesh, &FaceOptions { friction: MeshFriction::PerTriangle(friction), ..FaceOptions::default() }).unwrap();
+            let p = plan(&faces, k, SearchMethod::Pruned);
+            let e = plan(&faces, k, SearchMethod::Exhaustive);
+            prop_assert_eq!(&p.grasps, &e.grasps);
+            prop_assert_eq!(p.stats.rejected_by_verification, 0);
+            for g in &p.grasps {
+                assert_holds_densely(g, 6);
+            }
+        }
+    }
+}
