@@ -36,7 +36,7 @@ pub enum PolygonError {
     CoordinateOutOfRange { ring: usize, vertex: usize, value: f64 },
     /// The outer ring's bounding box is smaller than
     /// [`MIN_SCALE`](crate::polygon::MIN_SCALE), where products of coordinate differences underflow.
-    #[error("the object is too small to plan reliably (size {size:e}; rescale it to at least 1e-120)")]
+    #[error("the object is too small to plan reliably (size {size:.3e}; rescale it to at least 1e-120)")]
     TooSmall { size: f64 },
     /// The single friction coefficient is negative, NaN or infinite.
     #[error("friction coefficient {value} must be finite and non-negative")]

@@ -1,17 +1,22 @@
 //! Whether disk fingers can reach a grasp without hitting the object.
 //!
 //! Fingers are disks of radius r ≥ 0. A finger touching edge e at **c** has its centre at
-//! **c** − r**n** (outside the material, **n** the inward normal), lifted off by a further
-//! δ = 10⁻⁹·scale so that touching at the contact itself is not a collision.
+//! **E** = **c** − r**n** (outside the material, **n** the inward normal). Each sweep stops
+//! δ = 10⁻⁹·scale short of **E** along its direction, so that touching at the contact itself (also
+//! at a corner, where the neighbouring edge passes through **c**) is not a collision.
 //!
 //! * **Squeeze:** with **a** the unit push direction (from **c** towards the partner contact),
 //!   the finger closes along the grasp axis from the open position, half the opening A/2 from the
-//!   grasp midpoint, to its contact: the centre sweeps **E** − s**a**, s ∈ [0, L],
-//!   **E** = **c** − (r + δ)**n**, L = max(0, A/2 − |**c** − **m**|). A is the gripper's
-//!   max-aperture, or twice the object's bounding-box diagonal when unset (so the fingers start
-//!   clear of the object).
+//!   grasp midpoint, to its contact: the centre sweeps **E** − s**a**, s ∈ [δ, L + δ],
+//!   L = max(0, A/2 − |**c** − **m**|). A is the gripper's max-aperture, or twice the object's
+//!   bounding-box diagonal when unset (so the fingers start clear of the object).
 //! * **Expand:** both fingers start together at the midpoint **m** of the contacts and move apart:
-//!   the centre sweeps [**m**, **E**].
+//!   the centre sweeps from **m** towards **E**.
+//!
+//! The approach stays in the plane. So a squeeze with one finger inside a hole, or an expand whose
+//! axis midpoint lies in the material (between two holes), is unreachable whatever r: in the plane
+//! the finger would have to pass through material. (A finger lowered into a hole from above is
+//! outside this model.)
 //!
 //! The sweep collides with an edge when the centre path crosses it or passes within r of it. A
 //! grasp is reachable when every sweep is free: both fingers at the grasp point (the region
@@ -63,19 +68,21 @@ pub struct Sweep {
 pub fn finger_sweep(polygon: &Polygon, gripper: &Gripper, kind: GraspKind, finger: usize, edge: usize, c: DVec2, partner: DVec2) -> Sweep {
     let e = &polygon.edges()[edge];
     let lift = 1e-9 * polygon.scale();
-    let end = c - (gripper.finger_radius + lift) * e.normal();
+    let end = c - gripper.finger_radius * e.normal();
     let mid = (c + partner) * 0.5;
-    let from = match kind {
-        GraspKind::Expand => mid,
+    let (from, dir) = match kind {
+        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(-e.normal())),
         GraspKind::Squeeze => {
             let axis = partner - c;
-            let a = axis.normalize_or_zero();
+            let a = axis.try_normalize().unwrap_or(e.normal());
             let open = gripper.max_aperture.unwrap_or(2.0 * polygon.scale());
             let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
-            end - travel * a
+            (end - (travel + lift) * a, a)
         }
     };
-    Sweep { finger, from, to: end }
+    // Stop a hair (δ) short of the contact along the path, so that touching there, also at a
+    // corner where the neighbouring edge passes through the contact, is not a collision.
+    Sweep { finger, from, to: end - lift * dir }
 }
 
 /// The sweeps checked for a grasp: both fingers at the grasp point, then each finger at both
@@ -159,5 +166,26 @@ mod tests {
         assert_eq!(check_reach(&sq, &Gripper::default(), &g), Reach::Reachable);
         let big = Gripper { finger_radius: 0.3, ..Gripper::default() };
         assert_eq!(check_reach(&sq, &big, &g), Reach::Reachable);
+    }
+
+    #[test]
+    fn point_fingers_may_touch_a_hole_corner() {
+        // Expand in a rectangular hole: the best regions end on the hole's corners.
+        let plate = Polygon::try_from_arrays(
+            &[[0.0, 0.0], [8.0, 0.0], [8.0, 3.0], [0.0, 3.0]],
+            &[vec![[2.0, 1.0], [6.0, 1.0], [6.0, 2.0], [2.0, 2.0]]],
+            0.5,
+        )
+        .unwrap();
+        let opts = PlanOptions { kinds: crate::planar::KindFilter::Expand, ..PlanOptions::default() };
+        let grasps = plan(&plate, &opts).grasps;
+        let corner = grasps
+            .iter()
+            .find(|g| g.contacts.iter().any(|c| [c.start, c.end].contains(&DVec2::new(6.0, 1.0))))
+            .expect("a region ends on the corner (6, 1)");
+        assert_eq!(check_reach(&plate, &Gripper::default(), corner), Reach::Reachable);
+        // A disk cannot touch the bottom at the corner without overlapping the side wall.
+        let disk = Gripper { finger_radius: 0.1, ..Gripper::default() };
+        assert!(!check_reach(&plate, &disk, corner).is_reachable());
     }
 }
