@@ -22,6 +22,12 @@
 //! tested. Before p the edges do not cross, so the bottom-to-top order that the binary searches
 //! rely on is consistent.
 //!
+//! All of this relies on [`Orientation::of`] being exact, which the adaptive predicate is unless
+//! a product underflows or overflows. Coordinates are therefore first scaled by a power of two
+//! (exact) so that every nonzero one lies in [2⁻³⁰⁰, 2³⁰⁰); input spanning more than 2⁶⁰⁰ in
+//! magnitude (say 10⁻²⁰⁰ next to 1) cannot be, and is checked by the quadratic pairwise test
+//! with the same predicate instead.
+//!
 //! The sweep line is a blocked sorted array (blocks of 128 to 256 edges plus an array of block
 //! fences), so an update moves O(B + s / B) words for s edges on the line: nothing for realistic
 //! contours, where a vertical line meets few edges, and little for stars and sideways combs,
@@ -53,6 +59,67 @@ use crate::polygon::Ring;
 /// outer ring and no hole lies inside another. See the module documentation for the order in
 /// which problems are reported.
 pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
+    match exact_scaling(rings) {
+        Some(0) => check_rings_exactly(rings),
+        Some(k) => {
+            // Scaling by a power of two is exact and changes no orientation.
+            let factor = 2f64.powi(k);
+            let scaled: Vec<Ring> = rings
+                .iter()
+                .map(|ring| Ring {
+                    points: ring.points.iter().map(|&p| p * factor).collect(),
+                    friction: Vec::new(),
+                    input_edge: ring.input_edge.clone(),
+                    reversed: ring.reversed,
+                    input_len: ring.input_len,
+                })
+                .collect();
+            check_rings_exactly(&scaled)
+        }
+        None => check_rings_quadratic(&RingNet::new(rings)),
+    }
+}
+
+/// Magnitudes within which [`Orientation::of`] is exact: for nonzero coordinates in
+/// [2⁻³⁰⁰, 2³⁰⁰) no product of coordinate differences or of their rounding errors, formed by the
+/// adaptive predicate, underflows or overflows.
+const EXACT_EXPONENTS: std::ops::Range<i32> = -300..300;
+
+/// The k such that every nonzero coordinate times 2ᵏ has its binary exponent in
+/// [`EXACT_EXPONENTS`], 0 when possible; `None` when the coordinates span more than 2⁶⁰⁰.
+fn exact_scaling(rings: &[Ring]) -> Option<i32> {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for p in rings.iter().flat_map(|r| &r.points) {
+        for c in [p.x, p.y] {
+            if c != 0.0 {
+                let e = binary_exponent(c);
+                lo = lo.min(e);
+                hi = hi.max(e);
+            }
+        }
+    }
+    if lo > hi {
+        return Some(0);
+    }
+    let (k_min, k_max) = (EXACT_EXPONENTS.start - lo, EXACT_EXPONENTS.end - 1 - hi);
+    if k_min > k_max {
+        None
+    } else {
+        Some(0.clamp(k_min, k_max))
+    }
+}
+
+/// ⌊log₂ |x|⌋ for finite nonzero x, subnormals included.
+fn binary_exponent(x: f64) -> i32 {
+    let bits = x.abs().to_bits();
+    match (bits >> 52) as i32 {
+        0 => 64 - bits.leading_zeros() as i32 - 1075,
+        e => e - 1023,
+    }
+}
+
+/// [`check_rings`] for coordinates within [`EXACT_EXPONENTS`].
+fn check_rings_exactly(rings: &[Ring]) -> Result<(), PolygonError> {
     let net = RingNet::new(rings);
     let events = net.sorted_events();
     let mut nesting = Nesting::new(&net);
@@ -872,9 +939,13 @@ mod tests {
         let adjacent = ra == rb && (j == i + 1 || (i == 0 && j == a.len() - 1));
         if adjacent {
             // Consecutive edges share one vertex; they must not fold back on each other.
+            // (The one change to the former code: it tested `(shared − x)·(y − shared) < 0` in
+            // floating point, which underflows to 0 for subnormal differences and then misses a
+            // fold-back. Collinear x and y lie on the same side of `shared` iff they compare
+            // the same way with it lexicographically, which is exact.)
             let (x, shared, y) = if j == i + 1 { (p, q, s) } else { (r, p, q) };
-            Orientation::of(x, shared, y) == Orientation::Collinear
-                && (shared - x).dot(y - shared) < 0.0
+            let after = |a: DVec2| (a.x, a.y) > (shared.x, shared.y);
+            Orientation::of(x, shared, y) == Orientation::Collinear && after(x) == after(y)
         } else {
             reference_segments_intersect(p, q, r, s)
         }
@@ -1242,6 +1313,75 @@ mod tests {
     }
 
     proptest! {
+        #![proptest_config(ProptestConfig { cases: 1000, ..ProptestConfig::default() })]
+
+        /// Scaling by 2⁻⁹⁰⁰ or 2⁹⁰⁰ is exact and must not change the verdict, although the
+        /// predicate would underflow or overflow on the scaled coordinates without rescaling.
+        #[test]
+        fn verdict_is_invariant_under_power_of_two_scaling(seed in any::<u64>()) {
+            let mut rng = SplitMix64::new(seed);
+            let input = random_input(&mut rng);
+            if let Some(rings) = rings_of(&input, &mut rng) {
+                let exponents = || rings.iter().flat_map(|r| &r.points).flat_map(|p| [p.x, p.y]).filter(|&c| c != 0.0).map(binary_exponent);
+                if exponents().min().unwrap_or(0) >= -100 && exponents().max().unwrap_or(0) <= 100 {
+                    let want = check_rings(&rings);
+                    for k in [-900, 900] {
+                        let factor = 2f64.powi(k);
+                        let scaled: Vec<Ring> = rings.iter().map(|r| Ring { points: r.points.iter().map(|&p| p * factor).collect(), ..r.clone() }).collect();
+                        prop_assert!(exact_scaling(&scaled).is_some());
+                        prop_assert_eq!(check_rings(&scaled), want.clone());
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn binary_exponents_and_scaling() {
+        assert_eq!(binary_exponent(1.0), 0);
+        assert_eq!(binary_exponent(-3.0), 1);
+        assert_eq!(binary_exponent(0.75), -1);
+        assert_eq!(binary_exponent(f64::MAX), 1023);
+        assert_eq!(binary_exponent(f64::MIN_POSITIVE), -1022);
+        assert_eq!(binary_exponent(f64::from_bits(1)), -1074);
+        assert_eq!(binary_exponent(f64::from_bits(1 << 51)), -1023);
+        // Built directly: the constructor's zero-area test underflows on the tiny triangle.
+        let ring = |pts: &[(f64, f64)]| Ring {
+            points: pts.iter().map(|&(x, y)| v(x, y)).collect(),
+            friction: vec![0.5; pts.len()],
+            input_edge: (0..pts.len()).collect(),
+            reversed: false,
+            input_len: pts.len(),
+        };
+        let unit = ring(&[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]);
+        assert_eq!(exact_scaling(&[unit.clone()]), Some(0));
+        let tiny = ring(&[(0.0, 0.0), (1e-200, 0.0), (0.0, 1e-200)]);
+        assert_eq!(
+            exact_scaling(&[tiny.clone()]),
+            Some(-300 - binary_exponent(1e-200))
+        );
+        let huge = ring(&[(0.0, 0.0), (1e200, 0.0), (0.0, 1e200)]);
+        assert_eq!(
+            exact_scaling(&[huge.clone()]),
+            Some(299 - binary_exponent(1e200))
+        );
+        let small = ring(&[(0.0, 0.0), (1e-100, 0.0), (0.0, 1e-100)]);
+        assert_eq!(
+            exact_scaling(&[unit.clone(), small.clone()]),
+            Some(-300 - binary_exponent(1e-100))
+        );
+        assert_eq!(exact_scaling(&[unit, tiny.clone()]), None);
+        assert_eq!(exact_scaling(&[tiny.clone(), huge.clone()]), None);
+        // Without rescaling the predicate would call these triangles degenerate.
+        assert_eq!(
+            Orientation::of(tiny.points[0], tiny.points[1], tiny.points[2]),
+            Orientation::Collinear
+        );
+        assert_eq!(check_rings(&[tiny]), Ok(()));
+        assert_eq!(check_rings(&[huge]), Ok(()));
+    }
+
+    proptest! {
         #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
 
         /// Generated shapes with one vertex moved onto another vertex, onto another edge, or to
@@ -1436,6 +1576,31 @@ mod tests {
             assert_eq!(&check_rings(rings), want, "{name}");
             assert_eq!(&expected(rings), want, "{name}: the reference agrees");
         }
+    }
+
+    #[test]
+    fn fold_back_is_exact_for_subnormal_differences() {
+        let tiny = f64::from_bits(1);
+        // The float dot product of the two edge vectors underflows to −0 here.
+        assert_eq!(
+            (v(1.0, tiny) - v(1.0, 0.0)).dot(v(1.0, 0.0) - v(1.0, tiny)),
+            0.0
+        );
+        assert!(folds_back(v(1.0, 0.0), v(1.0, tiny), v(1.0, 0.0)));
+        assert!(folds_back(v(1.0, 0.0), v(1.0, tiny), v(1.0, -tiny)));
+        assert!(!folds_back(v(1.0, 0.0), v(1.0, tiny), v(1.0, 2.0 * tiny)));
+        // The case proptest found: a ring whose only early contact is such a fold-back.
+        let mut rng = SplitMix64::new(10940407575656302905);
+        let rings = rings_of(&random_input(&mut rng), &mut rng).unwrap();
+        assert_eq!(
+            check_rings(&rings),
+            Err(PolygonError::SelfIntersection {
+                ring: 1,
+                edge_a: 4,
+                edge_b: 5
+            })
+        );
+        assert_agrees(&rings);
     }
 
     #[test]
