@@ -41,10 +41,55 @@ impl PolygonInput {
     }
 }
 
+/// The file format as plain types: the fast path for well-formed files. Large contours (10⁶
+/// points) parse straight into vectors, without a tree of JSON values.
+#[derive(serde::Deserialize)]
+struct TypedInput {
+    outer: Vec<[f64; 2]>,
+    #[serde(default)]
+    holes: Option<Vec<Vec<[f64; 2]>>>,
+    #[serde(default)]
+    friction: Option<TypedFriction>,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum TypedFriction {
+    Uniform(f64),
+    PerEdge {
+        outer: Vec<f64>,
+        #[serde(default)]
+        holes: Option<Vec<Vec<f64>>>,
+    },
+}
+
+impl From<TypedInput> for PolygonInput {
+    fn from(t: TypedInput) -> PolygonInput {
+        let ring = |r: Vec<[f64; 2]>| r.into_iter().map(|[x, y]| DVec2::new(x, y)).collect();
+        PolygonInput {
+            outer: ring(t.outer),
+            holes: t.holes.unwrap_or_default().into_iter().map(ring).collect(),
+            friction: t.friction.map(|f| match f {
+                TypedFriction::Uniform(mu) => Friction::Uniform(mu),
+                TypedFriction::PerEdge { outer, holes } => Friction::PerEdge {
+                    outer,
+                    holes: holes.unwrap_or_default(),
+                },
+            }),
+        }
+    }
+}
+
 /// Parses the text of a polygon file.
+///
+/// Well-formed files take a typed fast path; anything it rejects is parsed again as a JSON tree,
+/// which says exactly what is wrong and where.
 pub fn parse_polygon(text: &str) -> Result<PolygonInput, InputError> {
     if text.trim().is_empty() {
         return Err(InputError::Empty);
+    }
+    if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
+        return Ok(typed.into());
     }
     let value: Value = serde_json::from_str(text).map_err(|e| InputError::from_json(&e))?;
     let Value::Object(fields) = &value else {
