@@ -25,8 +25,8 @@
 //! All of this relies on [`Orientation::of`] being exact, which the adaptive predicate is unless
 //! a product underflows or overflows. Coordinates are therefore first scaled by a power of two
 //! (exact) so that every nonzero one lies in [2⁻³⁰⁰, 2³⁰⁰); input spanning more than 2⁶⁰⁰ in
-//! magnitude (say 10⁻²⁰⁰ next to 1) cannot be, and is checked by the quadratic pairwise test
-//! with the same predicate instead.
+//! magnitude (say 10⁻²⁰⁰ next to 1) cannot be; there the sweep follows the predicate as it is,
+//! and should its order then contradict itself, the quadratic pairwise test decides.
 //!
 //! The sweep line is a blocked sorted array (blocks of 128 to 256 edges plus an array of block
 //! fences), so an update moves O(B + s / B) words for s edges on the line: nothing for realistic
@@ -60,7 +60,7 @@ use crate::polygon::Ring;
 /// which problems are reported.
 pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
     match exact_scaling(rings) {
-        Some(0) => check_rings_exactly(rings),
+        Some(0) => sweep_rings(rings, true),
         Some(k) => {
             // Scaling by a power of two is exact and changes no orientation.
             let factor = 2f64.powi(k);
@@ -74,9 +74,11 @@ pub(crate) fn check_rings(rings: &[Ring]) -> Result<(), PolygonError> {
                     input_len: ring.input_len,
                 })
                 .collect();
-            check_rings_exactly(&scaled)
+            sweep_rings(&scaled, true)
         }
-        None => check_rings_quadratic(&RingNet::new(rings)),
+        // The predicate may be inexact somewhere; the sweep follows it, and falls back to the
+        // quadratic test should its order contradict itself.
+        None => sweep_rings(rings, false),
     }
 }
 
@@ -118,17 +120,17 @@ fn binary_exponent(x: f64) -> i32 {
     }
 }
 
-/// [`check_rings`] for coordinates within [`EXACT_EXPONENTS`].
-fn check_rings_exactly(rings: &[Ring]) -> Result<(), PolygonError> {
+/// [`check_rings`] by the sweep; `exact` when the coordinates are within [`EXACT_EXPONENTS`].
+fn sweep_rings(rings: &[Ring], exact: bool) -> Result<(), PolygonError> {
     let net = RingNet::new(rings);
     let events = net.sorted_events();
     let mut nesting = Nesting::new(&net);
     match sweep(&events, |_| true, Some(&mut nesting)) {
         Outcome::Clean => containment(&nesting),
-        Outcome::Touch(a, b) => Err(net.error(first_touching_pair(&net, &events, (a, b)))),
+        Outcome::Touch(a, b) => Err(net.error(first_touching_pair(&net, &events, (a, b), exact))),
         Outcome::Inconsistent => {
             debug_assert!(
-                false,
+                !exact,
                 "sweep status became inconsistent before any touching pair"
             );
             check_rings_quadratic(&net)
@@ -613,7 +615,12 @@ fn verified(a: &Swept, b: &Swept) -> Outcome {
 
 /// The touching pair (e, f), e before f in (ring, input edge) order, with the smallest f and then
 /// the smallest e, given one touching pair `witness`.
-fn first_touching_pair(net: &RingNet, events: &[Event], witness: (u32, u32)) -> (u32, u32) {
+fn first_touching_pair(
+    net: &RingNet,
+    events: &[Event],
+    witness: (u32, u32),
+    exact: bool,
+) -> (u32, u32) {
     let (rank, by_rank) = net.input_order();
     let (a, b) = witness;
     // Invariant: the edges of rank ≤ hi contain a touching pair; those of rank < lo do not.
@@ -626,7 +633,7 @@ fn first_touching_pair(net: &RingNet, events: &[Event], witness: (u32, u32)) -> 
             Outcome::Touch(x, y) => hi = rank[x as usize].max(rank[y as usize]),
             Outcome::Inconsistent => {
                 debug_assert!(
-                    false,
+                    !exact,
                     "sweep status became inconsistent before any touching pair"
                 );
                 return quadratic_first_pair(net).unwrap_or(witness);
@@ -638,7 +645,7 @@ fn first_touching_pair(net: &RingNet, events: &[Event], witness: (u32, u32)) -> 
         Some(&e) => (e, last),
         None => {
             debug_assert!(
-                false,
+                !exact,
                 "the binary search ended on an edge that touches no earlier edge"
             );
             quadratic_first_pair(net).unwrap_or(witness)
