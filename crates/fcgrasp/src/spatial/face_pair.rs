@@ -44,7 +44,7 @@
 //! margin is positive, projecting along it matches some **p** with a **q** such that **q** − **p** lies
 //! strictly inside G, so the matched diagonal of the two chords is force-closure and the planar
 //! solve returns a grasp: every piece pair that has a force-closure contact pair gets a grasp
-//! (up to the accuracy of the ternary search, and regions wider than the minimum width).
+//! (up to the accuracy of the golden-section search, and regions wider than the minimum width).
 //!
 //! # What is exact
 //!
@@ -135,6 +135,7 @@ pub fn criterion_1(n_a: DVec3, mu_a: f64, n_b: DVec3, mu_b: f64) -> bool {
 /// in balls of radii r about their centres **c**, D = |**c**_B − **c**_A| > r_A + r_B), so if that
 /// direction (negated for an expand) is farther than this from the cone of A or of B, G is out
 /// of reach.
+#[allow(clippy::too_many_arguments)]
 pub fn solve_piece_pair(
     pa: &ConvexPiece,
     fa: &PlanarFace,
@@ -339,7 +340,7 @@ pub fn candidate_directions(
 /// **d** = **a**₁ + x₁**e**₁ + x₂**e**₂ the realisable directions form the convex polygon K = hull of the
 /// images of the vertex differences, and the margins h_A(**d**) = μ_A − |**x**| and
 /// h_B(**d**) = μ_B(**d**·**n**_B) − |**d** − (**d**·**n**_B)**n**_B| are concave in **x**. Their minimum is
-/// maximised over K by nested ternary search (the inner maximum over a vertical chord of K is a
+/// maximised over K by nested golden-section search (the inner maximum over a vertical chord of K is a
 /// concave function of the abscissa). The depth of **x** inside K (its smallest signed distance
 /// to an edge of K, also concave) is a third term of the minimum, so that the direction is
 /// realised by a whole patch of contact pairs, not by one vertex pair on K's boundary.
@@ -404,16 +405,22 @@ pub fn max_margin_direction(
     let dir = |x: DVec2| a1 + x.x * e1 + x.y * e2;
     // Depth inside K (min signed distance to its edges, concave): keeps the optimum away from
     // K's boundary, where a direction is realised by a single contact pair only.
-    let depth = |x: DVec2| {
-        if hull.len() < 3 {
-            return f64::INFINITY;
-        }
+    // Inward unit normals and offsets of K's edges: depth(x) = min (nᵢ·x − cᵢ).
+    let edges: Vec<(DVec2, f64)> = if hull.len() < 3 {
+        Vec::new()
+    } else {
         (0..hull.len())
-            .map(|i| {
+            .filter_map(|i| {
                 let (p, q) = (hull[i], hull[(i + 1) % hull.len()]);
-                (q - p).perp_dot(x - p) / (q - p).length()
+                let n = (q - p).perp().try_normalize()?;
+                Some((n, n.dot(p)))
             })
-            .fold(f64::INFINITY, f64::min)
+            .collect()
+    };
+    let depth = |x: DVec2| {
+        edges
+            .iter()
+            .fold(f64::INFINITY, |m, &(n, c)| m.min(n.dot(x) - c))
     };
     let margin = |x: DVec2| {
         let d = dir(x);
@@ -428,6 +435,18 @@ pub fn max_margin_direction(
             .fold(f64::INFINITY, f64::min);
         if dist >= cone_a.mu {
             return None;
+        }
+    }
+    // Cheap first: the centroid of K and the midpoints between it and the vertices. Any of
+    // them with a positive margin is a strictly feasible, interior direction.
+    let centroid = hull.iter().copied().sum::<DVec2>() / hull.len() as f64;
+    let quick = std::iter::once(centroid)
+        .chain(hull.iter().map(|&v| 0.5 * (v + centroid)))
+        .map(|x| (margin(x), x))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
+    if let Some((m, x)) = quick {
+        if m > 0.0 {
+            return Some(dir(x).normalize());
         }
     }
     let (u_lo, u_hi) = hull
@@ -459,33 +478,42 @@ pub fn max_margin_direction(
         }
     };
     let best_at = |u: f64| -> (f64, f64) {
-        let (mut lo, mut hi) = chord(u);
+        let (lo, hi) = chord(u);
         if !(lo <= hi) {
             return (f64::NEG_INFINITY, 0.0);
         }
-        for _ in 0..40 {
-            let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-            if margin(DVec2::new(u, m1)) < margin(DVec2::new(u, m2)) {
-                lo = m1;
-            } else {
-                hi = m2;
-            }
-        }
-        let v = 0.5 * (lo + hi);
-        (margin(DVec2::new(u, v)), v)
+        let (v, m) = golden_max(lo, hi, |v| margin(DVec2::new(u, v)));
+        (m, v)
     };
-    let (mut lo, mut hi) = (u_lo, u_hi);
-    for _ in 0..40 {
-        let (m1, m2) = (lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0);
-        if best_at(m1).0 < best_at(m2).0 {
-            lo = m1;
-        } else {
-            hi = m2;
-        }
-    }
-    let u = 0.5 * (lo + hi);
+    let (u, _) = golden_max(u_lo, u_hi, |u| best_at(u).0);
     let (value, v) = best_at(u);
     (value > 0.0).then(|| dir(DVec2::new(u, v)).normalize())
+}
+
+/// Golden-section search for the maximum of a concave (unimodal) `f` on [lo, hi]: returns
+/// (argument, value) after 30 steps (the bracket shrinks to 0.618³⁰ ≈ 5·10⁻⁷ of its width).
+fn golden_max(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> (f64, f64) {
+    const R: f64 = 0.618_033_988_749_894_9;
+    let mut x1 = hi - R * (hi - lo);
+    let mut x2 = lo + R * (hi - lo);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..30 {
+        if f1 < f2 {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + R * (hi - lo);
+            f2 = f(x2);
+        } else {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - R * (hi - lo);
+            f1 = f(x1);
+        }
+    }
+    let x = 0.5 * (lo + hi);
+    (x, f(x))
 }
 
 fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
