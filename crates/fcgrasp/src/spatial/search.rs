@@ -14,6 +14,20 @@
 //!   lower bound of the final one), so the parallel search prunes as well as a sequential one. Bounds equal to the threshold are still evaluated (ties are broken by
 //!   the larger width and the indices), so the result is exactly that of the exhaustive search.
 //!
+//! How much the pruning saves depends on how uneven the piece sizes are, since the bound is a
+//! piece diameter. `cargo bench -p fcgrasp --bench spatial` (2 cores, top 10, μ = 0.5; see
+//! `benches/spatial.rs` for the full table):
+//!
+//! | mesh (noisy sphere)              | triangles | pruned  | pairs evaluated | exhaustive | speed-up |
+//! |----------------------------------|-----------|---------|-----------------|------------|----------|
+//! | scan-like (jittered vertices)    | 5,000     | 0.013 s | 5,116           | 5.5 s      | 418×     |
+//! | regular UV grid                  | 5,000     | 0.40 s  | 438,942         | 5.0 s      | 13×      |
+//! | scan-like (jittered vertices)    | 50,000    | 0.21 s  | 77,809          | see bench  |          |
+//! | regular UV grid                  | 50,000    | 8.7 s   | 6.7 million     | —          |          |
+//!
+//! A regular grid is the worst case: millions of piece pairs have nearly the same width (all
+//! pieces are alike), so a diameter bound cannot tell them apart.
+//!
 //! Ranking (a total order, so the result does not depend on visiting order or thread count):
 //! larger smaller width, larger larger width, lower first piece, lower second piece, squeeze
 //! before expand. Every grasp is re-checked by [`verify_spatial_grasp`] before it is returned.
