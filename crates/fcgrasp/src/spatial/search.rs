@@ -340,44 +340,48 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
             shared.fetch_max(t.to_bits(), AtomicOrdering::Relaxed);
         }
     };
-    order
+    let visit = |(mut top, mut tally): (TopK, Tally), &a: &usize| {
+        let pa = &faces.pieces[a];
+        if pa.diameter < threshold(&top) {
+            return (top, tally);
+        }
+        let radius = phi[a] + phi_max + 1e-9;
+        let cos_r = radius.min(std::f64::consts::PI).cos();
+        for bucket in index.buckets_near_sorted(-normals[a], radius) {
+            // Entries are in visiting order; start after a.
+            let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
+            for &b in &bucket[from..] {
+                let pb = &faces.pieces[b];
+                let floor = threshold(&top);
+                if pb.diameter < floor {
+                    break;
+                }
+                if pb.shell != pa.shell || pb.face == pa.face || -normals[a].dot(normals[b]) < cos_r
+                {
+                    continue;
+                }
+                evaluate(faces, a, b, options.kinds, floor, &mut top, &mut tally);
+                raise(&top);
+            }
+        }
+        (top, tally)
+    };
+    // A short sequential warm-up over the largest pieces sets a good shared threshold before
+    // the workers split the rest (otherwise the worker starting mid-way evaluates many pairs of
+    // mid-size pieces before any threshold exists).
+    let warm = n.min((n / 200).max(32));
+    let first = order[..warm]
+        .iter()
+        .fold((TopK::new(options.top_k), Tally::default()), visit);
+    let rest = order[warm..]
         .par_iter()
         .with_min_len(16)
-        .fold(
-            || (TopK::new(options.top_k), Tally::default()),
-            |(mut top, mut tally), &a| {
-                let pa = &faces.pieces[a];
-                if pa.diameter < threshold(&top) {
-                    return (top, tally);
-                }
-                let radius = phi[a] + phi_max + 1e-9;
-                let cos_r = radius.min(std::f64::consts::PI).cos();
-                for bucket in index.buckets_near_sorted(-normals[a], radius) {
-                    // Entries are in visiting order; start after a.
-                    let from = bucket.partition_point(|&b| rank[b] <= rank[a]);
-                    for &b in &bucket[from..] {
-                        let pb = &faces.pieces[b];
-                        let floor = threshold(&top);
-                        if pb.diameter < floor {
-                            break;
-                        }
-                        if pb.shell != pa.shell
-                            || pb.face == pa.face
-                            || -normals[a].dot(normals[b]) < cos_r
-                        {
-                            continue;
-                        }
-                        evaluate(faces, a, b, options.kinds, floor, &mut top, &mut tally);
-                        raise(&top);
-                    }
-                }
-                (top, tally)
-            },
-        )
+        .fold(|| (TopK::new(options.top_k), Tally::default()), visit)
         .reduce(
             || (TopK::new(options.top_k), Tally::default()),
             |(t1, s1), (t2, s2)| (t1.merge(t2), s1.add(s2)),
-        )
+        );
+    (first.0.merge(rest.0), first.1.add(rest.1))
 }
 
 fn to_grasp(faces: &FaceSet, c: &Candidate) -> SpatialGrasp {
