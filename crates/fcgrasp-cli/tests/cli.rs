@@ -269,7 +269,7 @@ fn every_polygon_error_variant() {
         (
             "too_small",
             "{\"outer\": [[0,0],[1e-130,0],[1e-130,1e-130],[0,1e-130]]}".to_string(),
-            "the object is too small to plan reliably (size 1.414e-130; rescale it to at least 1e-120)",
+            "the object is too small to plan reliably (size 1.000e-130; rescale it to at least 1e-120)",
         ),
         (
             "friction_count",

@@ -34,7 +34,7 @@ pub enum PolygonError {
     /// the exact predicates' products would overflow.
     #[error("ring {ring}, vertex {vertex}: coordinate {value:e} is out of the supported range (|x| ≤ 1e120)")]
     CoordinateOutOfRange { ring: usize, vertex: usize, value: f64 },
-    /// The outer ring's bounding box is smaller than
+    /// The larger side of the outer ring's bounding box is smaller than
     /// [`MIN_SCALE`](crate::polygon::MIN_SCALE), where products of coordinate differences underflow.
     #[error("the object is too small to plan reliably (size {size:.3e}; rescale it to at least 1e-120)")]
     TooSmall { size: f64 },

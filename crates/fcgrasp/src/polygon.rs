@@ -10,7 +10,7 @@ use crate::validate;
 /// Largest accepted coordinate magnitude: products in the exact predicates stay finite.
 pub const MAX_COORDINATE: f64 = 1e120;
 
-/// Smallest accepted object size (bounding-box diagonal of the outer ring): products of coordinate
+/// Smallest accepted object size (larger side of the outer ring's bounding box): products of coordinate
 /// differences stay normal floating-point numbers.
 pub const MIN_SCALE: f64 = 1e-120;
 
@@ -155,6 +155,20 @@ impl Polygon {
             }
         };
 
+        // Too small to plan: checked on the finite input coordinates of the outer ring, before
+        // any predicate can underflow.
+        let (lo, hi) = input_rings[0]
+            .iter()
+            .filter(|p| p.is_finite())
+            .fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        if input_rings[0].len() >= 3 && input_rings[0].iter().all(|p| p.is_finite()) {
+            // The larger side, not the diagonal: squaring would underflow first.
+            let size = (hi - lo).max_element();
+            if size > 0.0 && size < MIN_SCALE {
+                return Err(PolygonError::TooSmall { size });
+            }
+        }
+
         let mut notes = Vec::new();
         let mut rings = Vec::with_capacity(input_rings.len());
         for (r, pts) in input_rings.iter().enumerate() {
@@ -190,8 +204,10 @@ impl Polygon {
 
         validate::check_rings(&rings)?;
 
-        let edges = rings.iter().enumerate().flat_map(|(r, ring)| merged_edges(r, ring)).collect::<Vec<_>>();
-        let edges = edges.into_iter().enumerate().map(|(i, e)| Edge { index: i, ..e }).collect();
+        let mut edges = Vec::with_capacity(rings.iter().map(Ring::len).sum());
+        for (r, ring) in rings.iter().enumerate() {
+            merged_edges(r, ring, &mut edges);
+        }
 
         let (lo, hi) = rings[0]
             .points
@@ -200,9 +216,6 @@ impl Polygon {
                 (lo.min(*p), hi.max(*p))
             });
         let scale = (hi - lo).length();
-        if scale < MIN_SCALE {
-            return Err(PolygonError::TooSmall { size: scale });
-        }
         let (area, centroid) = area_centroid(&rings);
         let max_radius = rings[0].points.iter().map(|p| (*p - centroid).length()).fold(0.0, f64::max);
         Ok(Polygon { rings, edges, notes, scale, centroid, area, max_radius })
@@ -294,10 +307,12 @@ fn normalise_ring(
     if kept.is_empty() && n > 0 {
         kept.push(0);
     }
-    for i in 0..n {
-        if kept.binary_search(&i).is_err() {
-            notes.push(PolygonNote::RepeatedVertexDropped { ring: r, vertex: i });
-        }
+    if kept.len() < n {
+        let mut is_kept = vec![false; n];
+        kept.iter().for_each(|&i| is_kept[i] = true);
+        notes.extend(
+            (0..n).filter(|&i| !is_kept[i]).map(|vertex| PolygonNote::RepeatedVertexDropped { ring: r, vertex }),
+        );
     }
     if kept.len() < 3 {
         return Err(PolygonError::TooFewVertices { ring: r, count: kept.len() });
@@ -378,7 +393,7 @@ fn area_centroid(rings: &[Ring]) -> (f64, DVec2) {
 
 /// Planning edges of one ring: maximal runs of exactly collinear, same-direction consecutive
 /// edges with equal friction.
-fn merged_edges(r: usize, ring: &Ring) -> Vec<Edge> {
+fn merged_edges(r: usize, ring: &Ring, out: &mut Vec<Edge>) {
     let m = ring.len();
     let pts = &ring.points;
     // Vertex k joins edges k−1 and k when they continue each other.
@@ -389,7 +404,6 @@ fn merged_edges(r: usize, ring: &Ring) -> Vec<Edge> {
             && ring.friction[(k + m - 1) % m] == ring.friction[k]
     };
     let start = (0..m).find(|&k| !joins(k)).expect("a ring of non-zero area has a corner");
-    let mut out = Vec::new();
     let mut k = start;
     let mut done = 0;
     while done < m {
@@ -410,12 +424,11 @@ fn merged_edges(r: usize, ring: &Ring) -> Vec<Edge> {
             ring: r,
             first,
             span,
-            index: 0,
+            index: out.len(),
         });
         done += span;
         k = (first + span) % m;
     }
-    out
 }
 
 #[cfg(test)]
@@ -517,7 +530,7 @@ mod tests {
             Polygon::try_new(huge, vec![], Friction::Uniform(0.5)),
             Err(PolygonError::CoordinateOutOfRange { ring: 0, vertex: 1, value: 1e121 })
         );
-        let tiny = vec![v(0.0, 0.0), v(1e-130, 0.0), v(0.0, 1e-130)];
+        let tiny = vec![v(0.0, 0.0), v(1e-200, 0.0), v(0.0, 1e-200)];
         assert!(matches!(Polygon::try_new(tiny, vec![], Friction::Uniform(0.5)), Err(PolygonError::TooSmall { .. })));
         let ok = vec![v(1e100, 1e100), v(1e100 + 1e90, 1e100), v(1e100, 1e100 + 1e90)];
         assert!(Polygon::try_new(ok, vec![], Friction::Uniform(0.5)).is_ok());
