@@ -125,6 +125,12 @@ impl Polygon {
     ///
     /// `outer` and each of `holes` may be in either orientation; a closing vertex equal to the
     /// first is allowed (it is dropped and noted). See [`PolygonError`] for what is rejected.
+    ///
+    /// Checks run ring by ring (coordinates, repeated vertices, vertex count, area, friction),
+    /// then topology in O(n log n) by a plane sweep. When several pairs of edges touch, the one
+    /// reported is deterministic: with edges ordered by (ring, input edge), the first edge that
+    /// touches an earlier one, and the earliest edge it touches. Intersections are reported
+    /// before containment problems (`HoleOutside` before `HoleInsideHole`, smallest hole first).
     pub fn try_new(
         outer: Vec<DVec2>,
         holes: Vec<Vec<DVec2>>,
