@@ -7,6 +7,21 @@
 //! FCGRASP_BENCH_CASE="scan sphere 50k" cargo bench -p fcgrasp --bench spatial   # one case
 //! ```
 
+//!
+//! Results on the 2-core development machine, shared with other jobs (so ±2×), top 10, μ = 0.5;
+//! pruned and exhaustive always returned identical grasps:
+//!
+//! ```text
+//! uv sphere 5k:    pruned 0.40 s (438,942 of 12.5 M pairs evaluated), exhaustive 5.0 s, 12.7×
+//! scan sphere 5k:  pruned 0.013 s (5,116 pairs),                     exhaustive 5.5 s, 418×
+//! scan sphere 50k: mesh + faces 0.09 s, pruned 0.21 s (77,809 of 1.24 G pairs),
+//!                  exhaustive 633 s (run at nice 19), 2,789×
+//! uv sphere 50k:   pruned 8.7 s (6.7 M pairs): the worst case, every piece alike
+//! ```
+//!
+//! Reading and validating the 50k-triangle scan as an OBJ file (`fcgrasp-cli`'s `mesh_io`) took
+//! 0.08 s, so `plan` on it stays well under 2 s; the regular UV grid does not.
+
 use std::time::Instant;
 
 use fcgrasp::spatial::shapes::scan_like_sphere;

@@ -22,7 +22,7 @@
 //! |----------------------------------|-----------|---------|-----------------|------------|----------|
 //! | scan-like (jittered vertices)    | 5,000     | 0.013 s | 5,116           | 5.5 s      | 418×     |
 //! | regular UV grid                  | 5,000     | 0.40 s  | 438,942         | 5.0 s      | 13×      |
-//! | scan-like (jittered vertices)    | 50,000    | 0.21 s  | 77,809          | see bench  |          |
+//! | scan-like (jittered vertices)    | 50,000    | 0.21 s  | 77,809          | 633 s      | ≈ 2,800× |
 //! | regular UV grid                  | 50,000    | 8.7 s   | 6.7 million     | —          |          |
 //!
 //! A regular grid is the worst case: millions of piece pairs have nearly the same width (all
