@@ -451,6 +451,44 @@ fn geomview_polyhedra() {
         assert!(faces.faces.len() >= 8);
     }
     assert!(get("tetra.off").2.grasps.is_empty());
+
+    // The open ones plan with --allow-open (normals as given), every grasp still verified.
+    let mut open = 0;
+    for path in &files {
+        if let Err(MeshReadError::Invalid {
+            source: MeshError::OpenEdge { .. },
+            ..
+        }) = load_mesh(path, MeshOptions::default())
+        {
+            let mesh = load_mesh(
+                path,
+                MeshOptions {
+                    allow_open: true,
+                    ..MeshOptions::default()
+                },
+            )
+            .unwrap();
+            assert!(mesh.shells().iter().any(|s| !s.closed));
+            let faces = FaceSet::build(
+                &mesh,
+                &FaceOptions {
+                    friction: MeshFriction::Uniform(0.5),
+                    ..FaceOptions::default()
+                },
+            )
+            .unwrap();
+            for g in &plan_faces(&faces, &SpatialPlanOptions::default()).grasps {
+                assert_eq!(
+                    verify_spatial_grasp(&faces, g),
+                    Ok(()),
+                    "{}",
+                    path.display()
+                );
+            }
+            open += 1;
+        }
+    }
+    assert!(open >= 2, "{open}");
 }
 
 #[test]
