@@ -69,8 +69,11 @@ pub struct ViewTriangle {
 pub struct MeshView {
     /// Triangles facing the viewer, far to near (draw in order: painter's algorithm).
     pub triangles: Vec<ViewTriangle>,
-    /// Edges between different planar faces and open edges (the outline drawing), projected.
+    /// Edges between different planar faces and open edges (a wireframe of the faces), projected.
     pub edges: Vec<[DVec2; 2]>,
+    /// Silhouette: edges between a triangle facing the viewer and one facing away, and open
+    /// edges (the outline drawing; for a scan much shorter than `edges`).
+    pub silhouette: Vec<[DVec2; 2]>,
     /// Bounding box of the projected mesh: lower-left and upper-right corners.
     pub bounds: [DVec2; 2],
 }
@@ -116,23 +119,35 @@ pub fn view_mesh(mesh: &TriangleMesh, faces: &FaceSet, view: &OrthoView) -> Mesh
             .total_cmp(&a.depth)
             .then(a.triangle.cmp(&b.triangle))
     });
+    let front = |t: usize| mesh.normal(t).dot(view.direction) < 0.0;
     let mut edges = Vec::new();
+    let mut silhouette = Vec::new();
     for t in 0..mesh.triangles().len() {
         let tri = mesh.triangles()[t];
         for (k, nb) in mesh.neighbours(t).into_iter().enumerate() {
-            let keep = match nb {
-                None => true,
-                Some(u) => u > t && faces.triangle_face[u] != faces.triangle_face[t],
+            let (feature, outline) = match nb {
+                None => (true, true),
+                Some(u) => (
+                    u > t && faces.triangle_face[u] != faces.triangle_face[t],
+                    u > t && front(u) != front(t),
+                ),
             };
-            if keep {
+            if feature || outline {
                 let (a, b) = (mesh.positions()[tri[k]], mesh.positions()[tri[(k + 1) % 3]]);
-                edges.push([view.project(a), view.project(b)]);
+                let seg = [view.project(a), view.project(b)];
+                if feature {
+                    edges.push(seg);
+                }
+                if outline {
+                    silhouette.push(seg);
+                }
             }
         }
     }
     MeshView {
         triangles,
         edges,
+        silhouette,
         bounds: [lo, hi],
     }
 }
@@ -166,6 +181,8 @@ mod tests {
         assert!(v.triangles.windows(2).all(|w| w[0].depth >= w[1].depth));
         // 12 cube edges between different faces (the square diagonals are inside faces).
         assert_eq!(v.edges.len(), 12);
+        // From a corner, the silhouette is a hexagon.
+        assert_eq!(v.silhouette.len(), 6);
         // Not mirrored: right × up = −direction (towards the eye).
         assert!((view.right.cross(view.up) + view.direction).length() < 1e-12);
         assert!(v.bounds[0].x < v.bounds[1].x && v.bounds[0].y < v.bounds[1].y);
