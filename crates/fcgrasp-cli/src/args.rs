@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use fcgrasp::spatial::SpatialPlanOptions;
 use fcgrasp::{Gripper, KindFilter, PlanOptions, Ranking, SearchMethod};
 
 /// Two-finger force-closure grasps of polygons: for the best edge pairs, one region on each edge
@@ -16,11 +17,13 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Plan grasps of the polygon in a JSON file.
+    /// Plan grasps of a polygon (.json) or a triangle mesh (.obj, .stl, .off, .ply).
     ///
-    /// The file holds {"outer": [[x, y], ...], "holes": [[[x, y], ...], ...], "friction": μ}
-    /// ("holes" and "friction" optional; friction may also be
-    /// {"outer": [μ per edge], "holes": [[μ per edge], ...]}).
+    /// A polygon file holds {"outer": [[x, y], ...], "holes": [[[x, y], ...], ...],
+    /// "friction": μ} ("holes" and "friction" optional; friction may also be
+    /// {"outer": [μ per edge], "holes": [[μ per edge], ...]}). A mesh must be closed and
+    /// manifold unless --allow-open is given; the gripper options, --rank other than width and
+    /// --reachable-only are not supported for meshes yet.
     Plan(PlanArgs),
     /// Plan a built-in non-convex object with a hole, print the table and write demo.svg.
     Demo(DemoArgs),
@@ -77,6 +80,47 @@ pub struct GripperArgs {
 }
 
 impl SearchArgs {
+    /// The given options that only the polygon planner supports, as spelt on the command line:
+    /// the gripper options, `--rank` other than width and `--reachable-only`.
+    pub fn planar_only_options(&self) -> Vec<String> {
+        let g = &self.gripper;
+        let mut given = Vec::new();
+        for (name, set) in [
+            ("--max-aperture", g.max_aperture.is_some()),
+            ("--min-aperture", g.min_aperture.is_some()),
+            ("--finger-radius", g.finger_radius.is_some()),
+            ("--gripper", g.gripper_file.is_some()),
+        ] {
+            if set {
+                given.push(name.to_string());
+            }
+        }
+        if self.rank != RankArg::Width {
+            given.push(format!("--rank {}", self.rank.name()));
+        }
+        if self.reachable_only {
+            given.push("--reachable-only".to_string());
+        }
+        given
+    }
+
+    /// The spatial planner's options, reporting the best `top` grasps.
+    pub fn spatial_options(&self, top: u32) -> SpatialPlanOptions {
+        SpatialPlanOptions {
+            top_k: top as usize,
+            kinds: self.kind.filter(),
+            method: self.method(),
+        }
+    }
+
+    fn method(&self) -> SearchMethod {
+        if self.exhaustive {
+            SearchMethod::Exhaustive
+        } else {
+            SearchMethod::Pruned
+        }
+    }
+
     /// The library's options, reporting the best `top` grasps with the given gripper.
     pub fn plan_options(&self, top: u32, gripper: Gripper) -> PlanOptions {
         PlanOptions {
@@ -84,23 +128,16 @@ impl SearchArgs {
             rank: self.rank.ranking(),
             gripper,
             reachable_only: self.reachable_only,
-            kinds: match self.kind {
-                KindArg::All => KindFilter::All,
-                KindArg::Squeeze => KindFilter::Squeeze,
-                KindArg::Expand => KindFilter::Expand,
-            },
-            method: if self.exhaustive {
-                SearchMethod::Exhaustive
-            } else {
-                SearchMethod::Pruned
-            },
+            kinds: self.kind.filter(),
+            method: self.method(),
         }
     }
 }
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
-    /// Polygon file (.json).
+    /// Polygon file (.json; also a file without extension) or triangle mesh (.obj, .stl ASCII
+    /// or binary, .off, .ply).
     pub file: PathBuf,
     /// Friction coefficient μ of every edge, used where the file gives none [default: 0.5].
     #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
@@ -111,6 +148,13 @@ pub struct PlanArgs {
     /// How many grasps to report, best first.
     #[arg(long, value_name = "K", default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..))]
     pub top: u32,
+    /// Meshes only: accept an open or non-manifold mesh, its triangle normals used as given
+    /// (not oriented outward).
+    #[arg(long)]
+    pub allow_open: bool,
+    /// Meshes only: also write the mesh with the grasps marked in colour to this PLY file.
+    #[arg(long, value_name = "OUT.ply")]
+    pub scene: Option<PathBuf>,
     #[command(flatten)]
     pub search: SearchArgs,
 }
@@ -179,6 +223,17 @@ pub enum KindArg {
     Expand,
 }
 
+impl KindArg {
+    /// The library's filter.
+    pub fn filter(self) -> KindFilter {
+        match self {
+            KindArg::All => KindFilter::All,
+            KindArg::Squeeze => KindFilter::Squeeze,
+            KindArg::Expand => KindFilter::Expand,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum RankArg {
     Width,
@@ -188,6 +243,16 @@ pub enum RankArg {
 }
 
 impl RankArg {
+    /// The value as spelt on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            RankArg::Width => "width",
+            RankArg::Epsilon => "epsilon",
+            RankArg::Mu => "mu",
+            RankArg::Offset => "offset",
+        }
+    }
+
     /// The library's ranking.
     pub fn ranking(self) -> Ranking {
         match self {

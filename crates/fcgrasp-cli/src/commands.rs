@@ -4,13 +4,20 @@ use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
+use fcgrasp::spatial::{
+    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, SpatialPlan, TriangleMesh,
+};
 use fcgrasp::{plan, Plan, PlanOptions, Polygon};
+use serde::Serialize;
 
 use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
 use crate::demo;
 use crate::error::{CliError, InputError};
 use crate::gripper::resolve_gripper;
 use crate::input::parse_polygon;
+use crate::mesh_io::{load_mesh, write_scene_ply, MeshFormat};
+use crate::mesh_output::{mesh_plan_json, mesh_plan_text};
+use crate::mesh_svg::{render_mesh, MeshSvgOptions};
 use crate::output::{compact_number_lists, plan_json, plan_text};
 use crate::svg::{render, SvgOptions};
 
@@ -76,14 +83,13 @@ pub fn note(path: &Path, message: &str) {
     stderr_line(&format!("fcgrasp: note: {}: {message}", path.display()));
 }
 
-/// Plans with the library, in a pool of `threads` threads if given.
-pub fn run_search(
-    polygon: &Polygon,
-    options: &PlanOptions,
+/// Runs `search` in a pool of `threads` threads if given, else in rayon's global pool.
+fn in_pool<T: Send>(
     threads: Option<u32>,
-) -> Result<Plan, CliError> {
-    let result = match threads {
-        None => plan(polygon, options),
+    search: impl FnOnce() -> T + Send,
+) -> Result<T, CliError> {
+    match threads {
+        None => Ok(search()),
         Some(n) => {
             let threads = n as usize;
             let pool = rayon::ThreadPoolBuilder::new()
@@ -93,19 +99,78 @@ pub fn run_search(
                     threads,
                     message: e.to_string(),
                 })?;
-            pool.install(|| plan(polygon, options))
+            Ok(pool.install(search))
         }
-    };
-    if result.stats.rejected_by_verification > 0 {
+    }
+}
+
+/// Warns about grasps the library's own independent check dropped (never expected).
+fn warn_rejected(rejected: usize) {
+    if rejected > 0 {
         stderr_line(&format!(
-            "fcgrasp: warning: {} grasps failed the independent force-closure check and were dropped (this is a bug)",
-            result.stats.rejected_by_verification
+            "fcgrasp: warning: {rejected} grasps failed the independent force-closure check and were dropped (this is a bug)"
         ));
     }
+}
+
+/// Plans with the library, in a pool of `threads` threads if given.
+pub fn run_search(
+    polygon: &Polygon,
+    options: &PlanOptions,
+    threads: Option<u32>,
+) -> Result<Plan, CliError> {
+    let result = in_pool(threads, || plan(polygon, options))?;
+    warn_rejected(result.stats.rejected_by_verification);
     Ok(result)
 }
 
+/// What `fcgrasp plan` reads, by the file's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum InputKind {
+    /// `.json`, or no extension (e.g. `/dev/stdin`).
+    Polygon,
+    Mesh(MeshFormat),
+}
+
+impl InputKind {
+    fn of(path: &Path) -> Result<InputKind, CliError> {
+        let Some(ext) = path.extension() else {
+            return Ok(InputKind::Polygon);
+        };
+        if ext.eq_ignore_ascii_case("json") {
+            return Ok(InputKind::Polygon);
+        }
+        MeshFormat::from_path(path)
+            .map(InputKind::Mesh)
+            .ok_or_else(|| CliError::UnknownExtension {
+                path: path.to_path_buf(),
+                extension: format!(".{}", ext.to_string_lossy()),
+            })
+    }
+}
+
 fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
+    match InputKind::of(&args.file)? {
+        InputKind::Polygon => plan_polygon_file(args),
+        InputKind::Mesh(_) => plan_mesh_file(args),
+    }
+}
+
+fn plan_polygon_file(args: &PlanArgs) -> Result<(), CliError> {
+    let mesh_only: Vec<&str> = [
+        ("--allow-open", args.allow_open),
+        ("--scene", args.scene.is_some()),
+    ]
+    .into_iter()
+    .filter_map(|(name, given)| given.then_some(name))
+    .collect();
+    if !mesh_only.is_empty() {
+        return Err(CliError::Usage(format!(
+            "{} only for triangle meshes (.obj, .stl, .off, .ply); {} is a polygon file",
+            options_phrase(&mesh_only),
+            args.file.display()
+        )));
+    }
     let options = search_options(&args.search, args.top)?;
     let polygon = load_polygon(&args.file, args.friction)?;
     let result = run_search(&polygon, &options, args.search.threads)?;
@@ -124,6 +189,102 @@ fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
         write_file(svg, &picture)?;
     }
     Ok(())
+}
+
+/// `--a is` / `--a and --b are`.
+fn options_phrase<S: AsRef<str>>(names: &[S]) -> String {
+    let names: Vec<&str> = names.iter().map(AsRef::as_ref).collect();
+    match names.split_last() {
+        Some((last, [])) => format!("{last} is"),
+        Some((last, rest)) => format!("{} and {last} are", rest.join(", ")),
+        None => String::new(),
+    }
+}
+
+/// `fcgrasp plan` on a triangle mesh.
+fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
+    let planar_only = args.search.planar_only_options();
+    if !planar_only.is_empty() {
+        return Err(CliError::Usage(format!(
+            "{} not supported for meshes yet ({} is a triangle mesh; these options apply to polygon files)",
+            options_phrase(&planar_only),
+            args.file.display()
+        )));
+    }
+    let mesh = load_mesh(
+        &args.file,
+        MeshOptions {
+            allow_open: args.allow_open,
+            ..MeshOptions::default()
+        },
+    )?;
+    for n in mesh.notes() {
+        note(&args.file, &n.to_string());
+    }
+    let mu = args.friction.unwrap_or(DEFAULT_MU);
+    let face_options = FaceOptions {
+        friction: MeshFriction::Uniform(mu),
+        ..FaceOptions::default()
+    };
+    let options = args.search.spatial_options(args.top);
+    let (faces, result) = in_pool(args.search.threads, || {
+        plan_mesh(&mesh, &face_options, &options)
+    })?
+    .map_err(|source| CliError::MeshFaces {
+        path: args.file.clone(),
+        source,
+    })?;
+    warn_rejected(result.stats.rejected_by_verification);
+    let title = args.file.display().to_string();
+    report_mesh(&title, &mesh, &result, args.search.format)?;
+    if let Some(svg) = &args.svg {
+        let picture = render_mesh(
+            &mesh,
+            &faces,
+            &result.grasps,
+            &MeshSvgOptions {
+                title: &title,
+                friction: mu,
+            },
+        );
+        write_file(svg, &picture)?;
+    }
+    if let Some(out) = &args.scene {
+        let scene = scene(&mesh, &result.grasps);
+        let write_error = |source| CliError::Write {
+            path: out.clone(),
+            source,
+        };
+        let file = fs::File::create(out).map_err(write_error)?;
+        let mut w = std::io::BufWriter::new(file);
+        write_scene_ply(&mut w, &scene)
+            .and_then(|()| w.flush())
+            .map_err(write_error)?;
+    }
+    Ok(())
+}
+
+fn report_mesh(
+    title: &str,
+    mesh: &TriangleMesh,
+    result: &SpatialPlan,
+    format: FormatArg,
+) -> Result<(), CliError> {
+    let triangles = mesh.triangles().len();
+    let text = match format {
+        FormatArg::Text => mesh_plan_text(title, result, mesh.scale(), triangles),
+        FormatArg::Json => json_text(&mesh_plan_json(result, triangles, mesh.notes())),
+    };
+    stdout_text(&text)
+}
+
+/// Pretty JSON with number lists on one line, and a final newline.
+fn json_text(doc: &impl Serialize) -> String {
+    let pretty =
+        serde_json::to_string_pretty(doc).expect("plain structs of numbers and strings serialise");
+    let mut s = compact_number_lists(&pretty);
+    s.push('\n');
+    s
 }
 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
@@ -169,14 +330,7 @@ fn report(
 ) -> Result<(), CliError> {
     let text = match format {
         FormatArg::Text => plan_text(title, result, polygon.scale(), options),
-        FormatArg::Json => {
-            let doc = plan_json(result, polygon.notes());
-            let pretty = serde_json::to_string_pretty(&doc)
-                .expect("plain structs of numbers and strings serialise");
-            let mut s = compact_number_lists(&pretty);
-            s.push('\n');
-            s
-        }
+        FormatArg::Json => json_text(&plan_json(result, polygon.notes())),
     };
     stdout_text(&text)
 }

@@ -7,8 +7,11 @@
 use std::io;
 use std::path::PathBuf;
 
+use fcgrasp::spatial::FaceError;
 use fcgrasp::PolygonError;
 use thiserror::Error;
+
+use crate::mesh_io::MeshReadError;
 
 /// What is wrong with the contents of a polygon file.
 #[derive(Debug, Error)]
@@ -43,6 +46,16 @@ pub enum CliError {
     Read { path: PathBuf, source: io::Error },
     #[error("{}: {source}", path.display())]
     Input { path: PathBuf, source: InputError },
+    /// A mesh file that cannot be read or is not a valid mesh; the message starts with the file
+    /// and names the line, vertex, triangle, face or edge.
+    #[error("{0}")]
+    Mesh(MeshReadError),
+    /// The planar faces of a mesh could not be built (friction).
+    #[error("{}: {source}", path.display())]
+    MeshFaces { path: PathBuf, source: FaceError },
+    /// A file whose extension is neither a polygon's nor a mesh's.
+    #[error("{}: unknown file type \"{extension}\" (expected .json for a polygon, or .obj, .stl, .off or .ply for a triangle mesh)", path.display())]
+    UnknownExtension { path: PathBuf, extension: String },
     #[error("{}: cannot write: {}", path.display(), describe_io(source))]
     Write { path: PathBuf, source: io::Error },
     #[error("cannot start a pool of {threads} threads: {message}")]
@@ -52,6 +65,16 @@ pub enum CliError {
     /// Arguments that parse but do not fit together (exit status 2, like clap's usage errors).
     #[error("{0}")]
     Usage(String),
+}
+
+impl From<MeshReadError> for CliError {
+    /// Mesh read errors; a file that cannot be opened gets the same message as a polygon file.
+    fn from(e: MeshReadError) -> CliError {
+        match e {
+            MeshReadError::Io { path, source } => CliError::Read { path, source },
+            e => CliError::Mesh(e),
+        }
+    }
 }
 
 impl CliError {

@@ -5,6 +5,9 @@
 //!                        [--format text|json] [--svg OUT.svg] [--exhaustive] [--threads N]
 //!                        [--rank width|epsilon|mu|offset] [--max-aperture W] [--min-aperture w]
 //!                        [--finger-radius r] [--gripper FILE.json] [--reachable-only]
+//! fcgrasp plan part.obj|.stl|.off|.ply [--friction MU] [--top K] [--kind ...] [--format ...]
+//!                        [--svg OUT.svg] [--exhaustive] [--threads N] [--allow-open]
+//!                        [--scene OUT.ply]
 //! fcgrasp demo [same search options]
 //! fcgrasp generate blob|star|comb|regular --edges N [--seed S] [--holes H] -o OUT.json
 //! ```
@@ -20,6 +23,8 @@ mod generate;
 mod gripper;
 mod input;
 mod mesh_io;
+mod mesh_output;
+mod mesh_svg;
 mod output;
 mod svg;
 

@@ -188,7 +188,7 @@ const MARGIN_PX: f64 = 72.0;
 const CONE_PX: f64 = 42.0;
 const ARROW_PX: f64 = 54.0;
 
-fn color(rank: usize) -> &'static str {
+pub(crate) fn color(rank: usize) -> &'static str {
     if rank == 0 {
         BEST
     } else {
@@ -196,7 +196,7 @@ fn color(rank: usize) -> &'static str {
     }
 }
 
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -753,7 +753,7 @@ fn write_grasp(
 }
 
 /// Splits `text` into lines of at most `width` characters, at spaces where possible.
-fn wrap_words(text: &str, width: usize) -> Vec<String> {
+pub(crate) fn wrap_words(text: &str, width: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     let mut current = String::new();
     for word in text.split(' ') {

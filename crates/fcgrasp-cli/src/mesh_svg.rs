@@ -1,0 +1,709 @@
+//! Pictures of a triangle mesh and its grasps, as hand-written SVG.
+//!
+//! The mesh is seen by the library's isometric-like orthographic camera
+//! ([`OrthoView::isometric`]: looking along **d** = (−1, 1.4, −0.9)/|…|, z up) and drawn from
+//! [`view_mesh`]: the triangles facing the viewer, shaded, far to near (painter's algorithm),
+//! with the edges between planar faces (creases and the silhouette) drawn with the nearer of
+//! their two triangles, so that nearer triangles cover them. Triangles of open shells (only with
+//! `--allow-open`) that face away are drawn too, in a warmer tint: their other side shows.
+//!
+//! For every grasp, numbered from 1 (the best), in its colour: its two contact regions as thick
+//! segments, the contact points (region midpoints) as rings, the grasp axis between them, and
+//! for the best grasp the friction cones at both contacts, drawn *outside* the object about the
+//! outward normal **n** with half-angle atan μ: the directions from which a fingertip may
+//! push. Parts that the mesh hides are dashed: a point **p** is hidden when a drawn triangle
+//! covers its projection at a depth smaller than **p**·**d** − 10⁻⁶·scale; segments are
+//! classified at the midpoints of 48 equal pieces.
+
+use std::fmt::Write as _;
+
+use fcgrasp::spatial::{
+    view_grasp, view_mesh, FaceSet, OrthoView, SpatialGrasp, TriangleMesh, ViewTriangle,
+};
+use glam::{DVec2, DVec3};
+
+use crate::output::{fmt_num, NO_GRASP};
+use crate::svg::{color, escape, wrap_words};
+
+/// What to write besides the mesh and its grasps.
+#[derive(Clone, Copy, Debug)]
+pub struct MeshSvgOptions<'a> {
+    pub title: &'a str,
+    /// The friction coefficient of every face.
+    pub friction: f64,
+}
+
+const DRAW_MAX: f64 = 680.0;
+const MARGIN_PX: f64 = 56.0;
+const LEGEND_W: f64 = 380.0;
+const SAMPLES: usize = 48;
+/// Height of the drawn friction cones, relative to the mesh scale (bounding-box diagonal).
+const CONE_REL: f64 = 0.14;
+
+/// World (projected, y up) to picture coordinates (y down).
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    lo: DVec2,
+    hi: DVec2,
+    scale: f64,
+}
+
+impl Frame {
+    fn px(&self, p: DVec2) -> DVec2 {
+        DVec2::new(
+            (p.x - self.lo.x) * self.scale,
+            (self.hi.y - p.y) * self.scale,
+        )
+    }
+}
+
+fn f(x: f64) -> String {
+    format!("{x:.2}")
+}
+
+fn pt(p: DVec2) -> String {
+    format!("{:.2},{:.2}", p.x, p.y)
+}
+
+/// A drawn triangle, with the depths of its corners for the visibility test.
+#[derive(Clone, Copy, Debug)]
+struct Painted {
+    tri: ViewTriangle,
+    depths: [f64; 3],
+    /// Facing away (an open shell seen from its other side).
+    back: bool,
+}
+
+/// The drawn triangles as occluders of points.
+struct Occluders<'a> {
+    painted: &'a [Painted],
+    tol: f64,
+}
+
+impl Occluders<'_> {
+    /// Whether a drawn triangle covers projected point `u` nearer than depth `d`.
+    fn hides(&self, u: DVec2, d: f64) -> bool {
+        self.painted.iter().any(|p| {
+            let [a, b, c] = p.tri.points;
+            let area = (b - a).perp_dot(c - a);
+            if area.abs() <= 1e-18 * (b - a).length_squared().max((c - a).length_squared()) {
+                return false;
+            }
+            let l1 = (c - b).perp_dot(u - b) / area;
+            let l2 = (a - c).perp_dot(u - c) / area;
+            let l3 = 1.0 - l1 - l2;
+            let eps = -1e-9;
+            if l1 < eps || l2 < eps || l3 < eps {
+                return false;
+            }
+            let depth = l1 * p.depths[0] + l2 * p.depths[1] + l3 * p.depths[2];
+            depth < d - self.tol
+        })
+    }
+
+    fn hides_point(&self, view: &OrthoView, p: DVec3) -> bool {
+        self.hides(view.project(p), view.depth(p))
+    }
+
+    /// The segment from `a` to `b` in runs of equal visibility: (t₀, t₁, hidden).
+    fn runs(&self, view: &OrthoView, a: DVec3, b: DVec3) -> Vec<(f64, f64, bool)> {
+        let mut runs: Vec<(f64, f64, bool)> = Vec::new();
+        for k in 0..SAMPLES {
+            let (t0, t1) = (k as f64 / SAMPLES as f64, (k + 1) as f64 / SAMPLES as f64);
+            let hidden = self.hides_point(view, a.lerp(b, 0.5 * (t0 + t1)));
+            match runs.last_mut() {
+                Some(last) if last.2 == hidden => last.1 = t1,
+                _ => runs.push((t0, t1, hidden)),
+            }
+        }
+        runs
+    }
+}
+
+/// Shade in [0, 1] to a fill colour: slate blue-grey for outward faces, warm for the other
+/// side of an open shell.
+fn fill(shade: f64, back: bool) -> String {
+    let (dark, light) = if back {
+        ([90.0, 70.0, 50.0], [230.0, 210.0, 180.0])
+    } else {
+        ([52.0, 66.0, 84.0], [226.0, 234.0, 244.0])
+    };
+    let c: Vec<u8> = (0..3)
+        .map(|i| (dark[i] + (light[i] - dark[i]) * shade.clamp(0.0, 1.0)).round() as u8)
+        .collect();
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+/// The triangles to draw, far to near: [`view_mesh`]'s, plus the away-facing triangles of
+/// open shells.
+fn painted_triangles(mesh: &TriangleMesh, faces: &FaceSet, view: &OrthoView) -> Vec<Painted> {
+    let mv = view_mesh(mesh, faces, view);
+    let depths = |t: usize| mesh.corners(t).map(|p| view.depth(p));
+    let mut painted: Vec<Painted> = mv
+        .triangles
+        .iter()
+        .map(|tri| Painted {
+            tri: *tri,
+            depths: depths(tri.triangle),
+            back: false,
+        })
+        .collect();
+    let open: Vec<bool> = mesh.shells().iter().map(|s| !s.closed).collect();
+    if open.iter().any(|&o| o) {
+        for t in 0..mesh.triangles().len() {
+            let n = mesh.normal(t);
+            if !open[mesh.shell_of(t)] || n.dot(view.direction) < 0.0 {
+                continue;
+            }
+            let c = mesh.corners(t);
+            let d = depths(t);
+            painted.push(Painted {
+                tri: ViewTriangle {
+                    triangle: t,
+                    face: faces.triangle_face[t],
+                    points: c.map(|p| view.project(p)),
+                    depth: (d[0] + d[1] + d[2]) / 3.0,
+                    // The other side, lit by the same light.
+                    shade: 0.3 + 0.6 * n.dot(view.direction).max(0.0),
+                },
+                depths: d,
+                back: true,
+            });
+        }
+        painted.sort_by(|a, b| {
+            b.tri
+                .depth
+                .total_cmp(&a.tri.depth)
+                .then(a.tri.triangle.cmp(&b.tri.triangle))
+        });
+    }
+    painted
+}
+
+/// Convex hull (counter-clockwise) of 2-D points, by the monotone chain.
+fn hull(mut pts: Vec<DVec2>) -> Vec<DVec2> {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut h: Vec<DVec2> = Vec::with_capacity(2 * pts.len());
+    for pass in 0..2 {
+        let start = h.len();
+        let iter: Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while h.len() >= start + 2
+                && (h[h.len() - 1] - h[h.len() - 2]).perp_dot(p - h[h.len() - 2]) <= 0.0
+            {
+                h.pop();
+            }
+            h.push(p);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// The SVG document for `grasps` (best first) on `mesh`.
+pub fn render_mesh(
+    mesh: &TriangleMesh,
+    faces: &FaceSet,
+    grasps: &[SpatialGrasp],
+    options: &MeshSvgOptions,
+) -> String {
+    let view = OrthoView::isometric();
+    let painted = painted_triangles(mesh, faces, &view);
+    let scale3 = mesh.scale();
+    let cone_h = CONE_REL * scale3;
+    let mu = options.friction;
+
+    // Bounds: the whole mesh, and the best grasp's cones.
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    for p in mesh.positions() {
+        let q = view.project(*p);
+        lo = lo.min(q);
+        hi = hi.max(q);
+    }
+    let cones: Vec<[Vec<DVec2>; 2]> = grasps
+        .iter()
+        .take(1)
+        .map(|g| {
+            g.contacts
+                .clone()
+                .map(|c| cone_outline(&view, c.point(), c.normal, mu, cone_h))
+        })
+        .collect();
+    for p in cones.iter().flatten().flatten() {
+        lo = lo.min(*p);
+        hi = hi.max(*p);
+    }
+    let size = (hi - lo).max(DVec2::splat((hi - lo).max_element().max(1e-300) * 0.05));
+    let inner = DRAW_MAX - 2.0 * MARGIN_PX;
+    let scale = (inner / size.x).min(inner / size.y);
+    let margin = MARGIN_PX / scale;
+    let frame = Frame {
+        lo: lo - DVec2::splat(margin),
+        hi: hi + DVec2::splat(margin),
+        scale,
+    };
+    let draw = (frame.hi - frame.lo) * scale;
+    let (draw_w, draw_h) = (draw.x, draw.y);
+
+    let mut legend = String::new();
+    let legend_h = write_legend(&mut legend, mesh, faces, grasps, options, draw_w + 16.0);
+    let width = draw_w + 16.0 + LEGEND_W;
+    let height = draw_h.max(legend_h);
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">"##,
+        w = f(width),
+        h = f(height)
+    );
+    let _ = writeln!(s, "<title>{}</title>", escape(options.title));
+    let _ = writeln!(
+        s,
+        r##"<rect x="0" y="0" width="{}" height="{}" fill="white"/>"##,
+        f(width),
+        f(height)
+    );
+
+    // The mesh, far to near; each crease drawn with the nearer of its triangles.
+    let mut position = vec![usize::MAX; mesh.triangles().len()];
+    for (k, p) in painted.iter().enumerate() {
+        position[p.tri.triangle] = k;
+    }
+    let _ = writeln!(s, r##"<g class="mesh" stroke-linejoin="round">"##);
+    for (k, p) in painted.iter().enumerate() {
+        let t = p.tri.triangle;
+        let colour = fill(p.tri.shade, p.back);
+        let pts: Vec<String> = p.tri.points.iter().map(|q| pt(frame.px(*q))).collect();
+        let _ = writeln!(
+            s,
+            r##"<polygon class="triangle" points="{}" fill="{colour}" stroke="{colour}" stroke-width="0.6"/>"##,
+            pts.join(" ")
+        );
+        let tri = mesh.triangles()[t];
+        for (e, nb) in mesh.neighbours(t).into_iter().enumerate() {
+            let crease = nb.is_none_or(|u| faces.triangle_face[u] != faces.triangle_face[t]);
+            let owned = nb.is_none_or(|u| position[u] == usize::MAX || position[u] < k);
+            if crease && owned {
+                let (a, b) = (
+                    frame.px(view.project(mesh.positions()[tri[e]])),
+                    frame.px(view.project(mesh.positions()[tri[(e + 1) % 3]])),
+                );
+                let _ = writeln!(
+                    s,
+                    r##"<line class="crease" x1="{}" y1="{}" x2="{}" y2="{}" stroke="#22303f" stroke-width="1.3" stroke-linecap="round"/>"##,
+                    f(a.x),
+                    f(a.y),
+                    f(b.x),
+                    f(b.y)
+                );
+            }
+        }
+    }
+    let _ = writeln!(s, "</g>");
+
+    let occluders = Occluders {
+        painted: &painted,
+        tol: 1e-6 * scale3,
+    };
+    // Grasps, worst first so that the best is on top.
+    for (rank, g) in grasps.iter().enumerate().rev() {
+        write_grasp(&mut s, &frame, &view, &occluders, g, rank, cones.get(rank));
+    }
+    write_axes(&mut s, &view, draw_h);
+    s.push_str(&legend);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The projected outline of the friction cone at `c`: apex `c`, axis the outward normal `n`,
+/// half-angle atan μ, height `h` (the convex hull of the apex and the projected base circle).
+fn cone_outline(view: &OrthoView, c: DVec3, n: DVec3, mu: f64, h: f64) -> Vec<DVec2> {
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let r = h * mu;
+    let mut pts = vec![view.project(c)];
+    for k in 0..64 {
+        let a = k as f64 / 64.0 * std::f64::consts::TAU;
+        pts.push(view.project(c + h * n + r * (a.cos() * u + a.sin() * v)));
+    }
+    hull(pts)
+}
+
+fn write_grasp(
+    s: &mut String,
+    frame: &Frame,
+    view: &OrthoView,
+    occluders: &Occluders,
+    g: &SpatialGrasp,
+    rank: usize,
+    cones: Option<&[Vec<DVec2>; 2]>,
+) {
+    let best = rank == 0;
+    let col = color(rank);
+    let gv = view_grasp(g, view);
+    let _ = writeln!(s, r##"<g class="grasp" id="grasp-{}">"##, rank + 1);
+    let hidden_point = g.points().map(|p| occluders.hides_point(view, p));
+
+    // Friction cones of the best grasp, outside the object.
+    if let Some(cones) = cones {
+        for (k, outline) in cones.iter().enumerate() {
+            let pts: Vec<String> = outline.iter().map(|q| pt(frame.px(*q))).collect();
+            let (fill_op, dash) = if hidden_point[k] {
+                ("0.10", r##" stroke-dasharray="4 3""##)
+            } else {
+                ("0.28", "")
+            };
+            let _ = writeln!(
+                s,
+                r##"<polygon class="friction-cone" points="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="0.8" stroke-width="1"{dash}/>"##,
+                pts.join(" ")
+            );
+        }
+    }
+
+    // A segment in runs: solid where visible, dashed where the mesh hides it.
+    let segment = |s: &mut String, class: &str, a: DVec3, b: DVec3, w: f64, hidden_w: f64| {
+        for (t0, t1, hidden) in occluders.runs(view, a, b) {
+            let (p, q) = (
+                frame.px(view.project(a.lerp(b, t0))),
+                frame.px(view.project(a.lerp(b, t1))),
+            );
+            let style = if hidden {
+                format!(
+                    r##"stroke-width="{}" stroke-opacity="0.75" stroke-dasharray="5 4""##,
+                    f(hidden_w)
+                )
+            } else {
+                format!(r##"stroke-width="{}""##, f(w))
+            };
+            let _ = writeln!(
+                s,
+                r##"<line class="{class}{}" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" {style} stroke-linecap="butt"/>"##,
+                if hidden { " hidden" } else { "" },
+                f(p.x),
+                f(p.y),
+                f(q.x),
+                f(q.y)
+            );
+        }
+    };
+    let [p, q] = g.points();
+    let axis_w = if best { 2.2 } else { 1.4 };
+    segment(s, "axis", p, q, axis_w, axis_w * 0.8);
+    let region_w = if best { 8.0 } else { 5.5 };
+    for c in &g.contacts {
+        segment(
+            s,
+            "region",
+            c.region[0],
+            c.region[1],
+            region_w,
+            region_w * 0.55,
+        );
+    }
+    // Region end ticks, across the region in the picture.
+    for region in gv.regions {
+        let (a, b) = (frame.px(region[0]), frame.px(region[1]));
+        let dir = (b - a).try_normalize().unwrap_or(DVec2::X);
+        let across = dir.perp() * (region_w * 0.5 + 3.0);
+        for e in [a, b] {
+            let _ = writeln!(
+                s,
+                r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="1.6"/>"##,
+                f((e - across).x),
+                f((e - across).y),
+                f((e + across).x),
+                f((e + across).y)
+            );
+        }
+    }
+    // Contact points and rank numbers.
+    let axis_px = frame.px(gv.points[1]) - frame.px(gv.points[0]);
+    let normal_px = axis_px
+        .try_normalize()
+        .map_or(DVec2::new(0.0, -1.0), |d| d.perp());
+    for (k, point) in gv.points.into_iter().enumerate() {
+        let c = frame.px(point);
+        let r = if best { 5.5 } else { 4.5 };
+        let dash = if hidden_point[k] {
+            r##" stroke-dasharray="2.5 2""##
+        } else {
+            ""
+        };
+        let _ = writeln!(
+            s,
+            r##"<circle class="contact{}" cx="{}" cy="{}" r="{r}" fill="white" fill-opacity="{}" stroke="{col}" stroke-width="2"{dash}/>"##,
+            if hidden_point[k] { " hidden" } else { "" },
+            f(c.x),
+            f(c.y),
+            if hidden_point[k] { "0.5" } else { "1" }
+        );
+        let at = c + normal_px * 16.0;
+        let _ = writeln!(
+            s,
+            r##"<text class="rank" x="{}" y="{}" font-size="{}" font-weight="bold" fill="{col}" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
+            f(at.x),
+            f(at.y),
+            if best { 16 } else { 13 },
+            rank + 1
+        );
+    }
+    let _ = writeln!(s, "</g>");
+}
+
+/// A small x, y, z triad in the lower left corner of the drawing.
+fn write_axes(s: &mut String, view: &OrthoView, draw_h: f64) {
+    let origin = DVec2::new(30.0, draw_h - 30.0);
+    let _ = writeln!(s, r##"<g class="axes" font-size="12" fill="#555">"##);
+    for (name, e) in [("x", DVec3::X), ("y", DVec3::Y), ("z", DVec3::Z)] {
+        let d = view.project(e);
+        let tip = origin + DVec2::new(d.x, -d.y) * 20.0;
+        let label = origin + DVec2::new(d.x, -d.y) * 29.0;
+        let _ = writeln!(
+            s,
+            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#555" stroke-width="1.4"/><text x="{}" y="{}" text-anchor="middle" dominant-baseline="central">{name}</text>"##,
+            f(origin.x),
+            f(origin.y),
+            f(tip.x),
+            f(tip.y),
+            f(label.x),
+            f(label.y)
+        );
+    }
+    let _ = writeln!(s, "</g>");
+}
+
+/// Writes the legend at x = `x0`; returns its height.
+fn write_legend(
+    s: &mut String,
+    mesh: &TriangleMesh,
+    faces: &FaceSet,
+    grasps: &[SpatialGrasp],
+    options: &MeshSvgOptions,
+    x0: f64,
+) -> f64 {
+    let mut y = 30.0;
+    let line = 21.0;
+    let text = |s: &mut String, x: f64, y: f64, size: u32, weight: &str, fill: &str, body: &str| {
+        let _ = writeln!(
+            s,
+            r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
+            f(x),
+            f(y),
+            escape(body)
+        );
+    };
+    let _ = writeln!(s, r##"<g class="legend">"##);
+    for part in wrap_words(options.title, 38) {
+        text(s, x0, y, 16, "bold", "#111", &part);
+        y += line;
+    }
+    let mu = options.friction;
+    let summary = [
+        format!(
+            "{} triangles, {} planar faces",
+            mesh.triangles().len(),
+            faces.faces.len()
+        ),
+        format!(
+            "friction μ = {} (cone half-angle {}°)",
+            fmt_num(mu),
+            fmt_num((mu.atan().to_degrees() * 10.0).round() / 10.0)
+        ),
+        "view along (−1, 1.4, −0.9), z up".to_string(),
+    ];
+    for body in &summary {
+        text(s, x0, y, 13, "normal", "#333", body);
+        y += line;
+    }
+    y += line * 0.4;
+    if grasps.is_empty() {
+        for part in wrap_words(NO_GRASP, 38) {
+            text(s, x0, y, 14, "bold", color(0), &part);
+            y += line;
+        }
+    } else {
+        text(
+            s,
+            x0,
+            y,
+            13,
+            "bold",
+            "#111",
+            "grasps, best first (region widths)",
+        );
+        y += line;
+        for (rank, g) in grasps.iter().enumerate() {
+            let col = color(rank);
+            let _ = writeln!(
+                s,
+                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}"/>"##,
+                f(x0),
+                f(y - 5.0),
+                f(x0 + 22.0),
+                f(y - 5.0),
+                if rank == 0 { 8 } else { 5 }
+            );
+            let body = format!(
+                "{}  {}  {} / {}  (faces {}, {}){}",
+                rank + 1,
+                g.kind,
+                fmt_num(g.min_width()),
+                fmt_num(g.max_width()),
+                g.contacts[0].face,
+                g.contacts[1].face,
+                if g.unique { "" } else { "  not unique" }
+            );
+            text(
+                s,
+                x0 + 30.0,
+                y,
+                13,
+                if rank == 0 { "bold" } else { "normal" },
+                "#111",
+                &body,
+            );
+            y += line;
+        }
+        y += line * 0.4;
+        // Key to the symbols.
+        let key_col = color(0);
+        let _ = writeln!(
+            s,
+            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="8"/>"##,
+            f(x0),
+            f(y - 5.0),
+            f(x0 + 22.0),
+            f(y - 5.0)
+        );
+        text(
+            s,
+            x0 + 30.0,
+            y,
+            12,
+            "normal",
+            "#333",
+            "contact region: any fingertip position holds",
+        );
+        y += line;
+        let _ = writeln!(
+            s,
+            r##"<circle cx="{}" cy="{}" r="5" fill="white" stroke="{key_col}" stroke-width="2"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="2.2"/>"##,
+            f(x0 + 5.0),
+            f(y - 5.0),
+            f(x0 + 10.0),
+            f(y - 5.0),
+            f(x0 + 22.0),
+            f(y - 5.0)
+        );
+        text(
+            s,
+            x0 + 30.0,
+            y,
+            12,
+            "normal",
+            "#333",
+            "contact point (region midpoint), grasp axis",
+        );
+        y += line;
+        let _ = writeln!(
+            s,
+            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="4" stroke-opacity="0.75" stroke-dasharray="5 4"/>"##,
+            f(x0),
+            f(y - 5.0),
+            f(x0 + 22.0),
+            f(y - 5.0)
+        );
+        text(
+            s,
+            x0 + 30.0,
+            y,
+            12,
+            "normal",
+            "#333",
+            "dashed: hidden behind the mesh",
+        );
+        y += line;
+        let _ = writeln!(
+            s,
+            r##"<polygon points="{},{} {},{} {},{}" fill="{key_col}" fill-opacity="0.28" stroke="{key_col}" stroke-opacity="0.8"/>"##,
+            f(x0),
+            f(y - 5.0),
+            f(x0 + 22.0),
+            f(y - 12.0),
+            f(x0 + 22.0),
+            f(y + 2.0)
+        );
+        for part in wrap_words(
+            "friction cone of the best grasp, drawn outside: the directions a fingertip may push from",
+            46,
+        )
+        .iter()
+        .enumerate()
+        {
+            text(s, x0 + 30.0, y, 12, "normal", "#333", part.1);
+            y += line * 0.8;
+        }
+        y += line * 0.2;
+    }
+    let _ = writeln!(s, "</g>");
+    y + line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fcgrasp::spatial::{plan_faces, shapes, FaceOptions, MeshOptions, SpatialPlanOptions};
+
+    #[test]
+    fn cube_picture_has_the_mesh_and_the_grasps() {
+        let (p, t) = shapes::cuboid(DVec3::ONE);
+        let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
+        let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+        let svg = render_mesh(
+            &mesh,
+            &faces,
+            &plan.grasps,
+            &MeshSvgOptions {
+                title: "cube",
+                friction: 0.5,
+            },
+        );
+        // Three faces seen from a corner: six triangles, the nine visible cube edges.
+        assert_eq!(svg.matches(r#"class="triangle""#).count(), 6);
+        assert_eq!(svg.matches(r#"class="crease""#).count(), 9);
+        assert_eq!(svg.matches(r#"class="grasp""#).count(), 3);
+        assert_eq!(svg.matches(r#"class="friction-cone""#).count(), 2);
+        assert_eq!(svg.matches(r#"<circle class="contact"#).count(), 6);
+        // Each grasp joins a face seen from the front with one at the back: of the six
+        // contact points, three are hidden.
+        assert_eq!(svg.matches(r#"<circle class="contact hidden""#).count(), 3);
+        assert!(
+            svg.contains("friction μ = 0.5 (cone half-angle 26.6°)"),
+            "{svg}"
+        );
+        assert!(svg.contains("1  squeeze  0.5 / 0.5"), "{svg}");
+    }
+
+    #[test]
+    fn hull_of_a_square_with_an_inner_point() {
+        let h = hull(vec![
+            DVec2::ZERO,
+            DVec2::X,
+            DVec2::ONE,
+            DVec2::Y,
+            DVec2::splat(0.5),
+        ]);
+        assert_eq!(h.len(), 4);
+    }
+}
