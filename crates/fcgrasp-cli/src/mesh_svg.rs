@@ -3,8 +3,9 @@
 //! The mesh is seen by the library's isometric-like orthographic camera
 //! ([`OrthoView::isometric`]: looking along **d** = (−1, 1.4, −0.9)/|…|, z up) and drawn from
 //! [`view_mesh`]: the triangles facing the viewer, shaded, far to near (painter's algorithm),
-//! with the edges between planar faces (creases and the silhouette) drawn with the nearer of
-//! their two triangles, so that nearer triangles cover them. Triangles of open shells (only with
+//! each planar face in one shade (the mean of its triangles'), with the edges between planar
+//! faces (fainter the smaller the angle between their normals), the silhouette and open edges
+//! drawn with the nearer of their two triangles, so that nearer triangles cover them. Triangles of open shells (only with
 //! `--allow-open`) that face away are drawn too, in a warmer tint: their other side shows.
 //!
 //! For every grasp, numbered from 1 (the best), in its colour: its two contact regions as thick
@@ -13,7 +14,8 @@
 //! outward normal **n** with half-angle atan μ: the directions from which a fingertip may
 //! push. Parts that the mesh hides are dashed: a point **p** is hidden when a drawn triangle
 //! covers its projection at a depth smaller than **p**·**d** − 10⁻⁶·scale; segments are
-//! classified at the midpoints of 48 equal pieces.
+//! classified at the midpoints of 48 equal pieces. A region on a face turned away from the
+//! viewer (**n**·**d** > 0) is hidden as a whole: it is on the far side of the surface.
 
 use std::fmt::Write as _;
 
@@ -22,6 +24,7 @@ use fcgrasp::spatial::{
 };
 use glam::{DVec2, DVec3};
 
+use crate::mesh_output::aperture;
 use crate::output::{fmt_num, NO_GRASP};
 use crate::svg::{color, escape, wrap_words};
 
@@ -37,6 +40,13 @@ const DRAW_MAX: f64 = 680.0;
 const MARGIN_PX: f64 = 56.0;
 const LEGEND_W: f64 = 380.0;
 const SAMPLES: usize = 48;
+/// How strongly an edge between two planar faces is drawn, from the cosine of the angle θ
+/// between their normals: 0 up to θ = 12°, rising to 1 at 37°, so that a finely triangulated
+/// curved surface shows by its shading rather than as a wireframe.
+fn crease_strength(cos: f64) -> f64 {
+    let degrees = cos.clamp(-1.0, 1.0).acos().to_degrees();
+    ((degrees - 12.0) / 25.0).clamp(0.0, 1.0)
+}
 /// Height of the drawn friction cones, relative to the mesh scale (bounding-box diagonal).
 const CONE_REL: f64 = 0.14;
 
@@ -148,6 +158,16 @@ fn painted_triangles(mesh: &TriangleMesh, faces: &FaceSet, view: &OrthoView) -> 
             back: false,
         })
         .collect();
+    // One shade per planar face (its triangles differ by rounding only).
+    let mut sum = vec![(0.0, 0usize); faces.faces.len()];
+    for p in &painted {
+        sum[p.tri.face].0 += p.tri.shade;
+        sum[p.tri.face].1 += 1;
+    }
+    for p in &mut painted {
+        let (total, count) = sum[p.tri.face];
+        p.tri.shade = total / count as f64;
+    }
     let open: Vec<bool> = mesh.shells().iter().map(|s| !s.closed).collect();
     if open.iter().any(|&o| o) {
         for t in 0..mesh.triangles().len() {
@@ -290,20 +310,31 @@ pub fn render_mesh(
         );
         let tri = mesh.triangles()[t];
         for (e, nb) in mesh.neighbours(t).into_iter().enumerate() {
-            let crease = nb.is_none_or(|u| faces.triangle_face[u] != faces.triangle_face[t]);
+            // Silhouette and open edges in full, creases by their sharpness.
+            let strength = match nb {
+                None => 1.0,
+                Some(u) if position[u] == usize::MAX => 1.0,
+                Some(u) if faces.triangle_face[u] == faces.triangle_face[t] => 0.0,
+                Some(u) => crease_strength(mesh.normal(u).dot(mesh.normal(t))),
+            };
             let owned = nb.is_none_or(|u| position[u] == usize::MAX || position[u] < k);
-            if crease && owned {
+            if strength > 0.0 && owned {
                 let (a, b) = (
                     frame.px(view.project(mesh.positions()[tri[e]])),
                     frame.px(view.project(mesh.positions()[tri[(e + 1) % 3]])),
                 );
                 let _ = writeln!(
                     s,
-                    r##"<line class="crease" x1="{}" y1="{}" x2="{}" y2="{}" stroke="#22303f" stroke-width="1.3" stroke-linecap="round"/>"##,
+                    r##"<line class="crease" x1="{}" y1="{}" x2="{}" y2="{}" stroke="#22303f" stroke-width="1.3"{} stroke-linecap="round"/>"##,
                     f(a.x),
                     f(a.y),
                     f(b.x),
-                    f(b.y)
+                    f(b.y),
+                    if strength < 1.0 {
+                        format!(r#" stroke-opacity="{strength:.2}""#)
+                    } else {
+                        String::new()
+                    }
                 );
             }
         }
@@ -351,7 +382,11 @@ fn write_grasp(
     let col = color(rank);
     let gv = view_grasp(g, view);
     let _ = writeln!(s, r##"<g class="grasp" id="grasp-{}">"##, rank + 1);
-    let hidden_point = g.points().map(|p| occluders.hides_point(view, p));
+    // A contact on a face turned away is on the far side of the surface (seen only through an
+    // opening of an open mesh): hidden, like one that the mesh covers.
+    let away = [0, 1].map(|k| g.contacts[k].normal.dot(view.direction) > 0.0);
+    let points = g.points();
+    let hidden_point = [0, 1].map(|k| away[k] || occluders.hides_point(view, points[k]));
 
     // Friction cones of the best grasp, outside the object.
     if let Some(cones) = cones {
@@ -371,8 +406,17 @@ fn write_grasp(
     }
 
     // A segment in runs: solid where visible, dashed where the mesh hides it.
-    let segment = |s: &mut String, class: &str, a: DVec3, b: DVec3, w: f64, hidden_w: f64| {
-        for (t0, t1, hidden) in occluders.runs(view, a, b) {
+    let segment = |s: &mut String,
+                   class: &str,
+                   (a, b): (DVec3, DVec3),
+                   (w, hidden_w): (f64, f64),
+                   away: bool| {
+        let runs = if away {
+            vec![(0.0, 1.0, true)]
+        } else {
+            occluders.runs(view, a, b)
+        };
+        for (t0, t1, hidden) in runs {
             let (p, q) = (
                 frame.px(view.project(a.lerp(b, t0))),
                 frame.px(view.project(a.lerp(b, t1))),
@@ -398,16 +442,15 @@ fn write_grasp(
     };
     let [p, q] = g.points();
     let axis_w = if best { 2.2 } else { 1.4 };
-    segment(s, "axis", p, q, axis_w, axis_w * 0.8);
+    segment(s, "axis", (p, q), (axis_w, axis_w * 0.8), false);
     let region_w = if best { 8.0 } else { 5.5 };
-    for c in &g.contacts {
+    for (c, away) in g.contacts.iter().zip(away) {
         segment(
             s,
             "region",
-            c.region[0],
-            c.region[1],
-            region_w,
-            region_w * 0.55,
+            (c.region[0], c.region[1]),
+            (region_w, region_w * 0.55),
+            away,
         );
     }
     // Region end ticks, across the region in the picture.
@@ -462,12 +505,12 @@ fn write_grasp(
 
 /// A small x, y, z triad in the lower left corner of the drawing.
 fn write_axes(s: &mut String, view: &OrthoView, draw_h: f64) {
-    let origin = DVec2::new(30.0, draw_h - 30.0);
+    let origin = DVec2::new(40.0, draw_h - 40.0);
     let _ = writeln!(s, r##"<g class="axes" font-size="12" fill="#555">"##);
     for (name, e) in [("x", DVec3::X), ("y", DVec3::Y), ("z", DVec3::Z)] {
         let d = view.project(e);
-        let tip = origin + DVec2::new(d.x, -d.y) * 20.0;
-        let label = origin + DVec2::new(d.x, -d.y) * 29.0;
+        let tip = origin + DVec2::new(d.x, -d.y) * 26.0;
+        let label = origin + DVec2::new(d.x, -d.y) * 36.0;
         let _ = writeln!(
             s,
             r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#555" stroke-width="1.4"/><text x="{}" y="{}" text-anchor="middle" dominant-baseline="central">{name}</text>"##,
@@ -554,14 +597,11 @@ fn write_legend(
                 if rank == 0 { 8 } else { 5 }
             );
             let body = format!(
-                "{}  {}  {} / {}  (faces {}, {}){}",
+                "{}  {}  {} / {}",
                 rank + 1,
                 g.kind,
                 fmt_num(g.min_width()),
                 fmt_num(g.max_width()),
-                g.contacts[0].face,
-                g.contacts[1].face,
-                if g.unique { "" } else { "  not unique" }
             );
             text(
                 s,
@@ -572,6 +612,15 @@ fn write_legend(
                 "#111",
                 &body,
             );
+            y += line * 0.8;
+            let detail = format!(
+                "faces {} and {}, aperture {}{}",
+                g.contacts[0].face,
+                g.contacts[1].face,
+                fmt_num(aperture(g)),
+                if g.unique { "" } else { ", not unique" }
+            );
+            text(s, x0 + 30.0, y, 11, "normal", "#555", &detail);
             y += line;
         }
         y += line * 0.4;
@@ -693,6 +742,10 @@ mod tests {
             "{svg}"
         );
         assert!(svg.contains("1  squeeze  0.5 / 0.5"), "{svg}");
+        assert!(
+            svg.contains("faces 0 and 1, aperture 1, not unique"),
+            "{svg}"
+        );
     }
 
     #[test]
