@@ -504,3 +504,41 @@ fn scene_ply_reads_back() {
     assert_eq!(back.positions.len(), scene.positions.len());
     assert_eq!(back.triangles, scene.triangles);
 }
+
+#[test]
+fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
+    // f32 rounding moves the corners off the exact planes by ~1e-7 relative: the coplanar merge
+    // (tolerance 1e-6 of the scale) must still see six square faces.
+    let rot = glam::DMat3::from_axis_angle(glam::DVec3::new(0.3, -0.5, 0.8).normalize(), 0.7);
+    let tris: Vec<[[f32; 3]; 3]> = stl_triangles()
+        .into_iter()
+        .map(|t| {
+            t.map(|v| {
+                (rot * glam::DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64) * 37.0
+                    + glam::DVec3::splat(1000.0))
+                .to_array()
+                .map(|c| c as f32)
+            })
+        })
+        .collect();
+    let mesh = validate(parse(&binary_stl(&tris), MeshFormat::Stl).unwrap()).unwrap();
+    let faces = FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(0.5),
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(faces.faces.len(), 6);
+    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    assert_eq!(plan.grasps.len(), 3);
+    for g in &plan.grasps {
+        assert!(
+            (g.min_width() - 0.5 * 37.0).abs() < 1e-3,
+            "{}",
+            g.min_width()
+        );
+        assert_eq!(verify_spatial_grasp(&faces, g), Ok(()));
+    }
+}
