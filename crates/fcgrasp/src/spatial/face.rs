@@ -5,8 +5,8 @@
 //! A flood fill from each not yet assigned triangle (in index order, so the numbering is
 //! deterministic) adds a neighbour across a shared edge when it has the same friction, its
 //! normal agrees with the seed's (**n**·**n**ₛ ≥ cos 10⁻³), and all its corners lie within
-//! `coplanar_rel`·scale + 10⁻⁶·max |coordinate| of the *seed* plane (the second term covers the
-//! rounding of float32 coordinates, as in STL, far from the origin) (measuring against the seed, not the growing face,
+//! `coplanar_rel`·scale + min(4 ε₃₂ · max |coordinate|, 10⁻³·scale) of the *seed* plane (the
+//! second term covers the rounding of float32 coordinates, as in STL, far from the origin) (measuring against the seed, not the growing face,
 //! keeps curved surfaces from drifting into one face). The face's plane is then refitted: the
 //! area-weighted mean normal **n** and offset d = mean **n**·**v** over its corners; its
 //! points are the corners projected onto that plane.
@@ -180,7 +180,8 @@ impl FaceSet {
             .positions()
             .iter()
             .fold(0.0f64, |m, p| m.max(p.abs().max_element()));
-        let tol = options.coplanar_rel * mesh.scale() + 1e-6 * max_coord;
+        let tol = options.coplanar_rel * mesh.scale()
+            + (4.0 * f32::EPSILON as f64 * max_coord).min(1e-3 * mesh.scale());
         let cos_tol = (1e-3f64).cos();
         let normals: Vec<DVec3> = (0..n).map(|t| mesh.normal(t)).collect();
         let mut triangle_face = vec![usize::MAX; n];
