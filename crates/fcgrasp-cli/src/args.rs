@@ -139,7 +139,8 @@ pub struct PlanArgs {
     /// Polygon file (.json; also a file without extension) or triangle mesh (.obj, .stl ASCII
     /// or binary, .off, .ply).
     pub file: PathBuf,
-    /// Friction coefficient μ of every edge, used where the file gives none [default: 0.5].
+    /// Friction coefficient μ of every edge (of a mesh: every face), used where the file gives
+    /// none [default: 0.5].
     #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
     pub friction: Option<f64>,
     /// Also draw the object and the grasps to this SVG file.
@@ -335,6 +336,53 @@ mod tests {
         assert!(!opts.reachable_only);
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--top", "0"]).is_err());
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--threads", "0"]).is_err());
+    }
+
+    #[test]
+    fn mesh_options_and_planar_only_flags() {
+        let parse = |extra: &[&str]| {
+            let mut args = vec!["fcgrasp", "plan", "m.stl"];
+            args.extend_from_slice(extra);
+            let Command::Plan(args) = Cli::try_parse_from(args).unwrap().command else {
+                panic!("plan expected")
+            };
+            args
+        };
+        let plain = parse(&["--top", "4", "--kind", "squeeze", "--exhaustive"]);
+        assert!(plain.search.planar_only_options().is_empty());
+        assert!(!plain.allow_open && plain.scene.is_none());
+        let opts = plain.search.spatial_options(plain.top);
+        assert_eq!(opts.top_k, 4);
+        assert_eq!(opts.kinds, KindFilter::Squeeze);
+        assert_eq!(opts.method, SearchMethod::Exhaustive);
+        let mesh = parse(&["--allow-open", "--scene", "s.ply", "--rank", "width"]);
+        assert!(mesh.allow_open);
+        assert_eq!(mesh.scene.as_deref(), Some(std::path::Path::new("s.ply")));
+        assert!(mesh.search.planar_only_options().is_empty());
+        let planar = parse(&[
+            "--max-aperture",
+            "3",
+            "--min-aperture",
+            "1",
+            "--finger-radius",
+            "0.2",
+            "--gripper",
+            "g.json",
+            "--rank",
+            "offset",
+            "--reachable-only",
+        ]);
+        assert_eq!(
+            planar.search.planar_only_options(),
+            [
+                "--max-aperture",
+                "--min-aperture",
+                "--finger-radius",
+                "--gripper",
+                "--rank offset",
+                "--reachable-only"
+            ]
+        );
     }
 
     #[test]
