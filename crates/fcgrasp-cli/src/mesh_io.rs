@@ -1,4 +1,3 @@
-#![allow(dead_code)] // The readers are wired into `fcgrasp plan` by the command code.
 //! Triangle-mesh input: OBJ (`tobj`), STL ASCII and binary (`stl_io`), OFF and PLY (small
 //! readers here, since no maintained crate covers them). The format is chosen by extension.
 //!
