@@ -255,6 +255,49 @@ fn stl_binary(m: &Mesh) -> Vec<u8> {
     b
 }
 
+fn ply_binary(m: &Mesh) -> Vec<u8> {
+    let mut b = format!(
+        "ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty float x\nproperty float y\nproperty float z\nelement face {}\nproperty list uchar int vertex_indices\nend_header\n",
+        m.positions.len(),
+        m.triangles.len()
+    )
+    .into_bytes();
+    for p in &m.positions {
+        for x in p {
+            b.extend((*x as f32).to_le_bytes());
+        }
+    }
+    for t in &m.triangles {
+        b.push(3);
+        for i in t {
+            b.extend((*i as i32).to_le_bytes());
+        }
+    }
+    b
+}
+
+/// The unit cube's six faces as quads (triangle 2k and 2k + 1 of [`cube`] are quad k's), in
+/// OBJ and OFF.
+fn cube_quads() -> (String, String) {
+    let m = cube();
+    let quads: Vec<[usize; 4]> = m
+        .triangles
+        .chunks(2)
+        .map(|t| [t[0][0], t[0][1], t[0][2], t[1][2]])
+        .collect();
+    let mut obj = String::new();
+    let mut off = format!("OFF\n# quads\n{} {} 0\n", m.positions.len(), quads.len());
+    for p in &m.positions {
+        obj += &format!("v {} {} {}\n", p[0], p[1], p[2]);
+        off += &format!("{} {} {}\n", p[0], p[1], p[2]);
+    }
+    for q in &quads {
+        obj += &format!("f {} {} {} {}\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+        off += &format!("4 {} {} {} {}\n", q[0], q[1], q[2], q[3]);
+    }
+    (obj, off)
+}
+
 /// The mesh in every format: (file name, contents).
 fn every_format(m: &Mesh, stem: &str) -> Vec<(String, Vec<u8>)> {
     vec![
@@ -263,6 +306,7 @@ fn every_format(m: &Mesh, stem: &str) -> Vec<(String, Vec<u8>)> {
         (format!("{stem}_binary.stl"), stl_binary(m)),
         (format!("{stem}.off"), off(m).into_bytes()),
         (format!("{stem}.ply"), ply(m).into_bytes()),
+        (format!("{stem}_binary.ply"), ply_binary(m)),
     ]
 }
 
@@ -547,6 +591,35 @@ fn unit_cube_in_every_format_gives_width_one_half() {
         assert!(stats["pairs_evaluated"].as_u64().unwrap() >= 3, "{name}");
         assert!(stats["elapsed_ms"].as_f64().unwrap() >= 0.0, "{name}");
         reports.push((name, doc));
+    }
+    // Quads: each split into two consecutive triangles (OBJ: a fan, OFF: ear clipping, which
+    // may pick the other diagonal); the same widths, and each face lists its quad's two
+    // triangles.
+    let (quads_obj, quads_off) = cube_quads();
+    for (name, contents) in [("quads.obj", quads_obj), ("quads.off", quads_off)] {
+        let file = write(&dir, name, contents.as_bytes());
+        let doc = plan_json(&file, &[]);
+        let gs = grasps(&doc);
+        assert_eq!(gs.len(), 3, "{name}");
+        for g in gs {
+            assert!(
+                (g["min_width"].as_f64().unwrap() - 0.5).abs() < 1e-9,
+                "{name}: {g}"
+            );
+            for c in g["contacts"].as_array().unwrap() {
+                let t: Vec<u64> = c["triangles"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|t| t.as_u64().unwrap())
+                    .collect();
+                assert!(
+                    t.len() == 2 && t[0] % 2 == 0 && t[1] == t[0] + 1,
+                    "{name}: {c}"
+                );
+            }
+            recheck(&m, g, true);
+        }
     }
     // The same grasps whatever the format (STL stores single precision; the cube is exact).
     let (first_name, first) = &reports[0];
