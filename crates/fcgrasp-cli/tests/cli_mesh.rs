@@ -647,9 +647,21 @@ fn default_friction_and_other_mu() {
         assert!((g["min_width"].as_f64().unwrap() - 0.2).abs() < 1e-9, "{g}");
         recheck(&cube(), g, true);
     }
-    // μ = 0: a single normal line through opposite faces, no region of positive width.
+    // μ = 0: a cone is its normal ray, never strictly inside: no grasp, exit status 0.
     let doc = plan_json(&file, &["--friction", "0", "--top", "5"]);
-    for g in grasps(&doc) {
+    assert!(grasps(&doc).is_empty(), "{doc}");
+    // μ = 5 (cones of 78.7°, more than half a right angle): opposite faces held anywhere on a
+    // full diagonal (√2), and every pair of adjacent faces too, 15 grasps in all.
+    let doc = plan_json(&file, &["--friction", "5", "--top", "20"]);
+    let gs = grasps(&doc);
+    assert_eq!(gs.len(), 15, "{doc}");
+    for (k, g) in gs.iter().enumerate() {
+        if k < 3 {
+            assert!(
+                (g["min_width"].as_f64().unwrap() - 2f64.sqrt()).abs() < 1e-9,
+                "{g}"
+            );
+        }
         recheck(&cube(), g, true);
     }
 }
@@ -1254,4 +1266,25 @@ fn the_recheck_rejects_bad_grasps() {
     let mut slippery = good;
     slippery["contacts"][0]["friction"] = serde_json::json!(0.3);
     fails(slippery);
+}
+
+#[test]
+fn tolerances_follow_the_mesh_scale() {
+    let dir = scratch("scale");
+    // The unit cube shrunk to a 1 mm cube 1 km from the origin, and grown to 1000 km.
+    for (size, offset, tol) in [(1e-3, 1e3, 1e-12), (1e6, 0.0, 1e-4)] {
+        let mut m = cube();
+        for p in &mut m.positions {
+            *p = [0, 1, 2].map(|k| p[k] * size + offset);
+        }
+        let file = write(&dir, &format!("cube_{size}.obj"), obj(&m).as_bytes());
+        let doc = plan_json(&file, &[]);
+        let gs = grasps(&doc);
+        assert_eq!(gs.len(), 3, "{size}: {doc}");
+        for g in gs {
+            let w = g["min_width"].as_f64().unwrap();
+            assert!((w / size - 0.5).abs() < 1e-9, "{size}: {w}");
+            recheck_within(&m, g, true, tol);
+        }
+    }
 }
