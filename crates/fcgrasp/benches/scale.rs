@@ -26,6 +26,7 @@ fn ms(d: Duration) -> String {
 }
 
 fn row(family: &str, shape: Shape, k: usize, exhaustive: bool) {
+    use std::io::Write as _;
     let n = shape.edge_count();
     let (t_build, poly): (Duration, Polygon) = median(|| shape.to_polygon(0.5).expect("valid shape"));
     let opts = PlanOptions { top_k: k, ..PlanOptions::default() };
@@ -47,6 +48,7 @@ fn row(family: &str, shape: Shape, k: usize, exhaustive: bool) {
         pruned.stats.pairs_evaluated,
         pruned.stats.edge_pairs,
     );
+    let _ = std::io::stdout().flush();
 }
 
 fn main() {
@@ -59,6 +61,7 @@ fn main() {
         row("noisy blob", blob(n), 10, true);
     }
     row("noisy blob + 8 holes", NoisyBlob::new(20_000, 3).with_holes(8, 256).generate().unwrap(), 10, true);
+    row("star", star(2_500, 0.5, 1.0).unwrap(), 10, true);
     row("star", star(10_000, 0.5, 1.0).unwrap(), 10, true);
     row("comb", comb(5_000).unwrap(), 10, true);
     row("regular polygon", regular_polygon(20_000, 1.0).unwrap(), 10, true);
@@ -66,7 +69,7 @@ fn main() {
         row("noisy blob", blob(n), 1, false);
         row("noisy blob", blob(n), 10, false);
     }
-    row("star", star(500_000, 0.5, 1.0).unwrap(), 1, false);
+    // Stars are the worst family (see the pruned search's docs): not run at this size.
     row("comb", comb(250_000).unwrap(), 1, false);
     row("regular polygon", regular_polygon(100_000, 1.0).unwrap(), 1, false);
 }
