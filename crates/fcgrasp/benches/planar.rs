@@ -11,14 +11,30 @@ use fcgrasp::{plan, PlanOptions, SearchMethod};
 
 fn exhaustive_vs_pruned(c: &mut Criterion) {
     let mut group = c.benchmark_group("planar");
-    group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(5));
+    group
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(5));
     for n in [100usize, 1_000, 10_000] {
-        let poly = NoisyBlob::new(n, 1).generate().unwrap().to_polygon(0.5).unwrap();
+        let poly = NoisyBlob::new(n, 1)
+            .generate()
+            .unwrap()
+            .to_polygon(0.5)
+            .unwrap();
         let pairs = (n * (n - 1) / 2) as u64;
         group.throughput(Throughput::Elements(pairs));
-        for (name, method) in [("exhaustive", SearchMethod::Exhaustive), ("pruned", SearchMethod::Pruned)] {
-            let options = PlanOptions { top_k: 10, method, ..PlanOptions::default() };
-            group.bench_with_input(BenchmarkId::new(name, n), &poly, |b, poly| b.iter(|| plan(poly, &options)));
+        for (name, method) in [
+            ("exhaustive", SearchMethod::Exhaustive),
+            ("pruned", SearchMethod::Pruned),
+        ] {
+            let options = PlanOptions {
+                top_k: 10,
+                method,
+                ..PlanOptions::default()
+            };
+            group.bench_with_input(BenchmarkId::new(name, n), &poly, |b, poly| {
+                b.iter(|| plan(poly, &options))
+            });
         }
     }
     group.finish();

@@ -28,16 +28,26 @@ fn ms(d: Duration) -> String {
 fn row(family: &str, shape: Shape, k: usize, exhaustive: bool) {
     use std::io::Write as _;
     let n = shape.edge_count();
-    let (t_build, poly): (Duration, Polygon) = median(|| shape.to_polygon(0.5).expect("valid shape"));
-    let opts = PlanOptions { top_k: k, ..PlanOptions::default() };
+    let (t_build, poly): (Duration, Polygon) =
+        median(|| shape.to_polygon(0.5).expect("valid shape"));
+    let opts = PlanOptions {
+        top_k: k,
+        ..PlanOptions::default()
+    };
     let (t_pruned, pruned) = median(|| plan(&poly, &opts));
     let (t_ex, ratio) = if exhaustive {
-        let ex_opts = PlanOptions { method: SearchMethod::Exhaustive, ..opts };
+        let ex_opts = PlanOptions {
+            method: SearchMethod::Exhaustive,
+            ..opts
+        };
         let t = Instant::now();
         let ex = plan(&poly, &ex_opts);
         let t = t.elapsed();
         assert_eq!(ex.grasps, pruned.grasps, "pruned must equal exhaustive");
-        (ms(t), format!("{:.0}×", t.as_secs_f64() / t_pruned.as_secs_f64()))
+        (
+            ms(t),
+            format!("{:.0}×", t.as_secs_f64() / t_pruned.as_secs_f64()),
+        )
     } else {
         ("–".into(), "–".into())
     };
@@ -60,16 +70,34 @@ fn main() {
         row("noisy blob", blob(n), 1, true);
         row("noisy blob", blob(n), 10, true);
     }
-    row("noisy blob + 8 holes", NoisyBlob::new(20_000, 3).with_holes(8, 256).generate().unwrap(), 10, true);
+    row(
+        "noisy blob + 8 holes",
+        NoisyBlob::new(20_000, 3)
+            .with_holes(8, 256)
+            .generate()
+            .unwrap(),
+        10,
+        true,
+    );
     row("star", star(2_500, 0.5, 1.0).unwrap(), 10, true);
     row("star", star(10_000, 0.5, 1.0).unwrap(), 10, true);
     row("comb", comb(5_000).unwrap(), 10, true);
-    row("regular polygon", regular_polygon(20_000, 1.0).unwrap(), 10, true);
+    row(
+        "regular polygon",
+        regular_polygon(20_000, 1.0).unwrap(),
+        10,
+        true,
+    );
     for n in [100_000, 1_000_000] {
         row("noisy blob", blob(n), 1, false);
         row("noisy blob", blob(n), 10, false);
     }
     // Stars are the worst family (see the pruned search's docs): not run at this size.
     row("comb", comb(250_000).unwrap(), 1, false);
-    row("regular polygon", regular_polygon(100_000, 1.0).unwrap(), 1, false);
+    row(
+        "regular polygon",
+        regular_polygon(100_000, 1.0).unwrap(),
+        1,
+        false,
+    );
 }

@@ -5,12 +5,25 @@
 use fcgrasp::{plan, verify::verify_grasp, DVec2, Friction, PlanOptions, Polygon};
 
 fn main() -> Result<(), fcgrasp::PolygonError> {
-    let outer = [[0.0, 0.0], [6.0, 0.0], [6.0, 2.0], [2.0, 2.0], [2.0, 5.0], [0.0, 5.0]];
+    let outer = [
+        [0.0, 0.0],
+        [6.0, 0.0],
+        [6.0, 2.0],
+        [2.0, 2.0],
+        [2.0, 5.0],
+        [0.0, 5.0],
+    ];
     let hole = [[0.5, 0.5], [0.5, 1.5], [1.5, 1.5], [1.5, 0.5]];
     let pts = |r: &[[f64; 2]]| r.iter().map(|&[x, y]| DVec2::new(x, y)).collect::<Vec<_>>();
     let part = Polygon::try_new(pts(&outer), vec![pts(&hole)], Friction::Uniform(0.4))?;
 
-    let result = plan(&part, &PlanOptions { top_k: 5, ..PlanOptions::default() });
+    let result = plan(
+        &part,
+        &PlanOptions {
+            top_k: 5,
+            ..PlanOptions::default()
+        },
+    );
     for (rank, g) in result.grasps.iter().enumerate() {
         let [p, q] = g.points();
         println!(
@@ -26,6 +39,9 @@ fn main() -> Result<(), fcgrasp::PolygonError> {
         );
         assert!(verify_grasp(&part, g).is_ok());
     }
-    println!("{} of {} edge pairs evaluated", result.stats.pairs_evaluated, result.stats.edge_pairs);
+    println!(
+        "{} of {} edge pairs evaluated",
+        result.stats.pairs_evaluated, result.stats.edge_pairs
+    );
     Ok(())
 }

@@ -28,7 +28,11 @@ pub struct FrictionCone {
 impl FrictionCone {
     /// The cone of an edge with unit direction `tangent` (material on the left) and friction `mu`.
     pub fn new(tangent: DVec2, mu: f64) -> FrictionCone {
-        FrictionCone { tangent, normal: tangent.perp(), mu }
+        FrictionCone {
+            tangent,
+            normal: tangent.perp(),
+            mu,
+        }
     }
 
     /// Half-angle φ = atan μ.

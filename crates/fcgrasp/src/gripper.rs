@@ -32,7 +32,9 @@ impl Gripper {
         finger_radius: Option<f64>,
     ) -> Result<Gripper, GripperError> {
         let check = |field: &'static str, v: Option<f64>| match v {
-            Some(value) if !(value.is_finite() && value >= 0.0) => Err(GripperError::Invalid { field, value }),
+            Some(value) if !(value.is_finite() && value >= 0.0) => {
+                Err(GripperError::Invalid { field, value })
+            }
             _ => Ok(()),
         };
         check("max-aperture", max_aperture)?;
@@ -43,7 +45,11 @@ impl Gripper {
                 return Err(GripperError::EmptyApertureRange { min, max });
             }
         }
-        Ok(Gripper { max_aperture, min_aperture, finger_radius: finger_radius.unwrap_or(0.0) })
+        Ok(Gripper {
+            max_aperture,
+            min_aperture,
+            finger_radius: finger_radius.unwrap_or(0.0),
+        })
     }
 
     /// Whether the aperture limits constrain anything.
@@ -65,9 +71,15 @@ mod tests {
         );
         assert!(matches!(
             Gripper::try_new(None, None, Some(-1.0)),
-            Err(GripperError::Invalid { field: "finger-radius", .. })
+            Err(GripperError::Invalid {
+                field: "finger-radius",
+                ..
+            })
         ));
-        assert!(matches!(Gripper::try_new(Some(f64::NAN), None, None), Err(GripperError::Invalid { .. })));
+        assert!(matches!(
+            Gripper::try_new(Some(f64::NAN), None, None),
+            Err(GripperError::Invalid { .. })
+        ));
         assert!(!Gripper::default().limits_aperture());
     }
 }

@@ -45,5 +45,7 @@ pub use glam::DVec2;
 pub use grasp::{ContactRegion, Grasp, GraspKind};
 pub use gripper::{Gripper, GripperError};
 pub use orientation::Orientation;
-pub use planar::{plan, GraspQuality, KindFilter, Plan, PlanOptions, Ranking, Reach, SearchMethod, SearchStats};
+pub use planar::{
+    plan, GraspQuality, KindFilter, Plan, PlanOptions, Ranking, Reach, SearchMethod, SearchStats,
+};
 pub use polygon::{Friction, Polygon, PolygonNote, Ring};

@@ -45,9 +45,18 @@ mod tests {
     fn signs() {
         let a = DVec2::new(0.0, 0.0);
         let b = DVec2::new(1.0, 0.0);
-        assert_eq!(Orientation::of(a, b, DVec2::new(0.5, 1.0)), Orientation::CounterClockwise);
-        assert_eq!(Orientation::of(a, b, DVec2::new(0.5, -1.0)), Orientation::Clockwise);
-        assert_eq!(Orientation::of(a, b, DVec2::new(7.0, 0.0)), Orientation::Collinear);
+        assert_eq!(
+            Orientation::of(a, b, DVec2::new(0.5, 1.0)),
+            Orientation::CounterClockwise
+        );
+        assert_eq!(
+            Orientation::of(a, b, DVec2::new(0.5, -1.0)),
+            Orientation::Clockwise
+        );
+        assert_eq!(
+            Orientation::of(a, b, DVec2::new(7.0, 0.0)),
+            Orientation::Collinear
+        );
     }
 
     #[test]

@@ -21,7 +21,10 @@ pub enum Friction {
     Uniform(f64),
     /// μ per input edge: `outer[k]` for edge k of the outer ring, `holes[h][k]` for edge k of
     /// hole h.
-    PerEdge { outer: Vec<f64>, holes: Vec<Vec<f64>> },
+    PerEdge {
+        outer: Vec<f64>,
+        holes: Vec<Vec<f64>>,
+    },
 }
 
 /// Something the constructor changed in the input without rejecting it.
@@ -38,10 +41,16 @@ impl std::fmt::Display for PolygonNote {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match *self {
             PolygonNote::RepeatedVertexDropped { ring, vertex } => {
-                write!(f, "ring {ring}, vertex {vertex} repeats the previous vertex and was dropped")
+                write!(
+                    f,
+                    "ring {ring}, vertex {vertex} repeats the previous vertex and was dropped"
+                )
             }
             PolygonNote::Reoriented { ring } => {
-                write!(f, "ring {ring} was reversed so that the material lies on the left of its edges")
+                write!(
+                    f,
+                    "ring {ring} was reversed so that the material lies on the left of its edges"
+                )
             }
         }
     }
@@ -163,10 +172,10 @@ impl Polygon {
 
         // Too small to plan: checked on the finite input coordinates of the outer ring, before
         // any predicate can underflow.
-        let (lo, hi) = input_rings[0]
-            .iter()
-            .filter(|p| p.is_finite())
-            .fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let (lo, hi) = input_rings[0].iter().filter(|p| p.is_finite()).fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
         if input_rings[0].len() >= 3 && input_rings[0].iter().all(|p| p.is_finite()) {
             // The larger side, not the diagonal: squaring would underflow first.
             let size = (hi - lo).max_element();
@@ -183,7 +192,11 @@ impl Polygon {
                     return Err(PolygonError::NonFiniteCoordinate { ring: r, vertex: v });
                 }
                 if let Some(value) = [p.x, p.y].into_iter().find(|c| c.abs() > MAX_COORDINATE) {
-                    return Err(PolygonError::CoordinateOutOfRange { ring: r, vertex: v, value });
+                    return Err(PolygonError::CoordinateOutOfRange {
+                        ring: r,
+                        vertex: v,
+                        value,
+                    });
                 }
             }
             let mu_of = |k: usize| -> f64 {
@@ -215,16 +228,26 @@ impl Polygon {
             merged_edges(r, ring, &mut edges);
         }
 
-        let (lo, hi) = rings[0]
-            .points
-            .iter()
-            .fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), p| {
-                (lo.min(*p), hi.max(*p))
-            });
+        let (lo, hi) = rings[0].points.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
         let scale = (hi - lo).length();
         let (area, centroid) = area_centroid(&rings);
-        let max_radius = rings[0].points.iter().map(|p| (*p - centroid).length()).fold(0.0, f64::max);
-        Ok(Polygon { rings, edges, notes, scale, centroid, area, max_radius })
+        let max_radius = rings[0]
+            .points
+            .iter()
+            .map(|p| (*p - centroid).length())
+            .fold(0.0, f64::max);
+        Ok(Polygon {
+            rings,
+            edges,
+            notes,
+            scale,
+            centroid,
+            area,
+            max_radius,
+        })
     }
 
     /// Convenience constructor from `[x, y]` arrays with one friction coefficient.
@@ -234,7 +257,11 @@ impl Polygon {
         mu: f64,
     ) -> Result<Polygon, PolygonError> {
         let conv = |r: &[[f64; 2]]| r.iter().map(|&[x, y]| DVec2::new(x, y)).collect::<Vec<_>>();
-        Polygon::try_new(conv(outer), holes.iter().map(|h| conv(h)).collect(), Friction::Uniform(mu))
+        Polygon::try_new(
+            conv(outer),
+            holes.iter().map(|h| conv(h)).collect(),
+            Friction::Uniform(mu),
+        )
     }
 
     /// Ring 0 is the outer ring, ring r ≥ 1 is hole r − 1.
@@ -309,7 +336,9 @@ fn normalise_ring(
 ) -> Result<Ring, PolygonError> {
     let n = pts.len();
     // Vertex i is dropped when it equals vertex i − 1 (cyclically); if all are equal keep one.
-    let mut kept: Vec<usize> = (0..n).filter(|&i| n < 2 || pts[i] != pts[(i + n - 1) % n]).collect();
+    let mut kept: Vec<usize> = (0..n)
+        .filter(|&i| n < 2 || pts[i] != pts[(i + n - 1) % n])
+        .collect();
     if kept.is_empty() && n > 0 {
         kept.push(0);
     }
@@ -317,11 +346,16 @@ fn normalise_ring(
         let mut is_kept = vec![false; n];
         kept.iter().for_each(|&i| is_kept[i] = true);
         notes.extend(
-            (0..n).filter(|&i| !is_kept[i]).map(|vertex| PolygonNote::RepeatedVertexDropped { ring: r, vertex }),
+            (0..n)
+                .filter(|&i| !is_kept[i])
+                .map(|vertex| PolygonNote::RepeatedVertexDropped { ring: r, vertex }),
         );
     }
     if kept.len() < 3 {
-        return Err(PolygonError::TooFewVertices { ring: r, count: kept.len() });
+        return Err(PolygonError::TooFewVertices {
+            ring: r,
+            count: kept.len(),
+        });
     }
     let m = kept.len();
     let points: Vec<DVec2> = kept.iter().map(|&i| pts[i]).collect();
@@ -330,7 +364,10 @@ fn normalise_ring(
     let input_edge: Vec<usize> = (0..m).map(|k| (kept[(k + 1) % m] + n - 1) % n).collect();
 
     // Zero area: every vertex exactly collinear with the first two.
-    if points.iter().all(|&p| Orientation::of(points[0], points[1], p) == Orientation::Collinear) {
+    if points
+        .iter()
+        .all(|&p| Orientation::of(points[0], points[1], p) == Orientation::Collinear)
+    {
         return Err(PolygonError::ZeroArea { ring: r });
     }
 
@@ -338,7 +375,13 @@ fn normalise_ring(
     let want_ccw = r == 0;
     let friction: Vec<f64> = input_edge.iter().map(|&k| mu_of(k)).collect();
     if ccw == want_ccw {
-        Ok(Ring { points, friction, input_edge, reversed: false, input_len: n })
+        Ok(Ring {
+            points,
+            friction,
+            input_edge,
+            reversed: false,
+            input_len: n,
+        })
     } else {
         notes.push(PolygonNote::Reoriented { ring: r });
         // Reversed edge j runs from points[m−1−j] to points[m−2−j], i.e. it is old edge m−2−j.
@@ -374,7 +417,10 @@ fn ring_is_counter_clockwise(points: &[DVec2]) -> bool {
 pub(crate) fn signed_area(points: &[DVec2]) -> f64 {
     let o = points[0];
     let m = points.len();
-    (1..m - 1).map(|i| (points[i] - o).perp_dot(points[i + 1] - o)).sum::<f64>() * 0.5
+    (1..m - 1)
+        .map(|i| (points[i] - o).perp_dot(points[i + 1] - o))
+        .sum::<f64>()
+        * 0.5
 }
 
 /// Area and centroid of the material, holes subtracted (holes are clockwise, so their signed
@@ -409,7 +455,9 @@ fn merged_edges(r: usize, ring: &Ring, out: &mut Vec<Edge>) {
             && (b - a).dot(c - b) > 0.0
             && ring.friction[(k + m - 1) % m] == ring.friction[k]
     };
-    let start = (0..m).find(|&k| !joins(k)).expect("a ring of non-zero area has a corner");
+    let start = (0..m)
+        .find(|&k| !joins(k))
+        .expect("a ring of non-zero area has a corner");
     let mut k = start;
     let mut done = 0;
     while done < m {
@@ -448,7 +496,10 @@ mod tests {
     #[test]
     fn clockwise_outer_is_reversed_and_edges_keep_input_indices() {
         let cw = vec![v(0.0, 0.0), v(0.0, 1.0), v(2.0, 1.0), v(2.0, 0.0)];
-        let mu = Friction::PerEdge { outer: vec![0.1, 0.2, 0.3, 0.4], holes: vec![] };
+        let mu = Friction::PerEdge {
+            outer: vec![0.1, 0.2, 0.3, 0.4],
+            holes: vec![],
+        };
         let poly = Polygon::try_new(cw, vec![], mu).unwrap();
         assert_eq!(poly.notes(), &[PolygonNote::Reoriented { ring: 0 }]);
         let ring = &poly.rings()[0];
@@ -467,11 +518,21 @@ mod tests {
 
     #[test]
     fn repeated_and_closing_vertices_are_dropped() {
-        let pts = vec![v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 0.0)];
+        let pts = vec![
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 1.0),
+            v(0.0, 0.0),
+        ];
         let poly = Polygon::try_new(pts, vec![], Friction::Uniform(0.5)).unwrap();
         assert_eq!(poly.rings()[0].len(), 3);
-        assert!(poly.notes().contains(&PolygonNote::RepeatedVertexDropped { ring: 0, vertex: 2 }));
-        assert!(poly.notes().contains(&PolygonNote::RepeatedVertexDropped { ring: 0, vertex: 0 }));
+        assert!(poly
+            .notes()
+            .contains(&PolygonNote::RepeatedVertexDropped { ring: 0, vertex: 2 }));
+        assert!(poly
+            .notes()
+            .contains(&PolygonNote::RepeatedVertexDropped { ring: 0, vertex: 0 }));
         // Deduplicated edges are input edges 2 (1,0)->(1,1), 3 (1,1)->(0,0), 0 (0,0)->(1,0).
         let mut e = poly.rings()[0].input_edges().to_vec();
         e.sort();
@@ -481,7 +542,14 @@ mod tests {
     #[test]
     fn collinear_edges_with_equal_friction_merge() {
         // Square with its bottom side split in three, one piece of different friction.
-        let pts = vec![v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0), v(3.0, 0.0), v(3.0, 3.0), v(0.0, 3.0)];
+        let pts = vec![
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(2.0, 0.0),
+            v(3.0, 0.0),
+            v(3.0, 3.0),
+            v(0.0, 3.0),
+        ];
         let poly = Polygon::try_new(pts.clone(), vec![], Friction::Uniform(0.5)).unwrap();
         assert_eq!(poly.edges().len(), 4);
         let bottom = poly.edges().iter().find(|e| e.span == 3).unwrap();
@@ -491,14 +559,23 @@ mod tests {
         assert_eq!(poly.input_edge_at(bottom, 2.9, false), 2);
         assert_eq!(poly.input_edge_at(bottom, 1.0, false), 1);
         assert_eq!(poly.input_edge_at(bottom, 1.0, true), 0);
-        let mixed = Friction::PerEdge { outer: vec![0.5, 0.5, 0.2, 0.5, 0.5, 0.5], holes: vec![] };
+        let mixed = Friction::PerEdge {
+            outer: vec![0.5, 0.5, 0.2, 0.5, 0.5, 0.5],
+            holes: vec![],
+        };
         let poly = Polygon::try_new(pts, vec![], mixed).unwrap();
         assert_eq!(poly.edges().len(), 5);
     }
 
     #[test]
     fn merged_run_may_wrap_around_vertex_zero() {
-        let pts = vec![v(1.0, 0.0), v(2.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(0.0, 0.0)];
+        let pts = vec![
+            v(1.0, 0.0),
+            v(2.0, 0.0),
+            v(2.0, 2.0),
+            v(0.0, 2.0),
+            v(0.0, 0.0),
+        ];
         let poly = Polygon::try_new(pts, vec![], Friction::Uniform(0.5)).unwrap();
         assert_eq!(poly.edges().len(), 4);
         assert!(poly.edges().iter().any(|e| e.span == 2 && e.length == 2.0));
@@ -508,15 +585,27 @@ mod tests {
     fn basic_errors() {
         let tri = vec![v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1.0)];
         assert_eq!(
-            Polygon::try_new(vec![v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0)], vec![], Friction::Uniform(0.5)),
+            Polygon::try_new(
+                vec![v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0)],
+                vec![],
+                Friction::Uniform(0.5)
+            ),
             Err(PolygonError::TooFewVertices { ring: 0, count: 2 })
         );
         assert_eq!(
-            Polygon::try_new(vec![v(0.0, 0.0), v(f64::NAN, 0.0), v(0.0, 1.0)], vec![], Friction::Uniform(0.5)),
+            Polygon::try_new(
+                vec![v(0.0, 0.0), v(f64::NAN, 0.0), v(0.0, 1.0)],
+                vec![],
+                Friction::Uniform(0.5)
+            ),
             Err(PolygonError::NonFiniteCoordinate { ring: 0, vertex: 1 })
         );
         assert_eq!(
-            Polygon::try_new(vec![v(0.0, 0.0), v(1.0, 1.0), v(2.0, 2.0)], vec![], Friction::Uniform(0.5)),
+            Polygon::try_new(
+                vec![v(0.0, 0.0), v(1.0, 1.0), v(2.0, 2.0)],
+                vec![],
+                Friction::Uniform(0.5)
+            ),
             Err(PolygonError::ZeroArea { ring: 0 })
         );
         assert_eq!(
@@ -524,26 +613,65 @@ mod tests {
             Err(PolygonError::InvalidUniformFriction { value: -0.1 })
         );
         assert_eq!(
-            Polygon::try_new(tri.clone(), vec![], Friction::PerEdge { outer: vec![0.1; 2], holes: vec![] }),
-            Err(PolygonError::FrictionCountMismatch { ring: 0, expected: 3, found: 2 })
+            Polygon::try_new(
+                tri.clone(),
+                vec![],
+                Friction::PerEdge {
+                    outer: vec![0.1; 2],
+                    holes: vec![]
+                }
+            ),
+            Err(PolygonError::FrictionCountMismatch {
+                ring: 0,
+                expected: 3,
+                found: 2
+            })
         );
         assert_eq!(
-            Polygon::try_new(tri.clone(), vec![], Friction::PerEdge { outer: vec![0.1; 3], holes: vec![vec![]] }),
-            Err(PolygonError::FrictionHoleCountMismatch { expected: 0, found: 1 })
+            Polygon::try_new(
+                tri.clone(),
+                vec![],
+                Friction::PerEdge {
+                    outer: vec![0.1; 3],
+                    holes: vec![vec![]]
+                }
+            ),
+            Err(PolygonError::FrictionHoleCountMismatch {
+                expected: 0,
+                found: 1
+            })
         );
         let huge = vec![v(0.0, 0.0), v(1e121, 0.0), v(0.0, 1.0)];
         assert_eq!(
             Polygon::try_new(huge, vec![], Friction::Uniform(0.5)),
-            Err(PolygonError::CoordinateOutOfRange { ring: 0, vertex: 1, value: 1e121 })
+            Err(PolygonError::CoordinateOutOfRange {
+                ring: 0,
+                vertex: 1,
+                value: 1e121
+            })
         );
         let tiny = vec![v(0.0, 0.0), v(1e-200, 0.0), v(0.0, 1e-200)];
-        assert!(matches!(Polygon::try_new(tiny, vec![], Friction::Uniform(0.5)), Err(PolygonError::TooSmall { .. })));
-        let ok = vec![v(1e100, 1e100), v(1e100 + 1e90, 1e100), v(1e100, 1e100 + 1e90)];
+        assert!(matches!(
+            Polygon::try_new(tiny, vec![], Friction::Uniform(0.5)),
+            Err(PolygonError::TooSmall { .. })
+        ));
+        let ok = vec![
+            v(1e100, 1e100),
+            v(1e100 + 1e90, 1e100),
+            v(1e100, 1e100 + 1e90),
+        ];
         assert!(Polygon::try_new(ok, vec![], Friction::Uniform(0.5)).is_ok());
-        let bad = Friction::PerEdge { outer: vec![0.1, f64::INFINITY, 0.1], holes: vec![] };
+        let bad = Friction::PerEdge {
+            outer: vec![0.1, f64::INFINITY, 0.1],
+            holes: vec![],
+        };
         assert!(matches!(
             Polygon::try_new(tri, vec![], bad),
-            Err(PolygonError::InvalidFriction { ring: 0, edge: 1, .. })
+            Err(PolygonError::InvalidFriction {
+                ring: 0,
+                edge: 1,
+                ..
+            })
         ));
     }
 }

@@ -26,7 +26,11 @@ pub fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
 pub fn point_segment_closest(p: DVec2, a: DVec2, b: DVec2) -> (f64, f64) {
     let ab = b - a;
     let len2 = ab.length_squared();
-    let t = if len2 > 0.0 { ((p - a).dot(ab) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     ((a + t * ab - p).length(), t)
 }
 
@@ -42,9 +46,13 @@ pub fn segment_closest(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> (f64, f64) {
         // Parameter of the crossing along [a, b] (or of the nearest end for collinear overlap).
         let ab = b - a;
         let denom = ab.perp_dot(d - c);
-        let t = if denom != 0.0 { ((c - a).perp_dot(d - c) / denom).clamp(0.0, 1.0) } else {
+        let t = if denom != 0.0 {
+            ((c - a).perp_dot(d - c) / denom).clamp(0.0, 1.0)
+        } else {
             let len2 = ab.length_squared().max(f64::MIN_POSITIVE);
-            ((c - a).dot(ab) / len2).min((d - a).dot(ab) / len2).clamp(0.0, 1.0)
+            ((c - a).dot(ab) / len2)
+                .min((d - a).dot(ab) / len2)
+                .clamp(0.0, 1.0)
         };
         return (0.0, t);
     }
@@ -73,21 +81,69 @@ mod tests {
 
     #[test]
     fn intersections() {
-        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)));
-        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(1.0, 5.0))); // T
-        assert!(segments_intersect(v(0.0, 0.0), v(2.0, 0.0), v(1.0, 0.0), v(3.0, 0.0))); // overlap
-        assert!(segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.0, 0.0), v(1.0, 1.0))); // shared end
-        assert!(!segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(1.5, 0.0), v(3.0, 0.0)));
-        assert!(!segments_intersect(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 1e-300), v(1.0, 1e-300)));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 2.0),
+            v(0.0, 2.0),
+            v(2.0, 0.0)
+        ));
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 5.0)
+        )); // T
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(2.0, 0.0),
+            v(1.0, 0.0),
+            v(3.0, 0.0)
+        )); // overlap
+        assert!(segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 0.0),
+            v(1.0, 1.0)
+        )); // shared end
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(1.5, 0.0),
+            v(3.0, 0.0)
+        ));
+        assert!(!segments_intersect(
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(0.0, 1e-300),
+            v(1.0, 1e-300)
+        ));
     }
 
     #[test]
     fn distances() {
-        assert_eq!(point_segment_distance(v(0.0, 1.0), v(-1.0, 0.0), v(1.0, 0.0)), 1.0);
-        assert_eq!(point_segment_distance(v(3.0, 0.0), v(-1.0, 0.0), v(1.0, 0.0)), 2.0);
-        assert_eq!(segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)), 0.0);
-        assert_eq!(segment_closest(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)).1, 0.5);
-        assert_eq!(segment_distance(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 2.0), v(1.0, 2.0)), 2.0);
-        assert_eq!(segment_closest(v(0.0, 0.0), v(4.0, 0.0), v(3.0, 1.0), v(3.0, 5.0)), (1.0, 0.75));
+        assert_eq!(
+            point_segment_distance(v(0.0, 1.0), v(-1.0, 0.0), v(1.0, 0.0)),
+            1.0
+        );
+        assert_eq!(
+            point_segment_distance(v(3.0, 0.0), v(-1.0, 0.0), v(1.0, 0.0)),
+            2.0
+        );
+        assert_eq!(
+            segment_distance(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)),
+            0.0
+        );
+        assert_eq!(
+            segment_closest(v(0.0, 0.0), v(2.0, 2.0), v(0.0, 2.0), v(2.0, 0.0)).1,
+            0.5
+        );
+        assert_eq!(
+            segment_distance(v(0.0, 0.0), v(1.0, 0.0), v(0.0, 2.0), v(1.0, 2.0)),
+            2.0
+        );
+        assert_eq!(
+            segment_closest(v(0.0, 0.0), v(4.0, 0.0), v(3.0, 1.0), v(3.0, 5.0)),
+            (1.0, 0.75)
+        );
     }
 }

@@ -29,12 +29,21 @@ fn rounding_slack(m: f64) -> f64 {
 }
 
 fn max_abs(points: &[DVec2]) -> f64 {
-    points.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max)
+    points
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max)
 }
 
 /// Whether contacts **p** (cone `cone_p`) and **q** (cone `cone_q`) form a force-closure grasp of
 /// the given kind: the segment lies strictly inside both cones.
-pub fn is_force_closure(kind: GraspKind, p: DVec2, cone_p: &FrictionCone, q: DVec2, cone_q: &FrictionCone) -> bool {
+pub fn is_force_closure(
+    kind: GraspKind,
+    p: DVec2,
+    cone_p: &FrictionCone,
+    q: DVec2,
+    cone_q: &FrictionCone,
+) -> bool {
     let w = match kind {
         GraspKind::Squeeze => q - p,
         GraspKind::Expand => p - q,
@@ -117,13 +126,38 @@ mod tests {
         let bottom = FrictionCone::new(DVec2::X, 0.5);
         let top = FrictionCone::new(-DVec2::X, 0.5);
         let p = DVec2::new(1.0, 0.0);
-        assert!(is_force_closure(GraspKind::Squeeze, p, &bottom, DVec2::new(1.2, 2.0), &top));
-        assert!(!is_force_closure(GraspKind::Expand, p, &bottom, DVec2::new(1.2, 2.0), &top));
+        assert!(is_force_closure(
+            GraspKind::Squeeze,
+            p,
+            &bottom,
+            DVec2::new(1.2, 2.0),
+            &top
+        ));
+        assert!(!is_force_closure(
+            GraspKind::Expand,
+            p,
+            &bottom,
+            DVec2::new(1.2, 2.0),
+            &top
+        ));
         // Exactly on the cone boundary (offset μ·h): closed yes, strict no.
         let q = DVec2::new(2.0, 2.0);
         assert!(!is_force_closure(GraspKind::Squeeze, p, &bottom, q, &top));
-        assert!(is_force_closure_closed(GraspKind::Squeeze, p, &bottom, q, &top, 1e-12));
-        assert!(!is_force_closure(GraspKind::Squeeze, p, &bottom, DVec2::new(2.1, 2.0), &top));
+        assert!(is_force_closure_closed(
+            GraspKind::Squeeze,
+            p,
+            &bottom,
+            q,
+            &top,
+            1e-12
+        ));
+        assert!(!is_force_closure(
+            GraspKind::Squeeze,
+            p,
+            &bottom,
+            DVec2::new(2.1, 2.0),
+            &top
+        ));
         assert!(!is_force_closure(GraspKind::Squeeze, p, &bottom, p, &top));
     }
 }

@@ -1,15 +1,29 @@
 //! The pruned search returns exactly the exhaustive search's ranked top-K, ties included, for any
 //! thread count.
 
-use fcgrasp::{plan, DVec2, Friction, Gripper, KindFilter, Plan, PlanOptions, Polygon, Ranking, SearchMethod};
+use fcgrasp::{
+    plan, DVec2, Friction, Gripper, KindFilter, Plan, PlanOptions, Polygon, Ranking, SearchMethod,
+};
 use proptest::prelude::*;
 
 fn run(poly: &Polygon, k: usize, kinds: KindFilter, method: SearchMethod, threads: usize) -> Plan {
-    run_with(poly, PlanOptions { top_k: k, kinds, method, ..PlanOptions::default() }, threads)
+    run_with(
+        poly,
+        PlanOptions {
+            top_k: k,
+            kinds,
+            method,
+            ..PlanOptions::default()
+        },
+        threads,
+    )
 }
 
 fn run_with(poly: &Polygon, options: PlanOptions, threads: usize) -> Plan {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     pool.install(|| plan(poly, &options))
 }
 
@@ -19,7 +33,10 @@ fn assert_same(poly: &Polygon, a: &Plan, b: &Plan) {
     let tol = 1e-12 * poly.scale();
     for (x, y) in a.grasps.iter().zip(&b.grasps) {
         assert_eq!(x.kind, y.kind);
-        assert_eq!([x.contacts[0].edge, x.contacts[1].edge], [y.contacts[0].edge, y.contacts[1].edge]);
+        assert_eq!(
+            [x.contacts[0].edge, x.contacts[1].edge],
+            [y.contacts[0].edge, y.contacts[1].edge]
+        );
         assert!((x.min_width() - y.min_width()).abs() <= tol);
         assert!((x.max_width() - y.max_width()).abs() <= tol);
         for c in 0..2 {
@@ -127,7 +144,12 @@ proptest! {
 #[test]
 fn regular_polygon_all_edges_equal() {
     let radii = vec![1.0; 64];
-    let poly = Polygon::try_new(star_ring(DVec2::ZERO, &radii, 0.1), vec![], Friction::Uniform(0.4)).unwrap();
+    let poly = Polygon::try_new(
+        star_ring(DVec2::ZERO, &radii, 0.1),
+        vec![],
+        Friction::Uniform(0.4),
+    )
+    .unwrap();
     check_all(&poly, &[1, 5, 50]);
     // Many ties: the opposite-edge pairs of a regular 64-gon all have the same widths.
     let top = run(&poly, 5, KindFilter::All, SearchMethod::Pruned, 2);
@@ -157,6 +179,8 @@ fn comb_with_many_parallel_teeth() {
 #[test]
 fn k_zero_and_tiny_polygons() {
     let tri = Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[], 0.5).unwrap();
-    assert!(run(&tri, 0, KindFilter::All, SearchMethod::Pruned, 1).grasps.is_empty());
+    assert!(run(&tri, 0, KindFilter::All, SearchMethod::Pruned, 1)
+        .grasps
+        .is_empty());
     check_all(&tri, &[1, 5]);
 }

@@ -29,7 +29,12 @@ pub type Segment = (DVec2, DVec2);
 /// The largest λ ∈ (0, 1] such that scaling both regions about their centres by λ keeps every
 /// contact pair within `[min_aperture, max_aperture]`, or `None` if even the centre pair violates
 /// a bound.
-pub fn trim_factor(i: Segment, j: Segment, min_aperture: Option<f64>, max_aperture: Option<f64>) -> Option<f64> {
+pub fn trim_factor(
+    i: Segment,
+    j: Segment,
+    min_aperture: Option<f64>,
+    max_aperture: Option<f64>,
+) -> Option<f64> {
     let (ci, hi) = ((i.0 + i.1) * 0.5, (i.1 - i.0) * 0.5);
     let (cj, hj) = ((j.0 + j.1) * 0.5, (j.1 - j.0) * 0.5);
     let m = cj - ci;
@@ -70,7 +75,12 @@ pub fn trim_factor(i: Segment, j: Segment, min_aperture: Option<f64>, max_apertu
 }
 
 /// The regions scaled about their centres by [`trim_factor`].
-pub fn trim_to_aperture(i: Segment, j: Segment, min_aperture: Option<f64>, max_aperture: Option<f64>) -> Option<(Segment, Segment)> {
+pub fn trim_to_aperture(
+    i: Segment,
+    j: Segment,
+    min_aperture: Option<f64>,
+    max_aperture: Option<f64>,
+) -> Option<(Segment, Segment)> {
     let l = trim_factor(i, j, min_aperture, max_aperture)?;
     let scale = |(a, b): Segment| {
         let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);

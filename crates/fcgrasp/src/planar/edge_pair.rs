@@ -137,7 +137,9 @@ pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolut
     let std = match standard_configuration(e1, e2) {
         Configuration::Standard(s) => s,
         Configuration::NoGrasp => return None,
-        Configuration::Crossing { alpha, beta } => return solve_crossing(e1, e2, alpha, beta, min_width),
+        Configuration::Crossing { alpha, beta } => {
+            return solve_crossing(e1, e2, alpha, beta, min_width)
+        }
     };
     let (e_p, e_q) = if std.p_is_first { (e1, e2) } else { (e2, e1) };
     let (s_p, s_q) = optimal_regions(&std, e_p, e_q)?;
@@ -158,10 +160,26 @@ pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolut
         }
     }
     // Back to parameters along each edge's own direction from its tail.
-    let on_p = if std.p_forward { s_p } else { (std.d_p - s_p.1, std.d_p - s_p.0) };
-    let on_q = if std.q_forward { s_q } else { (std.d_q - s_q.1, std.d_q - s_q.0) };
-    let intervals = if std.p_is_first { [on_p, on_q] } else { [on_q, on_p] };
-    Some(PairSolution { kind: std.kind, intervals, unique })
+    let on_p = if std.p_forward {
+        s_p
+    } else {
+        (std.d_p - s_p.1, std.d_p - s_p.0)
+    };
+    let on_q = if std.q_forward {
+        s_q
+    } else {
+        (std.d_q - s_q.1, std.d_q - s_q.0)
+    };
+    let intervals = if std.p_is_first {
+        [on_p, on_q]
+    } else {
+        [on_q, on_p]
+    };
+    Some(PairSolution {
+        kind: std.kind,
+        intervals,
+        unique,
+    })
 }
 
 /// Necessary Criterion 1: |θ| > ψ₁ + ψ₂, i.e. the angle between **u**₁ and **u**₂ exceeds
@@ -216,8 +234,11 @@ fn standard_configuration(e1: &Edge, e2: &Edge) -> Configuration {
         }
     };
     let p_is_first = cross > 0.0;
-    let (e_p, c_p_head, e_q, c_q_head) =
-        if p_is_first { (e1, c1_head, e2, c2_head) } else { (e2, c2_head, e1, c1_head) };
+    let (e_p, c_p_head, e_q, c_q_head) = if p_is_first {
+        (e1, c1_head, e2, c2_head)
+    } else {
+        (e2, c2_head, e1, c1_head)
+    };
     // u_P = f_P → c_P keeps the direction iff c_P is the head; u_Q = c_Q → f_Q iff c_Q is the tail.
     let p_forward = c_p_head;
     let q_forward = !c_q_head;
@@ -226,7 +247,9 @@ fn standard_configuration(e1: &Edge, e2: &Edge) -> Configuration {
         (false, false) => GraspKind::Expand,
         _ => return Configuration::NoGrasp, // Criterion 2
     };
-    Configuration::Standard(make_standard(e_p, e_q, p_is_first, p_forward, q_forward, kind, false))
+    Configuration::Standard(make_standard(
+        e_p, e_q, p_is_first, p_forward, q_forward, kind, false,
+    ))
 }
 
 fn parallel_configuration(e1: &Edge, e2: &Edge) -> Configuration {
@@ -236,7 +259,10 @@ fn parallel_configuration(e1: &Edge, e2: &Edge) -> Configuration {
     let h = e1.normal().dot(e2.tail - e1.tail);
     // Collinear up to the rounding of the coordinates (not of the edge lengths: a wall 10⁻⁹
     // thick is still a wall). Pairs this close have widths μ·|h| far below any reported width.
-    let magnitude = [e1.tail, e1.head, e2.tail, e2.head].iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
+    let magnitude = [e1.tail, e1.head, e2.tail, e2.head]
+        .iter()
+        .map(|p| p.abs().max_element())
+        .fold(0.0, f64::max);
     let tol = 16.0 * f64::EPSILON * magnitude;
     let kind = if h > tol {
         GraspKind::Squeeze
@@ -258,8 +284,16 @@ fn make_standard(
     kind: GraspKind,
     parallel: bool,
 ) -> Standard {
-    let (f_p, c_p) = if p_forward { (e_p.tail, e_p.head) } else { (e_p.head, e_p.tail) };
-    let (c_q, f_q) = if q_forward { (e_q.tail, e_q.head) } else { (e_q.head, e_q.tail) };
+    let (f_p, c_p) = if p_forward {
+        (e_p.tail, e_p.head)
+    } else {
+        (e_p.head, e_p.tail)
+    };
+    let (c_q, f_q) = if q_forward {
+        (e_q.tail, e_q.head)
+    } else {
+        (e_q.head, e_q.tail)
+    };
     Standard {
         f_p,
         c_p,
@@ -285,8 +319,16 @@ fn optimal_regions(s: &Standard, e_p: &Edge, e_q: &Edge) -> Option<(Interval, In
     let (cone_p, cone_q) = (e_p.cone(), e_q.cone());
     let (u_lp, u_rp, u_lq, u_rq) = (cone_p.left(), cone_p.right(), cone_q.left(), cone_q.right());
     // Sec. V-A.
-    let u_l = if u_lq.perp_dot(u_lp) < 0.0 { -u_lq } else { u_lp };
-    let u_r = if u_rp.perp_dot(u_rq) < 0.0 { -u_rq } else { u_rp };
+    let u_l = if u_lq.perp_dot(u_lp) < 0.0 {
+        -u_lq
+    } else {
+        u_lp
+    };
+    let u_r = if u_rp.perp_dot(u_rq) < 0.0 {
+        -u_rq
+    } else {
+        u_rp
+    };
     let x = |a: DVec2, b: DVec2| a.perp_dot(b);
     let (d_p, d_q) = (s.d_p, s.d_q);
 
@@ -346,7 +388,13 @@ fn clamp((a, b): Interval, d: f64) -> Interval {
 
 /// Edges whose lines cross inside both (impossible in a simple polygon): split both at O and keep
 /// the best result (ERRATA §5).
-fn solve_crossing(e1: &Edge, e2: &Edge, alpha: f64, beta: f64, min_width: f64) -> Option<PairSolution> {
+fn solve_crossing(
+    e1: &Edge,
+    e2: &Edge,
+    alpha: f64,
+    beta: f64,
+    min_width: f64,
+) -> Option<PairSolution> {
     let o1 = e1.at(alpha);
     let o2 = e2.at(beta);
     let halves = |e: &Edge, o: DVec2, split: f64| -> [(Option<Edge>, f64); 2] {
@@ -360,7 +408,9 @@ fn solve_crossing(e1: &Edge, e2: &Edge, alpha: f64, beta: f64, min_width: f64) -
     let mut best: Option<PairSolution> = None;
     for (h1, off1) in halves(e1, o1, alpha) {
         for (h2, off2) in halves(e2, o2, beta) {
-            let (Some(h1), Some(h2)) = (h1, h2) else { continue };
+            let (Some(h1), Some(h2)) = (h1, h2) else {
+                continue;
+            };
             if let Some(sol) = solve_edge_pair(&h1, &h2, min_width) {
                 let shifted = PairSolution {
                     intervals: [

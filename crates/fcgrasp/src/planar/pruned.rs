@@ -60,7 +60,9 @@ impl Eq for ByLength {}
 impl Ord for ByLength {
     fn cmp(&self, other: &Self) -> Ordering {
         // BinaryHeap pops the greatest: longer first, then smaller index.
-        self.length.total_cmp(&other.length).then(other.index.cmp(&self.index))
+        self.length
+            .total_cmp(&other.length)
+            .then(other.index.cmp(&self.index))
     }
 }
 
@@ -78,7 +80,9 @@ struct AngleIndex {
 impl AngleIndex {
     fn new(n: usize) -> AngleIndex {
         let count = (n / 4).clamp(16, 4096);
-        AngleIndex { buckets: vec![Vec::new(); count] }
+        AngleIndex {
+            buckets: vec![Vec::new(); count],
+        }
     }
 
     fn bucket_of(&self, angle: f64) -> usize {
@@ -118,7 +122,13 @@ impl AngleIndex {
 }
 
 /// Whether a pair bounded by `(min_bound, max_bound)` on edges `i < j` ranks after `kth`.
-fn bound_loses(kth: Option<&Candidate>, min_bound: f64, max_bound: f64, i: usize, j: usize) -> bool {
+fn bound_loses(
+    kth: Option<&Candidate>,
+    min_bound: f64,
+    max_bound: f64,
+    i: usize,
+    j: usize,
+) -> bool {
     let Some(kth) = kth else { return false };
     let bound = Candidate {
         i,
@@ -148,8 +158,13 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
     let angle_of = |e: usize| edges[e].dir.y.atan2(edges[e].dir.x);
     let phi_max = edges.iter().map(|e| e.friction).fold(0.0, f64::max).atan();
 
-    let mut queue: BinaryHeap<ByLength> =
-        edges.iter().map(|e| ByLength { length: e.length, index: e.index }).collect();
+    let mut queue: BinaryHeap<ByLength> = edges
+        .iter()
+        .map(|e| ByLength {
+            length: e.length,
+            index: e.index,
+        })
+        .collect();
     let mut index = AngleIndex::new(n);
     let mut top = TopK::new(k);
     let mut evaluated = 0u64;
@@ -157,7 +172,11 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
     let mut block: Vec<usize> = Vec::with_capacity(MAX_BLOCK);
 
     loop {
-        let tau = if bounded { top.threshold() } else { f64::NEG_INFINITY };
+        let tau = if bounded {
+            top.threshold()
+        } else {
+            f64::NEG_INFINITY
+        };
         block.clear();
         while block.len() < block_size {
             match queue.peek() {
@@ -201,7 +220,10 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
                 }
                 (local, count)
             })
-            .reduce(|| (TopK::new(k), 0), |(a, ca), (b, cb)| (a.merge(b), ca + cb));
+            .reduce(
+                || (TopK::new(k), 0),
+                |(a, ca), (b, cb)| (a.merge(b), ca + cb),
+            );
         top = top.merge(found);
         evaluated += count;
         for (&a, &angle_a) in block.iter().zip(&block_angle) {

@@ -25,14 +25,26 @@ pub struct GraspQuality {
 
 /// Quality of the contact pair (**p** on `ep`, **q** on `eq`) of the given kind, with torques
 /// about `centroid` scaled by the characteristic length `length`.
-pub fn grasp_quality(kind: GraspKind, p: DVec2, ep: &Edge, q: DVec2, eq: &Edge, centroid: DVec2, length: f64) -> GraspQuality {
+pub fn grasp_quality(
+    kind: GraspKind,
+    p: DVec2,
+    ep: &Edge,
+    q: DVec2,
+    eq: &Edge,
+    centroid: DVec2,
+    length: f64,
+) -> GraspQuality {
     let axis = q - p;
     let aperture = axis.length();
     GraspQuality {
         aperture,
         mu_required: mu_required(kind, p, ep, q, eq),
         epsilon: epsilon_l1(p, ep, q, eq, centroid, length),
-        axis_offset: if aperture > 0.0 { (centroid - p).perp_dot(axis).abs() / aperture } else { (centroid - p).length() },
+        axis_offset: if aperture > 0.0 {
+            (centroid - p).perp_dot(axis).abs() / aperture
+        } else {
+            (centroid - p).length()
+        },
     }
 }
 
@@ -107,7 +119,12 @@ mod tests {
     #[test]
     fn tetrahedron_about_origin() {
         // Regular simplex with the origin at its centre: inradius 1/3 of the vertex radius.
-        let s = [DVec3::new(1.0, 1.0, 1.0), DVec3::new(1.0, -1.0, -1.0), DVec3::new(-1.0, 1.0, -1.0), DVec3::new(-1.0, -1.0, 1.0)];
+        let s = [
+            DVec3::new(1.0, 1.0, 1.0),
+            DVec3::new(1.0, -1.0, -1.0),
+            DVec3::new(-1.0, 1.0, -1.0),
+            DVec3::new(-1.0, -1.0, 1.0),
+        ];
         assert!((tetrahedron_inradius_about_origin(s) - 3f64.sqrt() / 3.0).abs() < 1e-12);
         let shifted = s.map(|v| v + DVec3::new(5.0, 0.0, 0.0));
         assert_eq!(tetrahedron_inradius_about_origin(shifted), 0.0);
@@ -117,8 +134,23 @@ mod tests {
     fn mu_required_of_an_oblique_pair() {
         let bottom = edge((0.0, 0.0), (4.0, 0.0), 0.5);
         let top = edge((4.0, 2.0), (0.0, 2.0), 0.5);
-        let m = mu_required(GraspKind::Squeeze, DVec2::new(1.0, 0.0), &bottom, DVec2::new(1.5, 2.0), &top);
+        let m = mu_required(
+            GraspKind::Squeeze,
+            DVec2::new(1.0, 0.0),
+            &bottom,
+            DVec2::new(1.5, 2.0),
+            &top,
+        );
         assert!((m - 0.25).abs() < 1e-15);
-        assert_eq!(mu_required(GraspKind::Expand, DVec2::new(1.0, 0.0), &bottom, DVec2::new(1.5, 2.0), &top), f64::INFINITY);
+        assert_eq!(
+            mu_required(
+                GraspKind::Expand,
+                DVec2::new(1.0, 0.0),
+                &bottom,
+                DVec2::new(1.5, 2.0),
+                &top
+            ),
+            f64::INFINITY
+        );
     }
 }

@@ -65,7 +65,15 @@ pub struct Sweep {
 
 /// The centre path of finger `finger` touching edge `edge` at `c`, with the partner contact at
 /// `partner`.
-pub fn finger_sweep(polygon: &Polygon, gripper: &Gripper, kind: GraspKind, finger: usize, edge: usize, c: DVec2, partner: DVec2) -> Sweep {
+pub fn finger_sweep(
+    polygon: &Polygon,
+    gripper: &Gripper,
+    kind: GraspKind,
+    finger: usize,
+    edge: usize,
+    c: DVec2,
+    partner: DVec2,
+) -> Sweep {
     let e = &polygon.edges()[edge];
     let lift = 1e-9 * polygon.scale();
     let end = c - gripper.finger_radius * e.normal();
@@ -82,7 +90,11 @@ pub fn finger_sweep(polygon: &Polygon, gripper: &Gripper, kind: GraspKind, finge
     };
     // Stop a hair (δ) short of the contact along the path, so that touching there, also at a
     // corner where the neighbouring edge passes through the contact, is not a collision.
-    Sweep { finger, from, to: end - lift * dir }
+    Sweep {
+        finger,
+        from,
+        to: end - lift * dir,
+    }
 }
 
 /// The sweeps checked for a grasp: both fingers at the grasp point, then each finger at both
@@ -95,10 +107,14 @@ pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<
         finger_sweep(polygon, gripper, grasp.kind, 1, c[1].edge, m1, m0),
     ];
     for p in [c[0].start, c[0].end] {
-        out.push(finger_sweep(polygon, gripper, grasp.kind, 0, c[0].edge, p, m1));
+        out.push(finger_sweep(
+            polygon, gripper, grasp.kind, 0, c[0].edge, p, m1,
+        ));
     }
     for q in [c[1].start, c[1].end] {
-        out.push(finger_sweep(polygon, gripper, grasp.kind, 1, c[1].edge, q, m0));
+        out.push(finger_sweep(
+            polygon, gripper, grasp.kind, 1, c[1].edge, q, m0,
+        ));
     }
     out
 }
@@ -111,12 +127,20 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
     let sweeps = grasp_sweeps(polygon, gripper, grasp);
     let boxes: Vec<(DVec2, DVec2)> = sweeps
         .iter()
-        .map(|s| (s.from.min(s.to) - DVec2::splat(r), s.from.max(s.to) + DVec2::splat(r)))
+        .map(|s| {
+            (
+                s.from.min(s.to) - DVec2::splat(r),
+                s.from.max(s.to) + DVec2::splat(r),
+            )
+        })
         .collect();
-    let (lo, hi) = boxes.iter().fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), b| {
-        (lo.min(b.0), hi.max(b.1))
-    });
-    let overlaps = |(lo, hi): (DVec2, DVec2), elo: DVec2, ehi: DVec2| !(ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y);
+    let (lo, hi) = boxes.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), b| (lo.min(b.0), hi.max(b.1)),
+    );
+    let overlaps = |(lo, hi): (DVec2, DVec2), elo: DVec2, ehi: DVec2| {
+        !(ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y)
+    };
     // First hit per sweep: (parameter along the sweep, edge index, nearest point on the edge).
     let mut first: Vec<Option<(f64, usize, DVec2)>> = vec![None; sweeps.len()];
     for edge in polygon.edges() {
@@ -161,10 +185,15 @@ mod tests {
 
     #[test]
     fn point_fingers_reach_a_square_from_outside() {
-        let sq = Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], &[], 0.5).unwrap();
+        let sq =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], &[], 0.5)
+                .unwrap();
         let g = plan(&sq, &PlanOptions::default()).grasps[0];
         assert_eq!(check_reach(&sq, &Gripper::default(), &g), Reach::Reachable);
-        let big = Gripper { finger_radius: 0.3, ..Gripper::default() };
+        let big = Gripper {
+            finger_radius: 0.3,
+            ..Gripper::default()
+        };
         assert_eq!(check_reach(&sq, &big, &g), Reach::Reachable);
     }
 
@@ -177,15 +206,28 @@ mod tests {
             0.5,
         )
         .unwrap();
-        let opts = PlanOptions { kinds: crate::planar::KindFilter::Expand, ..PlanOptions::default() };
+        let opts = PlanOptions {
+            kinds: crate::planar::KindFilter::Expand,
+            ..PlanOptions::default()
+        };
         let grasps = plan(&plate, &opts).grasps;
         let corner = grasps
             .iter()
-            .find(|g| g.contacts.iter().any(|c| [c.start, c.end].contains(&DVec2::new(6.0, 1.0))))
+            .find(|g| {
+                g.contacts
+                    .iter()
+                    .any(|c| [c.start, c.end].contains(&DVec2::new(6.0, 1.0)))
+            })
             .expect("a region ends on the corner (6, 1)");
-        assert_eq!(check_reach(&plate, &Gripper::default(), corner), Reach::Reachable);
+        assert_eq!(
+            check_reach(&plate, &Gripper::default(), corner),
+            Reach::Reachable
+        );
         // A disk cannot touch the bottom at the corner without overlapping the side wall.
-        let disk = Gripper { finger_radius: 0.1, ..Gripper::default() };
+        let disk = Gripper {
+            finger_radius: 0.1,
+            ..Gripper::default()
+        };
         assert!(!check_reach(&plate, &disk, corner).is_reachable());
     }
 }

@@ -132,8 +132,18 @@ impl Candidate {
         other
             .score
             .total_cmp(&self.score)
-            .then(other.solution.min_width().total_cmp(&self.solution.min_width()))
-            .then(other.solution.max_width().total_cmp(&self.solution.max_width()))
+            .then(
+                other
+                    .solution
+                    .min_width()
+                    .total_cmp(&self.solution.min_width()),
+            )
+            .then(
+                other
+                    .solution
+                    .max_width()
+                    .total_cmp(&self.solution.max_width()),
+            )
             .then(self.i.cmp(&other.i))
             .then(self.j.cmp(&other.j))
             .then(self.solution.kind.cmp(&other.solution.kind))
@@ -149,7 +159,10 @@ pub(crate) struct TopK {
 
 impl TopK {
     pub fn new(k: usize) -> TopK {
-        TopK { k, items: Vec::with_capacity(k.min(1024) + 1) }
+        TopK {
+            k,
+            items: Vec::with_capacity(k.min(1024) + 1),
+        }
     }
 
     /// The K-th best smaller width so far, or −∞ while fewer than K are held.
@@ -157,7 +170,9 @@ impl TopK {
         if self.items.len() < self.k {
             f64::NEG_INFINITY
         } else {
-            self.items.last().map_or(f64::NEG_INFINITY, |c| c.solution.min_width())
+            self.items
+                .last()
+                .map_or(f64::NEG_INFINITY, |c| c.solution.min_width())
         }
     }
 
@@ -172,7 +187,10 @@ impl TopK {
 
     /// Whether `c` would enter the list.
     pub fn accepts(&self, c: &Candidate) -> bool {
-        self.k > 0 && self.kth().is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
+        self.k > 0
+            && self
+                .kth()
+                .is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
     }
 
     pub fn push(&mut self, c: Candidate) {
@@ -182,7 +200,9 @@ impl TopK {
         if self.items.len() == self.k {
             self.items.pop();
         }
-        let at = self.items.partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
+        let at = self
+            .items
+            .partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
         self.items.insert(at, c);
     }
 
@@ -236,7 +256,10 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
         })
         .collect();
     let rejected = checked.iter().filter(|(_, ok)| !ok).count();
-    let grasps = checked.into_iter().filter_map(|(g, ok)| ok.then_some(g)).collect();
+    let grasps = checked
+        .into_iter()
+        .filter_map(|(g, ok)| ok.then_some(g))
+        .collect();
     Plan {
         grasps,
         stats: SearchStats {
@@ -254,7 +277,9 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
 #[inline]
 pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) {
     let edges = ctx.polygon.edges();
-    let Some(mut solution) = solve_edge_pair(&edges[i], &edges[j], ctx.min_width) else { return };
+    let Some(mut solution) = solve_edge_pair(&edges[i], &edges[j], ctx.min_width) else {
+        return;
+    };
     if !ctx.kinds.admits(solution.kind) {
         return;
     }
@@ -278,7 +303,12 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) 
             }
         }
     }
-    let mut candidate = Candidate { i, j, solution, score: 0.0 };
+    let mut candidate = Candidate {
+        i,
+        j,
+        solution,
+        score: 0.0,
+    };
     if ctx.rank != Ranking::Width {
         let q = centre_quality(ctx, &candidate);
         candidate.score = match ctx.rank {
@@ -291,7 +321,9 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) 
     if !top.accepts(&candidate) {
         return;
     }
-    if ctx.reachable_only && !check_reach(ctx.polygon, &ctx.gripper, &to_grasp(ctx, &candidate, false)).is_reachable() {
+    if ctx.reachable_only
+        && !check_reach(ctx.polygon, &ctx.gripper, &to_grasp(ctx, &candidate, false)).is_reachable()
+    {
         return;
     }
     top.push(candidate);
@@ -353,7 +385,10 @@ pub(crate) fn to_grasp(ctx: &SearchContext, c: &Candidate, with_reach: bool) -> 
     };
     let mut grasp = Grasp {
         kind: c.solution.kind,
-        contacts: [region(c.i, c.solution.intervals[0]), region(c.j, c.solution.intervals[1])],
+        contacts: [
+            region(c.i, c.solution.intervals[0]),
+            region(c.j, c.solution.intervals[1]),
+        ],
         unique: c.solution.unique,
         quality: centre_quality(ctx, c),
         reach: Reach::Reachable,
