@@ -27,6 +27,7 @@ mod mesh_output;
 mod mesh_svg;
 mod output;
 mod svg;
+mod table;
 
 use std::process::ExitCode;
 

@@ -215,23 +215,7 @@ pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: us
         let left = [
             false, true, false, false, true, false, false, true, true, true, true, false, false,
         ];
-        let line = |cells: &[&str]| {
-            let mut s = String::new();
-            for (i, cell) in cells.iter().enumerate() {
-                let pad = widths[i] - cell.chars().count();
-                if i > 0 {
-                    s.push_str("  ");
-                }
-                if left[i] {
-                    s.push_str(cell);
-                    s.extend(std::iter::repeat_n(' ', pad));
-                } else {
-                    s.extend(std::iter::repeat_n(' ', pad));
-                    s.push_str(cell);
-                }
-            }
-            s.trim_end().to_string()
-        };
+        let line = |cells: &[&str]| crate::table::align_row(cells, &widths, &left);
         let _ = writeln!(out, "{}", line(&header));
         let rule: Vec<String> = widths.iter().map(|&w| "-".repeat(w)).collect();
         let _ = writeln!(

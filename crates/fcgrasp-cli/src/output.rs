@@ -383,23 +383,7 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) ->
         let left = [
             false, true, false, false, true, false, false, true, true, true, false, false,
         ];
-        let line = |cells: &[&str]| {
-            let mut s = String::new();
-            for (i, cell) in cells.iter().enumerate() {
-                let pad = widths[i] - cell.chars().count();
-                if i > 0 {
-                    s.push_str("  ");
-                }
-                if left[i] {
-                    s.push_str(cell);
-                    s.extend(std::iter::repeat_n(' ', pad));
-                } else {
-                    s.extend(std::iter::repeat_n(' ', pad));
-                    s.push_str(cell);
-                }
-            }
-            s.trim_end().to_string()
-        };
+        let line = |cells: &[&str]| crate::table::align_row(cells, &widths, &left);
         // The quality line of each grasp, its labelled values aligned across grasps.
         let quality: Vec<[String; 5]> = plan
             .grasps
