@@ -335,8 +335,8 @@ fn optimal_regions(s: &Standard, e_p: &Edge, e_q: &Edge) -> Option<(Interval, In
     // Sec. V-B.
     let alpha_r0 = x(s.f_q - s.f_p, u_r) / x(s.u_p, u_r);
     let beta_l0 = x(s.f_p - s.c_q, u_l) / x(s.u_q, u_l);
-    if !(alpha_r0 < d_p) || !(beta_l0 > 0.0) {
-        return None; // NO-GRASP1 / NO-GRASP2 (also rejects NaN)
+    if alpha_r0.is_nan() || beta_l0.is_nan() || alpha_r0 >= d_p || beta_l0 <= 0.0 {
+        return None; // NO-GRASP1 / NO-GRASP2
     }
 
     // Algorithm 2: l* through f_Q.
