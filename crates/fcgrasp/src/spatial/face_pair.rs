@@ -134,7 +134,12 @@ pub fn criterion_1(n_a: DVec3, mu_a: f64, n_b: DVec3, mu_b: f64) -> bool {
 /// realise: every difference **q** − **p** lies within asin((r_A + r_B)/D) of **c**_B − **c**_A (pieces
 /// in balls of radii r about their centres **c**, D = |**c**_B − **c**_A| > r_A + r_B), so if that
 /// direction (negated for an expand) is farther than this from the cone of A or of B, G is out
-/// of reach.
+/// of reach. With `floor` > 0 the radii shrink to ρ = √(r² − floor²/4) (+ `tol`): a region of
+/// width w ≥ floor in a ball of radius r has its midpoint within √(r² − w²/4) of the centre
+/// (parallelogram law), and every returned grasp has the difference of its regions' midpoints
+/// strictly inside G (`settle` checks it), so a kind dropped this way has no result of smaller
+/// width ≥ floor; results below `floor` are dropped anyway by a search that passes its K-th
+/// best.
 #[allow(clippy::too_many_arguments)]
 pub fn solve_piece_pair(
     pa: &ConvexPiece,
@@ -167,8 +172,17 @@ pub fn solve_piece_pair(
     let mut expand_possible = side_b.1 > tol && side_a.1 > tol;
     let gc = pb.center - pa.center;
     let dist = gc.length();
-    if dist > pa.radius + pb.radius {
-        let spread = ((pa.radius + pb.radius) / dist).asin() + 1e-9;
+    // Regions of width ≥ floor have their midpoints within ρ = √(r² − floor²/4) of the centres.
+    let shrunk = |r: f64| {
+        if floor > 0.0 {
+            (r * r - 0.25 * floor * floor).max(0.0).sqrt() + tol
+        } else {
+            r
+        }
+    };
+    let (rho_a, rho_b) = (shrunk(pa.radius), shrunk(pb.radius));
+    if dist > rho_a + rho_b {
+        let spread = ((rho_a + rho_b) / dist).asin() + 1e-9;
         let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
         let reachable = |dir: DVec3| {
             angle(dir, -na) - mua.atan() < spread && angle(dir, nb) - mub.atan() < spread
