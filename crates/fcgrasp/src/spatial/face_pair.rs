@@ -182,11 +182,16 @@ pub fn solve_piece_pair(
     };
     let (rho_a, rho_b) = (shrunk(pa.radius), shrunk(pb.radius));
     if dist > rho_a + rho_b {
-        let spread = ((rho_a + rho_b) / dist).asin() + 1e-9;
-        let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
-        let reachable = |dir: DVec3| {
-            angle(dir, -na) - mua.atan() < spread && angle(dir, nb) - mub.atan() < spread
+        // ∠(dir, axis) < φ + σ with sin σ = (ρ_A + ρ_B)/D, as cos ∠ > cos φ cos σ − sin φ sin σ
+        // (φ + σ ≤ π, where cos decreases), with a slack of 10⁻⁹.
+        let sin_s = (rho_a + rho_b) / dist;
+        let cos_s = (1.0 - sin_s * sin_s).max(0.0).sqrt();
+        let within = |dir: DVec3, axis: DVec3, mu: f64| {
+            let sec = (1.0 + mu * mu).sqrt();
+            let bound = (cos_s - mu * sin_s) / sec;
+            dir.dot(axis) > (bound - 1e-9) * dir.length()
         };
+        let reachable = |dir: DVec3| within(dir, -na, mua) && within(dir, nb, mub);
         squeeze_possible &= reachable(gc);
         expand_possible &= reachable(-gc);
     }
@@ -231,16 +236,13 @@ pub fn solve_piece_pair(
         if nag.abs() < 1e-9 || nbg.abs() < 1e-9 {
             continue;
         }
-        let mut projected: Vec<DVec2> = b_pts
-            .iter()
-            .map(|v| fa.frame.to_plane(*v - ((na.dot(*v) - da) / nag) * g))
-            .collect();
+        let project = |v: &DVec3| fa.frame.to_plane(*v - ((na.dot(*v) - da) / nag) * g);
         // Cheap bound: the overlap lies in the intersection of the two bounding boxes, so no
-        // chord of it is longer than that box's diagonal.
+        // chord of it is longer than that box's diagonal (tested before anything is allocated).
         let [lo, hi] = pa.bounds;
-        let (plo, phi) = projected.iter().fold(
+        let (plo, phi) = b_pts.iter().map(project).fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-            |(l, h), &q| (l.min(q), h.max(q)),
+            |(l, h), q| (l.min(q), h.max(q)),
         );
         let box_size = (hi.min(phi) - lo.max(plo)).max(DVec2::ZERO);
         if box_size.x < 0.0
@@ -252,6 +254,7 @@ pub fn solve_piece_pair(
         {
             continue;
         }
+        let mut projected: Vec<DVec2> = b_pts.iter().map(project).collect();
         if signed_area2(&projected) < 0.0 {
             projected.reverse();
         }
