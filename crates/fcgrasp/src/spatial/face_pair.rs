@@ -134,7 +134,8 @@ pub fn criterion_1(n_a: DVec3, mu_a: f64, n_b: DVec3, mu_b: f64) -> bool {
 /// realise: every difference **q** − **p** lies within asin((r_A + r_B)/D) of **c**_B − **c**_A (pieces
 /// in balls of radii r about their centres **c**, D = |**c**_B − **c**_A| > r_A + r_B), so if that
 /// direction (negated for an expand) is farther than this from the cone of A or of B, G is out
-/// of reach. With `floor` > 0 the radii shrink to ρ = √(r² − floor²/4) (+ `tol`): a region of
+/// of reach. With `floor` > 0 a triangle's smallest enclosing ball is used instead (see
+/// `enclosing_ball`), and the radii shrink to ρ = √(r² − floor²/4) (+ `tol`): a region of
 /// width w ≥ floor in a ball of radius r has its midpoint within √(r² − w²/4) of the centre
 /// (parallelogram law), and every returned grasp has the difference of its regions' midpoints
 /// strictly inside G (`settle` checks it), so a kind dropped this way has no result of smaller
@@ -171,8 +172,13 @@ pub fn solve_piece_pair(
     let mut squeeze_possible = side_b.0 < -tol && side_a.0 < -tol;
     let mut expand_possible = side_b.1 > tol && side_a.1 > tol;
     let gc = pb.center - pa.center;
-    let dist = gc.length();
-    // Regions of width ≥ floor have their midpoints within ρ = √(r² − floor²/4) of the centres.
+    // Balls about the pieces (a triangle's smallest one when a search passes a floor), and the
+    // radii within which the midpoints of regions of width ≥ floor lie: ρ = √(r² − floor²/4).
+    let ((ball_a, r_a), (ball_b, r_b)) = if floor > 0.0 {
+        (enclosing_ball(pa), enclosing_ball(pb))
+    } else {
+        ((pa.center, pa.radius), (pb.center, pb.radius))
+    };
     let shrunk = |r: f64| {
         if floor > 0.0 {
             (r * r - 0.25 * floor * floor).max(0.0).sqrt() + tol
@@ -180,7 +186,9 @@ pub fn solve_piece_pair(
             r
         }
     };
-    let (rho_a, rho_b) = (shrunk(pa.radius), shrunk(pb.radius));
+    let (rho_a, rho_b) = (shrunk(r_a), shrunk(r_b));
+    let between = ball_b - ball_a;
+    let dist = between.length();
     if dist > rho_a + rho_b {
         // ∠(dir, axis) < φ + σ with sin σ = (ρ_A + ρ_B)/D, as cos ∠ > cos φ cos σ − sin φ sin σ
         // (φ + σ ≤ π, where cos decreases), with a slack of 10⁻⁹.
@@ -192,8 +200,8 @@ pub fn solve_piece_pair(
             dir.dot(axis) > (bound - 1e-9) * dir.length()
         };
         let reachable = |dir: DVec3| within(dir, -na, mua) && within(dir, nb, mub);
-        squeeze_possible &= reachable(gc);
-        expand_possible &= reachable(-gc);
+        squeeze_possible &= reachable(between);
+        expand_possible &= reachable(-between);
     }
     if !squeeze_possible && !expand_possible {
         return best;
@@ -302,6 +310,43 @@ pub fn solve_piece_pair(
         }
     }
     best
+}
+
+/// A ball containing piece `p`: for a triangle the smallest one (about the midpoint of the
+/// longest side if the opposite angle is not acute, else the circumcentre), if it is smaller
+/// than the stored ball about the vertex centroid; the radius is measured to the vertices.
+fn enclosing_ball(p: &ConvexPiece) -> (DVec3, f64) {
+    if let [a, b, c] = p.points[..] {
+        // Longest side first: (u, v) its end points, w the opposite vertex.
+        let (u, v, w) = if a.distance_squared(b) >= b.distance_squared(c)
+            && a.distance_squared(b) >= c.distance_squared(a)
+        {
+            (a, b, c)
+        } else if b.distance_squared(c) >= c.distance_squared(a) {
+            (b, c, a)
+        } else {
+            (c, a, b)
+        };
+        let centre = if (u - w).dot(v - w) <= 0.0 {
+            0.5 * (u + v)
+        } else {
+            let (e, f) = (v - u, w - u);
+            let n = e.cross(f);
+            let n2 = n.length_squared();
+            if !(n2 > 0.0) {
+                return (p.center, p.radius);
+            }
+            u + (e.length_squared() * f.cross(n) + f.length_squared() * n.cross(e)) / (2.0 * n2)
+        };
+        let r = [a, b, c]
+            .iter()
+            .map(|q| q.distance(centre))
+            .fold(0.0, f64::max);
+        if r < p.radius {
+            return (centre, r);
+        }
+    }
+    (p.center, p.radius)
 }
 
 /// The candidate projection directions (unit vectors; see the module documentation).
@@ -752,6 +797,45 @@ mod tests {
         let s1 = [DVec3::ZERO, DVec3::X];
         let s2 = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 1.0)];
         assert!(solve_segment_pair(s1, c, s2, d, 1e-12, 1e-12).is_none());
+    }
+
+    #[test]
+    fn enclosing_ball_of_triangles() {
+        let piece = |pts: [DVec3; 3]| {
+            let center = pts.iter().copied().sum::<DVec3>() / 3.0;
+            let radius = pts.iter().map(|p| p.distance(center)).fold(0.0, f64::max);
+            ConvexPiece {
+                face: 0,
+                shell: 0,
+                triangles: vec![0],
+                outline: pts.iter().map(|p| p.truncate()).collect(),
+                diameter: 0.0,
+                center,
+                radius,
+                points: pts.to_vec(),
+                bounds: [glam::DVec2::ZERO; 2],
+            }
+        };
+        // Obtuse: the ball on the longest side, radius half of it.
+        let obtuse = piece([
+            DVec3::ZERO,
+            DVec3::new(4.0, 0.0, 0.0),
+            DVec3::new(1.0, 0.5, 0.0),
+        ]);
+        let (c, r) = enclosing_ball(&obtuse);
+        assert!((c - DVec3::new(2.0, 0.0, 0.0)).length() < 1e-12 && (r - 2.0).abs() < 1e-12);
+        // Acute: the circumcentre (equidistant from all three vertices), tilted out of z = 0.
+        let tilt = |p: DVec3| DVec3::new(p.x, p.y * 0.6, p.y * 0.8);
+        let acute = piece([
+            tilt(DVec3::ZERO),
+            tilt(DVec3::new(2.0, 0.0, 0.0)),
+            tilt(DVec3::new(0.8, 1.5, 0.0)),
+        ]);
+        let (c, r) = enclosing_ball(&acute);
+        for p in &acute.points {
+            assert!((p.distance(c) - r).abs() < 1e-12);
+        }
+        assert!(r < acute.radius);
     }
 
     #[test]
