@@ -14,16 +14,29 @@
 //!   lower bound of the final one), so the parallel search prunes as well as a sequential one. Bounds equal to the threshold are still evaluated (ties are broken by
 //!   the larger width and the indices), so the result is exactly that of the exhaustive search.
 //!
+//! Inside [`solve_piece_pair`] the same threshold also prunes by position: the midpoints of two
+//! regions at least as wide as the threshold lie near the pieces' centres, so their difference
+//! (which must lie in the grasp cone) is confined to a narrow cone about the centre-to-centre
+//! direction; a kind whose friction cones that narrow cone misses is dropped before its
+//! projections and its completeness fallback (the costly part) are computed.
+//!
 //! How much the pruning saves depends on how uneven the piece sizes are, since the bound is a
-//! piece diameter. `cargo bench -p fcgrasp --bench spatial` (2 cores, top 10, μ = 0.5; see
-//! `benches/spatial.rs` for the full table):
+//! piece diameter. `cargo bench -p fcgrasp --bench spatial -- --quick` (2 shared cores, top 10,
+//! μ = 0.5; pairs evaluated vary a little from run to run with the threads' timing):
 //!
 //! | mesh (noisy sphere)              | triangles | pruned  | pairs evaluated | exhaustive | speed-up |
 //! |----------------------------------|-----------|---------|-----------------|------------|----------|
-//! | scan-like (jittered vertices)    | 5,000     | 0.013 s | 5,116           | 5.5 s      | 418×     |
-//! | regular UV grid                  | 5,000     | 0.40 s  | 438,942         | 5.0 s      | 13×      |
-//! | scan-like (jittered vertices)    | 50,000    | 0.21 s  | 77,809          | 633 s      | ≈ 2,800× |
-//! | regular UV grid                  | 50,000    | 8.7 s   | 6.7 million     | —          |          |
+//! | scan-like (jittered vertices)    | 5,000     | 0.017 s | 5,768           | 4.9 s      | 280×     |
+//! | regular UV grid                  | 5,000     | 0.37 s  | 383,271         | 4.0 s      | 11×      |
+//! | scan-like (jittered vertices)    | 50,000    | 0.09 s  | 80,141          | 633 s ¹    | ≈ 7,000× |
+//! | regular UV grid                  | 50,000    | 1.6 s   | 3.1 million     | —          |          |
+//!
+//! ¹ An earlier full run (at nice 19), with identical grasps.
+//!
+//! A harder scan-like case, a 50,000-triangle jittered sphere read from OBJ where 926,438 pairs
+//! pass the diameter bound: `fcgrasp plan scan50k.obj --top 10` takes 1.05–1.1 s end to end
+//! (search ≈ 0.9 s; 2.0 s before the position test, which cut the completeness fallbacks
+//! from 66,059 to 24,575 and their golden-section searches from 29,364 to 4,146).
 //!
 //! A regular grid is the worst case: millions of piece pairs have nearly the same width (all
 //! pieces are alike), so a diameter bound cannot tell them apart.
