@@ -119,8 +119,20 @@ pub struct PairCounters {
 }
 
 /// Necessary Criterion 1 in 3-D: ∠(−**n**_A, **n**_B) < φ_A + φ_B (equivalently θ > ψ_A + ψ_B).
+///
+/// Decided in cosines, cos ∠ vs cos(φ_A + φ_B) = (1 − μ_Aμ_B)/√((1 + μ_A²)(1 + μ_B²)) (both angles in
+/// [0, π), where cos decreases), when they differ by more than 10⁻¹² (rounding is far smaller,
+/// and |Δcos| ≤ |Δangle|, so the decision is that of the angles); otherwise by the angles.
 pub fn criterion_1(n_a: DVec3, mu_a: f64, n_b: DVec3, mu_b: f64) -> bool {
     let a1 = -n_a;
+    let cos_angle = a1.dot(n_b) / (a1.length() * n_b.length());
+    let cos_sum = (1.0 - mu_a * mu_b) / ((1.0 + mu_a * mu_a) * (1.0 + mu_b * mu_b)).sqrt();
+    if cos_angle > cos_sum + 1e-12 {
+        return true;
+    }
+    if cos_angle < cos_sum - 1e-12 {
+        return false;
+    }
     let angle = a1.cross(n_b).length().atan2(a1.dot(n_b));
     angle < mu_a.atan() + mu_b.atan()
 }
@@ -214,8 +226,7 @@ pub fn solve_piece_pair(
     // solve, so the result does not depend on `floor`).
     let centre_covers = |gc: DVec3, kind: GraspKind| {
         let w = if kind == GraspKind::Squeeze { gc } else { -gc };
-        let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
-        w.length_squared() > 0.0 && angle(w, -na) < mua.atan() && angle(w, nb) < mub.atan()
+        w.length_squared() > 0.0 && angle_below(w, -na, mua) && angle_below(w, nb, mub)
     };
     let mut fallback_done = false;
     let mut k = 0;
@@ -349,6 +360,21 @@ fn enclosing_ball(p: &ConvexPiece) -> (DVec3, f64) {
     (p.center, p.radius)
 }
 
+/// Whether ∠(**u**, **v**) < atan μ: decided in cosines, cos ∠ vs cos atan μ = 1/√(1 + μ²) (both
+/// angles in [0, π], where cos decreases), when they differ by more than 10⁻¹², otherwise by the
+/// angles themselves (so the decision is always that of the angles).
+fn angle_below(u: DVec3, v: DVec3, mu: f64) -> bool {
+    let cos_angle = u.dot(v) / (u.length() * v.length());
+    let cos_phi = 1.0 / (1.0 + mu * mu).sqrt();
+    if cos_angle > cos_phi + 1e-12 {
+        return true;
+    }
+    if cos_angle < cos_phi - 1e-12 {
+        return false;
+    }
+    u.cross(v).length().atan2(u.dot(v)) < mu.atan()
+}
+
 /// The candidate projection directions (unit vectors; see the module documentation).
 pub fn candidate_directions(
     n_a: DVec3,
@@ -385,8 +411,7 @@ pub fn candidate_directions(
         if gc.dot(a1) < 0.0 {
             gc = -gc;
         }
-        let angle = |u: DVec3, v: DVec3| u.cross(v).length().atan2(u.dot(v));
-        if angle(gc, a1) < phi_a && angle(gc, a2) < phi_b && distinct(&dirs, gc) {
+        if angle_below(gc, a1, mu_a) && angle_below(gc, a2, mu_b) && distinct(&dirs, gc) {
             dirs.push(gc);
         }
     }
@@ -836,6 +861,22 @@ mod tests {
             assert!((p.distance(c) - r).abs() < 1e-12);
         }
         assert!(r < acute.radius);
+    }
+
+    #[test]
+    fn angle_below_agrees_with_the_angles() {
+        let mu = 0.5f64;
+        let phi = mu.atan();
+        let dir = |a: f64| DVec3::new(a.sin(), 0.0, a.cos());
+        // Decided by cosines (±10⁻⁹) and, within 10⁻¹² of cos φ, by the angles (±10⁻¹⁴).
+        for (eps, inside) in [(1e-9, true), (-1e-9, false), (1e-14, true), (-1e-14, false)] {
+            let u = 3.0 * dir(phi - eps);
+            let angle = u.cross(DVec3::Z).length().atan2(u.dot(DVec3::Z));
+            assert_eq!(angle_below(u, DVec3::Z, mu), angle < phi);
+            assert_eq!(angle_below(u, DVec3::Z, mu), inside, "eps {eps}");
+        }
+        assert!(!angle_below(-DVec3::Z, DVec3::Z, mu));
+        assert!(!angle_below(DVec3::Z, DVec3::Z, 0.0));
     }
 
     #[test]
