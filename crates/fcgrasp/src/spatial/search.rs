@@ -34,9 +34,10 @@
 //! ¹ An earlier full run (at nice 19), with identical grasps.
 //!
 //! A harder scan-like case, a 50,000-triangle jittered sphere read from OBJ where 926,438 pairs
-//! pass the diameter bound: `fcgrasp plan scan50k.obj --top 10` takes 1.05–1.1 s end to end
-//! (search ≈ 0.9 s; 2.0 s before the position test, which cut the completeness fallbacks
-//! from 66,059 to 24,575 and their golden-section searches from 29,364 to 4,146).
+//! pass the diameter bound: `fcgrasp plan scan50k.obj --top 10` takes 0.75–1.3 s end to end on
+//! the shared 2 cores, depending on their load (2.0–2.3 s before the position test, which cut
+//! the completeness fallbacks from 66,059 to 24,575 and their golden-section searches from
+//! 29,364 to 4,146).
 //!
 //! A regular grid is the worst case: millions of piece pairs have nearly the same width (all
 //! pieces are alike), so a diameter bound cannot tell them apart.
