@@ -9,7 +9,8 @@
 
 //!
 //! Results on the 2-core development machine, shared with other jobs (so ±2×), top 10, μ = 0.5;
-//! pruned and exhaustive always returned identical grasps:
+//! pruned and exhaustive always returned identical grasps. Before the position pruning of the
+//! spatial search (full run):
 //!
 //! ```text
 //! uv sphere 5k:    pruned 0.40 s (438,942 of 12.5 M pairs evaluated), exhaustive 5.0 s, 12.7×
@@ -19,8 +20,9 @@
 //! uv sphere 50k:   pruned 8.7 s (6.7 M pairs): the worst case, every piece alike
 //! ```
 //!
-//! Reading and validating the 50k-triangle scan as an OBJ file (`fcgrasp-cli`'s `mesh_io`) took
-//! 0.08 s, so `plan` on it stays well under 2 s; the regular UV grid does not.
+//! After it (`-- --quick`): scan 5k 0.017 s (exhaustive 4.9 s), uv 5k 0.37 s (exhaustive 4.0 s),
+//! scan 50k 0.09 s, uv 50k 1.6 s (3.1 M pairs). See `docs/BENCHMARKS.md` for the CLI timings,
+//! reading the file included.
 
 use std::time::Instant;
 
