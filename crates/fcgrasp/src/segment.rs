@@ -4,18 +4,29 @@ use glam::DVec2;
 
 use crate::orientation::Orientation;
 
-/// Whether the closed segments [**p**, **q**] and [**r**, **s**] share a point, decided exactly.
+/// Whether the closed segments [**p**, **q**] and [**r**, **s**] share a point, decided exactly
+/// (bounding boxes first, then the exact orientation predicate).
 pub fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
+    if p.x.max(q.x) < r.x.min(s.x)
+        || r.x.max(s.x) < p.x.min(q.x)
+        || p.y.max(q.y) < r.y.min(s.y)
+        || r.y.max(s.y) < p.y.min(q.y)
+    {
+        return false;
+    }
     use Orientation::Collinear as C;
     let o1 = Orientation::of(p, q, r);
     let o2 = Orientation::of(p, q, s);
     let o3 = Orientation::of(r, s, p);
     let o4 = Orientation::of(r, s, q);
+    if o1 != C && o2 != C && o3 != C && o4 != C {
+        return o1 != o2 && o3 != o4;
+    }
+    // A point exactly on the other segment's line touches it iff it lies in its bounding box.
     let within = |a: DVec2, b: DVec2, c: DVec2| {
         c.x >= a.x.min(b.x) && c.x <= a.x.max(b.x) && c.y >= a.y.min(b.y) && c.y <= a.y.max(b.y)
     };
-    (o1 != o2 && o3 != o4 && o1 != C && o2 != C && o3 != C && o4 != C)
-        || (o1 == C && within(p, q, r))
+    (o1 == C && within(p, q, r))
         || (o2 == C && within(p, q, s))
         || (o3 == C && within(r, s, p))
         || (o4 == C && within(r, s, q))
