@@ -30,22 +30,28 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-/// Reads and validates a polygon file, printing its notes to standard error.
-pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliError> {
+/// Reads a UTF-8 text file; errors name the file.
+pub fn read_text(path: &Path) -> Result<String, CliError> {
     let bytes = fs::read(path).map_err(|source| CliError::Read {
         path: path.to_path_buf(),
         source,
     })?;
+    String::from_utf8(bytes).map_err(|e| CliError::Input {
+        path: path.to_path_buf(),
+        source: InputError::Shape(format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        )),
+    })
+}
+
+/// Reads and validates a polygon file, printing its notes to standard error.
+pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliError> {
+    let text = read_text(path)?;
     let input_error = |source: InputError| CliError::Input {
         path: path.to_path_buf(),
         source,
     };
-    let text = String::from_utf8(bytes).map_err(|e| {
-        input_error(InputError::Shape(format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )))
-    })?;
     let input = parse_polygon(&text).map_err(input_error)?;
     if let (Some(_), Some(mu)) = (&input.friction, cli_mu) {
         note(

@@ -11,7 +11,6 @@
 //! [`fcgrasp::Gripper::try_new`]: a bad flag is a usage error (exit status 2), a bad file an
 //! input error naming the file (exit status 1).
 
-use std::fs;
 use std::path::Path;
 
 use fcgrasp::{Gripper, GripperError};
@@ -182,20 +181,11 @@ pub fn resolve_gripper(args: &GripperArgs) -> Result<Gripper, CliError> {
 
 /// Reads and checks a gripper file on its own.
 fn load_gripper_file(path: &Path) -> Result<GripperLimits, CliError> {
-    let bytes = fs::read(path).map_err(|source| CliError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::commands::read_text(path)?;
     let input_error = |source: InputError| CliError::Input {
         path: path.to_path_buf(),
         source,
     };
-    let text = String::from_utf8(bytes).map_err(|e| {
-        input_error(InputError::Shape(format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )))
-    })?;
     let limits = parse_gripper_file(&text).map_err(input_error)?;
     limits
         .try_gripper()

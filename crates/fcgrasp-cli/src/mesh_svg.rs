@@ -536,15 +536,7 @@ fn write_legend(
 ) -> f64 {
     let mut y = 30.0;
     let line = 21.0;
-    let text = |s: &mut String, x: f64, y: f64, size: u32, weight: &str, fill: &str, body: &str| {
-        let _ = writeln!(
-            s,
-            r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
-            f(x),
-            f(y),
-            escape(body)
-        );
-    };
+    let text = crate::svg::write_text;
     let _ = writeln!(s, r##"<g class="legend">"##);
     for part in wrap_words(options.title, 38) {
         text(s, x0, y, 16, "bold", "#111", &part);

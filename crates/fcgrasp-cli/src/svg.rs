@@ -808,6 +808,25 @@ fn rank_heading(rank: Ranking) -> &'static str {
     }
 }
 
+/// Writes one line of legend text at (x, y).
+pub(crate) fn write_text(
+    s: &mut String,
+    x: f64,
+    y: f64,
+    size: u32,
+    weight: &str,
+    fill: &str,
+    body: &str,
+) {
+    let _ = writeln!(
+        s,
+        r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
+        f(x),
+        f(y),
+        escape(body)
+    );
+}
+
 /// Writes the legend at x = `x0`; returns its height.
 fn write_legend(
     s: &mut String,
@@ -819,15 +838,7 @@ fn write_legend(
 ) -> f64 {
     let mut y = 30.0;
     let line = 21.0;
-    let text = |s: &mut String, x: f64, y: f64, size: u32, weight: &str, fill: &str, body: &str| {
-        let _ = writeln!(
-            s,
-            r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
-            f(x),
-            f(y),
-            escape(body)
-        );
-    };
+    let text = write_text;
     let _ = writeln!(s, r##"<g class="legend">"##);
     for part in wrap_words(options.title, 36) {
         text(s, x0, y, 16, "bold", "#111", &part);
