@@ -50,6 +50,8 @@ pub mod face_pair;
 pub mod grasp;
 pub mod mesh;
 pub mod normal_index;
+pub mod quality;
+pub mod reach;
 pub mod scene;
 pub mod search;
 pub mod shapes;

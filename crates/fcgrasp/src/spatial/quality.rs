@@ -1,0 +1,1 @@
+//! Quality measures of a two-soft-finger grasp on a mesh (in progress).

@@ -1,0 +1,1 @@
+//! Whether sphere fingers can reach a grasp on a mesh (in progress).
