@@ -24,6 +24,7 @@
 //! # Ok::<(), fcgrasp::PolygonError>(())
 //! ```
 
+pub mod aperture;
 pub mod edge;
 pub mod error;
 pub mod friction;

@@ -1,6 +1,6 @@
 //! Segment predicates and distances.
 
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 use crate::orientation::Orientation;
 
@@ -82,6 +82,47 @@ pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     segment_closest(a, b, c, d).0
 }
 
+/// Closest points of the segments [**a**, **b**] and [**c**, **d**] in space, as parameters
+/// (s, t) ∈ [0, 1]² of **a** + s(**b** − **a**) and **c** + t(**d** − **c**) (Ericson, *Real-Time
+/// Collision Detection*, 5.1.9). Zero-length segments are points; parallel segments give one of
+/// the closest pairs.
+pub fn segment_closest_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> (f64, f64) {
+    let (d1, d2, r) = (b - a, d - c, a - c);
+    let (aa, ee, f) = (d1.length_squared(), d2.length_squared(), d2.dot(r));
+    if aa == 0.0 && ee == 0.0 {
+        return (0.0, 0.0);
+    }
+    if aa == 0.0 {
+        return (0.0, (f / ee).clamp(0.0, 1.0));
+    }
+    let cc = d1.dot(r);
+    if ee == 0.0 {
+        return ((-cc / aa).clamp(0.0, 1.0), 0.0);
+    }
+    let bb = d1.dot(d2);
+    let denom = aa * ee - bb * bb;
+    let mut s = if denom > 0.0 {
+        ((bb * f - cc * ee) / denom).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mut t = (bb * s + f) / ee;
+    if t < 0.0 {
+        t = 0.0;
+        s = (-cc / aa).clamp(0.0, 1.0);
+    } else if t > 1.0 {
+        t = 1.0;
+        s = ((bb - cc) / aa).clamp(0.0, 1.0);
+    }
+    (s, t)
+}
+
+/// Distance between the segments [**a**, **b**] and [**c**, **d**] in space.
+pub fn segment_distance_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let (s, t) = segment_closest_3d(a, b, c, d);
+    (a + s * (b - a)).distance(c + t * (d - c))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -156,5 +197,35 @@ mod tests {
             segment_closest(v(0.0, 0.0), v(4.0, 0.0), v(3.0, 1.0), v(3.0, 5.0)),
             (1.0, 0.75)
         );
+    }
+
+    #[test]
+    fn distances_in_space() {
+        let v = DVec3::new;
+        // Skew perpendicular segments one apart.
+        let d = segment_distance_3d(
+            v(-1.0, 0.0, 0.0),
+            v(1.0, 0.0, 0.0),
+            v(0.0, -1.0, 1.0),
+            v(0.0, 1.0, 1.0),
+        );
+        assert!((d - 1.0).abs() < 1e-15);
+        // Parallel, overlapping; end point to segment; points.
+        let p = segment_distance_3d(v(0., 0., 0.), v(2., 0., 0.), v(1., 2., 0.), v(3., 2., 0.));
+        assert!((p - 2.0).abs() < 1e-15);
+        let e = segment_distance_3d(v(0., 0., 0.), v(1., 0., 0.), v(3., 0., 0.), v(4., 1., 0.));
+        assert!((e - 2.0).abs() < 1e-15);
+        let o = v(1.0, 2.0, 3.0);
+        assert_eq!(segment_distance_3d(o, o, o, o), 0.0);
+        assert!(
+            (segment_distance_3d(o, o, v(0., 0., 0.), v(2., 0., 0.)) - 13f64.sqrt()).abs() < 1e-15
+        );
+        // Agrees with the planar distance on planar input.
+        let w = DVec2::new;
+        let (a, b, c, dd) = (w(0.0, 0.0), w(3.0, 1.0), w(1.0, 2.0), w(4.0, 0.5));
+        let planar = segment_distance(a, b, c, dd);
+        let spatial =
+            segment_distance_3d(a.extend(0.0), b.extend(0.0), c.extend(0.0), dd.extend(0.0));
+        assert!((planar - spatial).abs() < 1e-12, "{planar} {spatial}");
     }
 }
