@@ -54,8 +54,8 @@ pub struct SearchArgs {
     pub rank: RankArg,
     #[command(flatten)]
     pub gripper: GripperArgs,
-    /// Report only grasps that disk fingers of --finger-radius can reach without hitting the
-    /// object.
+    /// Report only grasps that the fingers of --finger-radius (disks on polygons, spheres on
+    /// meshes) can reach without hitting the object.
     #[arg(long)]
     pub reachable_only: bool,
 }
@@ -70,7 +70,8 @@ pub struct GripperArgs {
     /// Smallest distance between the two contact points.
     #[arg(long, value_name = "w", value_parser = parse_number, allow_negative_numbers = true)]
     pub min_aperture: Option<f64>,
-    /// Radius of the disk fingertips, for the reachability check [default: 0, point fingers].
+    /// Radius of the fingertips (disks on polygons, spheres on meshes), for the reachability
+    /// check [default: 0, point fingers].
     #[arg(long, value_name = "r", value_parser = parse_number, allow_negative_numbers = true)]
     pub finger_radius: Option<f64>,
     /// Gripper limits from a JSON file {"max_aperture": W, "min_aperture": w,
@@ -80,36 +81,17 @@ pub struct GripperArgs {
 }
 
 impl SearchArgs {
-    /// The given options that only the polygon planner supports, as spelt on the command line:
-    /// the gripper options, `--rank` other than width and `--reachable-only`.
-    pub fn planar_only_options(&self) -> Vec<String> {
-        let g = &self.gripper;
-        let mut given = Vec::new();
-        for (name, set) in [
-            ("--max-aperture", g.max_aperture.is_some()),
-            ("--min-aperture", g.min_aperture.is_some()),
-            ("--finger-radius", g.finger_radius.is_some()),
-            ("--gripper", g.gripper_file.is_some()),
-        ] {
-            if set {
-                given.push(name.to_string());
-            }
-        }
-        if self.rank != RankArg::Width {
-            given.push(format!("--rank {}", self.rank.name()));
-        }
-        if self.reachable_only {
-            given.push("--reachable-only".to_string());
-        }
-        given
-    }
-
-    /// The spatial planner's options, reporting the best `top` grasps.
-    pub fn spatial_options(&self, top: u32) -> SpatialPlanOptions {
+    /// The spatial planner's options, reporting the best `top` grasps with the given gripper
+    /// and torsional friction κ.
+    pub fn spatial_options(&self, top: u32, gripper: Gripper, torsion: f64) -> SpatialPlanOptions {
         SpatialPlanOptions {
             top_k: top as usize,
             kinds: self.kind.filter(),
             method: self.method(),
+            rank: self.rank.ranking(),
+            gripper,
+            reachable_only: self.reachable_only,
+            torsion,
         }
     }
 
@@ -156,6 +138,11 @@ pub struct PlanArgs {
     /// Meshes only: also write the mesh with the grasps marked in colour to this PLY file.
     #[arg(long, value_name = "OUT.ply")]
     pub scene: Option<PathBuf>,
+    /// Meshes only: torsional friction of the soft fingers, κ ≥ 0: each resists a moment
+    /// about its contact normal up to κ·μ·L times its normal force (L the part's maximum
+    /// radius about its centroid). Only ε depends on it [default: 0.1].
+    #[arg(long, value_name = "KAPPA", value_parser = parse_number, allow_negative_numbers = true)]
+    pub torsion: Option<f64>,
     #[command(flatten)]
     pub search: SearchArgs,
 }
@@ -244,16 +231,6 @@ pub enum RankArg {
 }
 
 impl RankArg {
-    /// The value as spelt on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            RankArg::Width => "width",
-            RankArg::Epsilon => "epsilon",
-            RankArg::Mu => "mu",
-            RankArg::Offset => "offset",
-        }
-    }
-
     /// The library's ranking.
     pub fn ranking(self) -> Ranking {
         match self {
@@ -339,7 +316,7 @@ mod tests {
     }
 
     #[test]
-    fn mesh_options_and_planar_only_flags() {
+    fn mesh_options() {
         let parse = |extra: &[&str]| {
             let mut args = vec!["fcgrasp", "plan", "m.stl"];
             args.extend_from_slice(extra);
@@ -349,40 +326,33 @@ mod tests {
             args
         };
         let plain = parse(&["--top", "4", "--kind", "squeeze", "--exhaustive"]);
-        assert!(plain.search.planar_only_options().is_empty());
-        assert!(!plain.allow_open && plain.scene.is_none());
-        let opts = plain.search.spatial_options(plain.top);
+        assert!(!plain.allow_open && plain.scene.is_none() && plain.torsion.is_none());
+        let opts = plain
+            .search
+            .spatial_options(plain.top, Gripper::default(), 0.1);
         assert_eq!(opts.top_k, 4);
         assert_eq!(opts.kinds, KindFilter::Squeeze);
         assert_eq!(opts.method, SearchMethod::Exhaustive);
-        let mesh = parse(&["--allow-open", "--scene", "s.ply", "--rank", "width"]);
+        assert_eq!(opts.rank, Ranking::Width);
+        assert_eq!(opts.torsion, 0.1);
+        let mesh = parse(&[
+            "--allow-open",
+            "--scene",
+            "s.ply",
+            "--rank",
+            "epsilon",
+            "--reachable-only",
+            "--torsion",
+            "0.3",
+        ]);
         assert!(mesh.allow_open);
         assert_eq!(mesh.scene.as_deref(), Some(std::path::Path::new("s.ply")));
-        assert!(mesh.search.planar_only_options().is_empty());
-        let planar = parse(&[
-            "--max-aperture",
-            "3",
-            "--min-aperture",
-            "1",
-            "--finger-radius",
-            "0.2",
-            "--gripper",
-            "g.json",
-            "--rank",
-            "offset",
-            "--reachable-only",
-        ]);
-        assert_eq!(
-            planar.search.planar_only_options(),
-            [
-                "--max-aperture",
-                "--min-aperture",
-                "--finger-radius",
-                "--gripper",
-                "--rank offset",
-                "--reachable-only"
-            ]
-        );
+        assert_eq!(mesh.torsion, Some(0.3));
+        let opts = mesh
+            .search
+            .spatial_options(mesh.top, Gripper::default(), 0.3);
+        assert_eq!(opts.rank, Ranking::Epsilon);
+        assert!(opts.reachable_only);
     }
 
     #[test]

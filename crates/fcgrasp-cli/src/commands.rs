@@ -5,7 +5,8 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{
-    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, SpatialPlan, TriangleMesh,
+    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, SpatialPlan, SpatialPlanOptions,
+    TriangleMesh, DEFAULT_TORSION,
 };
 use fcgrasp::{plan, Plan, PlanOptions, Polygon};
 use serde::Serialize;
@@ -166,6 +167,7 @@ fn plan_polygon_file(args: &PlanArgs) -> Result<(), CliError> {
     let mesh_only: Vec<&str> = [
         ("--allow-open", args.allow_open),
         ("--scene", args.scene.is_some()),
+        ("--torsion", args.torsion.is_some()),
     ]
     .into_iter()
     .filter_map(|(name, given)| given.then_some(name))
@@ -209,14 +211,14 @@ fn options_phrase<S: AsRef<str>>(names: &[S]) -> String {
 
 /// `fcgrasp plan` on a triangle mesh.
 fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
-    let planar_only = args.search.planar_only_options();
-    if !planar_only.is_empty() {
+    let torsion = args.torsion.unwrap_or(DEFAULT_TORSION);
+    if !(torsion.is_finite() && torsion >= 0.0) {
         return Err(CliError::Usage(format!(
-            "{} not supported for meshes yet ({} is a triangle mesh; these options apply to polygon files)",
-            options_phrase(&planar_only),
-            args.file.display()
+            "--torsion {torsion} must be finite and non-negative"
         )));
     }
+    let gripper = resolve_gripper(&args.search.gripper)?;
+    let options = args.search.spatial_options(args.top, gripper, torsion);
     let mesh = load_mesh(
         &args.file,
         MeshOptions {
@@ -232,7 +234,6 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
         friction: MeshFriction::Uniform(mu),
         ..FaceOptions::default()
     };
-    let options = args.search.spatial_options(args.top);
     let (faces, result) = in_pool(args.search.threads, || {
         plan_mesh(&mesh, &face_options, &options)
     })?
@@ -242,7 +243,7 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
     })?;
     warn_rejected(result.stats.rejected_by_verification);
     let title = args.file.display().to_string();
-    report_mesh(&title, &mesh, &result, args.search.format)?;
+    report_mesh(&title, &mesh, &result, &options, args.search.format)?;
     if let Some(svg) = &args.svg {
         let picture = render_mesh(
             &mesh,
@@ -274,11 +275,12 @@ fn report_mesh(
     title: &str,
     mesh: &TriangleMesh,
     result: &SpatialPlan,
+    options: &SpatialPlanOptions,
     format: FormatArg,
 ) -> Result<(), CliError> {
     let triangles = mesh.triangles().len();
     let text = match format {
-        FormatArg::Text => mesh_plan_text(title, result, mesh.scale(), triangles),
+        FormatArg::Text => mesh_plan_text(title, result, mesh.scale(), triangles, options),
         FormatArg::Json => json_text(&mesh_plan_json(result, triangles, mesh.notes())),
     };
     stdout_text(&text)

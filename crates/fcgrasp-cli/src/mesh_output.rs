@@ -5,7 +5,8 @@
 //!
 //! ```json
 //! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5, "aperture": 1,
-//!              "unique": false,
+//!              "mu_required": 0, "epsilon": 0.0962, "axis_offset": 0,
+//!              "unique": false, "reachable": true, "obstacle": null,
 //!              "contacts": [{"shell": 0, "face": 0, "triangles": [0, 1],
 //!                            "region": [[0, 0.25, 0.5], [0, 0.75, 0.5]], "point": [0, 0.5, 0.5],
 //!                            "normal": [-1, 0, 0], "width": 0.5, "friction": 0.5}, …]}, …],
@@ -26,16 +27,34 @@
 //!
 //! Every contact pair, one point from each region, is force-closure for soft fingers: the
 //! segment between them lies strictly inside both friction cones (half-angle atan μ about
-//! −`normal`; paper, Theorem 3). Grasps are sorted best first: larger smaller width, then
-//! larger larger width.
+//! −`normal`; paper, Theorem 3). Grasps are sorted best first by the `--rank` order: `width`
+//! (default) larger smaller width, then larger larger width; `epsilon` larger ε; `mu` smaller
+//! `mu_required`; `offset` smaller `axis_offset` (ties by the widths).
+//!
+//! Quality measures of the centre grasp (both fingers at the `point`s), as for polygons but in
+//! space (`fcgrasp::spatial::quality`): `mu_required` (`null` for +∞), `axis_offset` (from the
+//! shell's volume centroid, or area centroid for an open shell), and `epsilon`, the
+//! Ferrari–Canny L1 measure of two soft fingers in the wrench space (**f**, **τ**/L) with
+//! torques about that centroid, L the shell's maximum radius, each friction cone linearised by
+//! an inscribed 4-sided pyramid, torsional friction γ = κ·μ·L (`--torsion κ`, default 0.1).
+//!
+//! Reachability (`fcgrasp::spatial::reach`): fingers are spheres of radius r (`--finger-radius`,
+//! 0 = points) centred at **c** + r·`normal`; a squeeze closes along its axis from the open
+//! gripper (`--max-aperture`, or twice the mesh's size, apart), an expand opens from the
+//! midpoint of its contacts; checked at both points and at every region end. When blocked,
+//! `"obstacle"` is `{"finger": 0 | 1, "triangle": t (input triangle, 0-based), "point": [x, y,
+//! z] (its point nearest the finger's path)}`, else `null`. With `--max-aperture` /
+//! `--min-aperture` the regions are shrunk about their centres so that every contact pair is
+//! within the limits (conservative, see `fcgrasp::aperture`).
 
 use std::fmt::Write as _;
 
-use fcgrasp::spatial::{MeshNote, SpatialContact, SpatialGrasp, SpatialPlan};
+use fcgrasp::spatial::reach::{SpatialObstacle, SpatialReach};
+use fcgrasp::spatial::{MeshNote, SpatialContact, SpatialGrasp, SpatialPlan, SpatialPlanOptions};
 use glam::DVec3;
 use serde::Serialize;
 
-use crate::output::{fmt_num, NO_GRASP};
+use crate::output::{finger_name, fmt_num, gripper_summary, quality_lines, ranking_name, NO_GRASP};
 
 #[derive(Debug, Serialize)]
 pub struct MeshPlanJson {
@@ -50,8 +69,22 @@ pub struct MeshGraspJson {
     pub min_width: f64,
     pub max_width: f64,
     pub aperture: f64,
+    /// `None` (JSON `null`) for +∞.
+    pub mu_required: Option<f64>,
+    pub epsilon: f64,
+    pub axis_offset: f64,
     pub unique: bool,
+    pub reachable: bool,
+    /// `None` (JSON `null`) when reachable.
+    pub obstacle: Option<MeshObstacleJson>,
     pub contacts: [MeshContactJson; 2],
+}
+
+#[derive(Debug, Serialize)]
+pub struct MeshObstacleJson {
+    pub finger: usize,
+    pub triangle: usize,
+    pub point: [f64; 3],
 }
 
 #[derive(Debug, Serialize)]
@@ -98,8 +131,7 @@ impl From<&SpatialContact> for MeshContactJson {
 
 /// Distance between the two contact points.
 pub fn aperture(g: &SpatialGrasp) -> f64 {
-    let [p, q] = g.points();
-    p.distance(q)
+    g.quality.aperture
 }
 
 impl From<&SpatialGrasp> for MeshGraspJson {
@@ -109,7 +141,19 @@ impl From<&SpatialGrasp> for MeshGraspJson {
             min_width: g.min_width(),
             max_width: g.max_width(),
             aperture: aperture(g),
+            mu_required: Some(g.quality.mu_required).filter(|m| m.is_finite()),
+            epsilon: g.quality.epsilon,
+            axis_offset: g.quality.axis_offset,
             unique: g.unique,
+            reachable: g.reach.is_reachable(),
+            obstacle: match &g.reach {
+                SpatialReach::Reachable => None,
+                SpatialReach::Blocked(o) => Some(MeshObstacleJson {
+                    finger: o.finger,
+                    triangle: o.triangle,
+                    point: xyz(o.point),
+                }),
+            },
             contacts: [
                 MeshContactJson::from(&g.contacts[0]),
                 MeshContactJson::from(&g.contacts[1]),
@@ -157,17 +201,37 @@ fn fmt_point(p: DVec3, scale: f64) -> String {
 /// The text report of a mesh plan: a title line, the table (two rows per grasp, one per
 /// contact) and the stats. `scale` is the mesh's size (bounding-box diagonal), for showing
 /// coordinates; `triangles` its triangle count.
-pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: usize) -> String {
+pub fn mesh_plan_text(
+    title: &str,
+    plan: &SpatialPlan,
+    scale: f64,
+    triangles: usize,
+    options: &SpatialPlanOptions,
+) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
-        let _ = writeln!(out, "{title}: {NO_GRASP}");
+        let limited = options.gripper.limits_aperture() || options.reachable_only;
+        let within = if limited {
+            " within the gripper's limits"
+        } else {
+            ""
+        };
+        let _ = writeln!(out, "{title}: {NO_GRASP}{within}");
     } else {
         let n = plan.grasps.len();
         let _ = writeln!(
             out,
-            "{title}: {n} force-closure grasp{}, best first by region widths",
-            if n == 1 { "" } else { "s" }
+            "{title}: {n} force-closure grasp{}, best first by {}",
+            if n == 1 { "" } else { "s" },
+            ranking_name(options.rank)
         );
+        if let Some(g) = gripper_summary(&options.gripper) {
+            let _ = writeln!(
+                out,
+                "gripper: {}",
+                g.replace("finger radius", "sphere finger radius")
+            );
+        }
         let _ = writeln!(out);
         let header = [
             "rank",
@@ -224,6 +288,20 @@ pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: us
             line(&rule.iter().map(String::as_str).collect::<Vec<_>>())
         );
         let indent = " ".repeat(widths[0] + 2);
+        let quality = quality_lines(
+            &plan
+                .grasps
+                .iter()
+                .map(|g| {
+                    let reach = match &g.reach {
+                        SpatialReach::Reachable => "yes".to_string(),
+                        SpatialReach::Blocked(o) => format!("no, {}", obstacle_text(o, scale)),
+                    };
+                    (g.quality, reach)
+                })
+                .collect::<Vec<_>>(),
+            widths[0] + 2,
+        );
         for (k, row) in rows.iter().enumerate() {
             let _ = writeln!(
                 out,
@@ -233,10 +311,10 @@ pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: us
             if k % 2 == 1 {
                 let g = &plan.grasps[k / 2];
                 let tris = |c: &SpatialContact| triangle_list(&c.triangles);
+                let _ = writeln!(out, "{}", quality[k / 2]);
                 let _ = writeln!(
                     out,
-                    "{indent}aperture {}   triangles {} | {}",
-                    fmt_num(aperture(g)),
+                    "{indent}triangles {} | {}",
                     tris(&g.contacts[0]),
                     tris(&g.contacts[1])
                 );
@@ -247,6 +325,12 @@ pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: us
             out,
             "Each fingertip may be placed anywhere on its region (a segment on the planar face; \
              normal = outward unit normal of the face, triangles = its input triangles, from 0)."
+        );
+        let _ = writeln!(
+            out,
+            "At the points: aperture = finger opening, μ req = least friction that holds, \
+             ε = Ferrari-Canny quality of two soft fingers (larger is better), offset = centroid to grasp axis, \
+             reach = whether the fingers get there without hitting the object."
         );
     }
     let s = &plan.stats;
@@ -262,6 +346,16 @@ pub fn mesh_plan_text(title: &str, plan: &SpatialPlan, scale: f64, triangles: us
         fmt_num(s.elapsed.as_secs_f64() * 1e3)
     );
     out
+}
+
+/// Why a grasp is not reachable, for people: `second finger hits triangle 7 near (1, 3, 0)`.
+pub fn obstacle_text(o: &SpatialObstacle, scale: f64) -> String {
+    format!(
+        "{} finger hits triangle {} near {}",
+        finger_name(o.finger),
+        o.triangle,
+        fmt_point(o.point, scale)
+    )
 }
 
 /// Triangle indices for people: `0 1`, or the first few and how many (`0 1 2 3 … (40 in all)`).
@@ -339,7 +433,13 @@ mod tests {
     #[test]
     fn text_table_has_two_rows_and_a_line_per_grasp() {
         let plan = cube_plan();
-        let text = mesh_plan_text("cube.obj", &plan, 3f64.sqrt(), 12);
+        let text = mesh_plan_text(
+            "cube.obj",
+            &plan,
+            3f64.sqrt(),
+            12,
+            &SpatialPlanOptions::default(),
+        );
         assert!(
             text.starts_with("cube.obj: 3 force-closure grasps, best first by region widths\n"),
             "{text}"
@@ -369,7 +469,8 @@ mod tests {
             stats: plan.stats,
         };
         assert!(
-            mesh_plan_text("t.off", &empty, 1.0, 4).starts_with(&format!("t.off: {NO_GRASP}\n"))
+            mesh_plan_text("t.off", &empty, 1.0, 4, &SpatialPlanOptions::default())
+                .starts_with(&format!("t.off: {NO_GRASP}\n"))
         );
     }
 

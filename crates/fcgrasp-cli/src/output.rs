@@ -50,7 +50,8 @@ use std::fmt::Write as _;
 
 use fcgrasp::planar::reach::Obstacle;
 use fcgrasp::{
-    ContactRegion, DVec2, Grasp, Gripper, Plan, PlanOptions, PolygonNote, Ranking, Reach,
+    ContactRegion, DVec2, Grasp, GraspQuality, Gripper, Plan, PlanOptions, PolygonNote, Ranking,
+    Reach,
 };
 use serde::Serialize;
 
@@ -271,8 +272,52 @@ pub fn no_grasp_sentence(options: &PlanOptions) -> String {
     }
 }
 
+/// The quality line of each grasp (aperture, μ required, ε, offset, reach), indented by
+/// `indent` spaces, its labelled values aligned across grasps.
+pub fn quality_lines(grasps: &[(GraspQuality, String)], indent: usize) -> Vec<String> {
+    let cells: Vec<[String; 5]> = grasps
+        .iter()
+        .map(|(q, reach)| {
+            [
+                fmt_num(q.aperture),
+                if q.mu_required.is_finite() {
+                    fmt_num(q.mu_required)
+                } else {
+                    "∞".to_string()
+                },
+                fmt_num(q.epsilon),
+                fmt_num(q.axis_offset),
+                reach.clone(),
+            ]
+        })
+        .collect();
+    let labels = ["aperture", "μ req", "ε", "offset", "reach"];
+    let mut widths = [0usize; 5];
+    for row in &cells {
+        for (w, cell) in widths.iter_mut().zip(row) {
+            *w = (*w).max(cell.chars().count());
+        }
+    }
+    cells
+        .iter()
+        .map(|row| {
+            let mut s = " ".repeat(indent);
+            for (i, cell) in row.iter().enumerate() {
+                if i > 0 {
+                    s.push_str("   ");
+                }
+                s.push_str(labels[i]);
+                s.push(' ');
+                s.push_str(cell);
+                s.extend(std::iter::repeat_n(' ', widths[i] - cell.chars().count()));
+            }
+            s.trim_end().to_string()
+        })
+        .collect()
+}
+
 /// The order of the report, for the title line.
-fn ranking_name(rank: Ranking) -> &'static str {
+pub fn ranking_name(rank: Ranking) -> &'static str {
     match rank {
         Ranking::Width => "region widths",
         Ranking::Epsilon => "largest ε",
@@ -384,49 +429,20 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) ->
             false, true, false, false, true, false, false, true, true, true, false, false,
         ];
         let line = |cells: &[&str]| crate::table::align_row(cells, &widths, &left);
-        // The quality line of each grasp, its labelled values aligned across grasps.
-        let quality: Vec<[String; 5]> = plan
-            .grasps
-            .iter()
-            .map(|g| {
-                let q = &g.quality;
-                [
-                    fmt_num(q.aperture),
-                    if q.mu_required.is_finite() {
-                        fmt_num(q.mu_required)
-                    } else {
-                        "∞".to_string()
-                    },
-                    fmt_num(q.epsilon),
-                    fmt_num(q.axis_offset),
-                    match &g.reach {
+        let quality = quality_lines(
+            &plan
+                .grasps
+                .iter()
+                .map(|g| {
+                    let reach = match &g.reach {
                         Reach::Reachable => "yes".to_string(),
                         Reach::Blocked(o) => format!("no, {}", obstacle_text(o, scale)),
-                    },
-                ]
-            })
-            .collect();
-        let labels = ["aperture", "μ req", "ε", "offset", "reach"];
-        let mut qwidths = [0usize; 5];
-        for cells in &quality {
-            for (w, cell) in qwidths.iter_mut().zip(cells) {
-                *w = (*w).max(cell.chars().count());
-            }
-        }
-        let indent = " ".repeat(widths[0] + 2);
-        let quality_line = |cells: &[String; 5]| {
-            let mut s = indent.clone();
-            for (i, cell) in cells.iter().enumerate() {
-                if i > 0 {
-                    s.push_str("   ");
-                }
-                s.push_str(labels[i]);
-                s.push(' ');
-                s.push_str(cell);
-                s.extend(std::iter::repeat_n(' ', qwidths[i] - cell.chars().count()));
-            }
-            s.trim_end().to_string()
-        };
+                    };
+                    (g.quality, reach)
+                })
+                .collect::<Vec<_>>(),
+            widths[0] + 2,
+        );
         let _ = writeln!(out, "{}", line(&header));
         let rule: Vec<String> = widths.iter().map(|&w| "-".repeat(w)).collect();
         let _ = writeln!(
@@ -441,7 +457,7 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) ->
                 line(&row.iter().map(String::as_str).collect::<Vec<_>>())
             );
             if k % 2 == 1 {
-                let _ = writeln!(out, "{}", quality_line(&quality[k / 2]));
+                let _ = writeln!(out, "{}", quality[k / 2]);
             }
         }
         let _ = writeln!(out);

@@ -1057,40 +1057,46 @@ fn bad_meshes_are_one_line_errors() {
 }
 
 #[test]
-fn planar_only_options_are_usage_errors_for_meshes() {
+fn bad_gripper_and_torsion_options_are_usage_errors() {
     let dir = scratch("usage");
     let file = write(&dir, "cube.obj", obj(&cube()).as_bytes());
-    let grip = write(&dir, "grip.json", b"{\"max_aperture\": 2}");
-    for (args, named) in [
-        (vec!["--max-aperture", "2"], "--max-aperture is"),
-        (vec!["--min-aperture", "0.1"], "--min-aperture is"),
-        (vec!["--finger-radius", "0.1"], "--finger-radius is"),
-        (vec!["--gripper", &grip], "--gripper is"),
-        (vec!["--rank", "epsilon"], "--rank epsilon is"),
-        (vec!["--rank", "mu"], "--rank mu is"),
-        (vec!["--rank", "offset"], "--rank offset is"),
-        (vec!["--reachable-only"], "--reachable-only is"),
+    let grip = write(&dir, "grip.json", b"{\"max_aperture\": -2}");
+    for (args, message) in [
         (
-            vec!["--finger-radius", "0.1", "--reachable-only"],
-            "--finger-radius and --reachable-only are",
+            vec!["--torsion", "-0.5"],
+            "--torsion -0.5 must be finite and non-negative".to_string(),
+        ),
+        (
+            vec!["--min-aperture", "2", "--max-aperture", "1"],
+            "--min-aperture 2 exceeds --max-aperture 1".to_string(),
+        ),
+        (
+            vec!["--finger-radius", "-1"],
+            "--finger-radius -1 must be finite and non-negative".to_string(),
+        ),
+        (
+            vec!["--gripper", &grip],
+            format!("{grip}: \"max_aperture\" -2 must be finite and non-negative"),
         ),
     ] {
         let mut full = vec!["plan", &file];
         full.extend(&args);
         let out = run(&full);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert_ne!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
         assert!(out.stdout.is_empty(), "{args:?}");
         let err = stderr(&out);
-        assert_eq!(
-            err,
-            format!(
-                "fcgrasp: error: {named} not supported for meshes yet ({file} is a triangle mesh; these options apply to polygon files)\n"
-            ),
-            "{args:?}"
+        assert!(
+            err.starts_with("fcgrasp: error: ") && err.ends_with('\n'),
+            "{err}"
         );
+        assert!(err.contains(&message), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
     }
-    // --rank width is the meshes' order: accepted.
-    assert_eq!(grasps(&plan_json(&file, &["--rank", "width"])).len(), 3);
+    let square = write(
+        &dir,
+        "square.json",
+        b"{\"outer\": [[0,0],[1,0],[1,1],[0,1]]}",
+    );
     // Mesh-only options on a polygon file.
     let square = write(
         &dir,
@@ -1100,6 +1106,7 @@ fn planar_only_options_are_usage_errors_for_meshes() {
     for (opt, named) in [
         (vec!["--allow-open"], "--allow-open is"),
         (vec!["--scene", "x.ply"], "--scene is"),
+        (vec!["--torsion", "0.2"], "--torsion is"),
     ] {
         let mut full = vec!["plan", &square];
         full.extend(&opt);

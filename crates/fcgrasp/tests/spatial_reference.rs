@@ -70,6 +70,7 @@ fn check_no_feasible_pair_is_missed(name: &str, faces: &FaceSet, margin: f64) ->
             top_k: usize::MAX,
             kinds: KindFilter::All,
             method: SearchMethod::Exhaustive,
+            ..SpatialPlanOptions::default()
         },
     );
     let found: HashSet<(usize, usize, GraspKind)> = plan

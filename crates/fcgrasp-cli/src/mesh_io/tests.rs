@@ -403,6 +403,7 @@ fn geomview_polyhedra() {
                     top_k: 10,
                     kinds: KindFilter::All,
                     method,
+                    ..SpatialPlanOptions::default()
                 };
                 let pruned = plan_faces(&faces, &opts(SearchMethod::Pruned));
                 let full = plan_faces(&faces, &opts(SearchMethod::Exhaustive));

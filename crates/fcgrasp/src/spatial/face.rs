@@ -26,6 +26,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::spatial::convex::{diameter, signed_area2};
+use crate::spatial::mass::ShellMass;
 use crate::spatial::mesh::TriangleMesh;
 
 /// Friction of the triangles of a mesh.
@@ -150,6 +151,10 @@ pub struct FaceSet {
     pub triangle_face: Vec<usize>,
     /// Mesh scale (bounding-box diagonal).
     pub scale: f64,
+    /// Centroid and maximum radius of each shell (for the quality measures).
+    pub shells: Vec<ShellMass>,
+    /// Corners of every input triangle (the obstacles of the fingers' approach).
+    pub corners: Vec<[DVec3; 3]>,
 }
 
 impl FaceSet {
@@ -261,6 +266,8 @@ impl FaceSet {
             pieces,
             triangle_face,
             scale: mesh.scale(),
+            shells: ShellMass::of_mesh(mesh),
+            corners: (0..n).map(|t| mesh.corners(t)).collect(),
         })
     }
 }

@@ -3,6 +3,8 @@
 use glam::DVec3;
 
 use crate::grasp::GraspKind;
+use crate::planar::quality::GraspQuality;
+use crate::spatial::reach::SpatialReach;
 
 /// One independent region of contact on a mesh face: a segment such that, with any point of
 /// the partner region, the two soft-finger contacts are force-closure (Theorem 3).
@@ -43,6 +45,10 @@ pub struct SpatialGrasp {
     /// False when other region pairs of the same widths exist on these segments (parallel
     /// segments: the regions may slide together).
     pub unique: bool,
+    /// Quality measures of the centre grasp (soft fingers; see [`crate::spatial::quality`]).
+    pub quality: GraspQuality,
+    /// Whether sphere fingers can reach the contacts (see [`crate::spatial::reach`]).
+    pub reach: SpatialReach,
 }
 
 impl SpatialGrasp {

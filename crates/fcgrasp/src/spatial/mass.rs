@@ -105,7 +105,11 @@ mod tests {
         assert!(m[0].solid);
         // cuboid spans [0, size]: its centre is size / 2 before the shift.
         let expected = DVec3::new(1e6 + 1.0, -1.0, 10.0);
-        assert!(m[0].centroid.distance(expected) < 1e-9, "{:?}", m[0].centroid);
+        assert!(
+            m[0].centroid.distance(expected) < 1e-9,
+            "{:?}",
+            m[0].centroid
+        );
         assert!((m[0].max_radius - 14f64.sqrt()).abs() < 1e-9);
     }
 
@@ -124,7 +128,11 @@ mod tests {
         ];
         let m = ShellMass::of_mesh(&mesh(shapes::extrude(&ring, 1.0), false));
         let c = (DVec2::new(1.0, 0.5) * 2.0 + DVec2::new(0.5, 1.5)) / 3.0;
-        assert!(m[0].centroid.distance(c.extend(0.5)) < 1e-12, "{:?}", m[0].centroid);
+        assert!(
+            m[0].centroid.distance(c.extend(0.5)) < 1e-12,
+            "{:?}",
+            m[0].centroid
+        );
         assert!(m[0].solid);
     }
 

@@ -48,6 +48,7 @@ pub mod convex;
 pub mod face;
 pub mod face_pair;
 pub mod grasp;
+pub mod mass;
 pub mod mesh;
 pub mod normal_index;
 pub mod quality;
@@ -65,8 +66,11 @@ pub use face::{
 };
 pub use face_pair::{criterion_1, solve_piece_pair, solve_segment_pair, PieceGrasp};
 pub use grasp::{SpatialContact, SpatialGrasp};
+pub use mass::ShellMass;
 pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh};
 pub use scene::{scene, Scene};
-pub use search::{plan_faces, plan_mesh, SpatialPlan, SpatialPlanOptions, SpatialStats};
+pub use search::{
+    plan_faces, plan_mesh, SpatialPlan, SpatialPlanOptions, SpatialStats, DEFAULT_TORSION,
+};
 pub use verify::{verify_spatial_grasp, SpatialVerificationFailure};
 pub use view::{view_grasp, view_mesh, GraspView, MeshView, OrthoView, ViewTriangle};

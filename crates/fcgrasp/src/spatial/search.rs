@@ -52,24 +52,43 @@ use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
-use crate::planar::{KindFilter, SearchMethod, MIN_WIDTH_REL};
+use crate::aperture::{scale_about_centre, trim_factor};
+use crate::gripper::Gripper;
+use crate::planar::quality::GraspQuality;
+use crate::planar::{KindFilter, Ranking, SearchMethod, MIN_WIDTH_REL};
 use crate::spatial::face::{FaceOptions, FaceSet};
 use crate::spatial::face_pair::{solve_piece_pair, PairCounters, PieceGrasp};
 use crate::spatial::grasp::{SpatialContact, SpatialGrasp};
 use crate::spatial::mesh::TriangleMesh;
 use crate::spatial::normal_index::NormalIndex;
+use crate::spatial::quality::{epsilon_upper_bound, spatial_quality, SoftContact};
+use crate::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
 use crate::spatial::verify::verify_spatial_grasp;
 
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
 pub const DISTANCE_REL: f64 = 1e-9;
 
+/// Default torsional friction of the soft fingers, relative: γ = κ·μ·L (see
+/// [`SpatialPlanOptions::torsion`]).
+pub const DEFAULT_TORSION: f64 = 0.1;
+
 /// Options of [`plan_faces`] and [`plan_mesh`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpatialPlanOptions {
     /// How many grasps to return, best first (over all shells together).
     pub top_k: usize,
     pub kinds: KindFilter,
     pub method: SearchMethod,
+    /// The order of the grasps; the top-K is exact under each.
+    pub rank: Ranking,
+    /// Aperture limits (regions are trimmed to them) and the radius of the sphere fingertips.
+    pub gripper: Gripper,
+    /// Keep only grasps the fingers can reach.
+    pub reachable_only: bool,
+    /// κ ≥ 0: each soft finger resists a torsional moment about its contact normal up to
+    /// |τₙ| ≤ γ·fₙ with γ = κ·μ·L (μ the face's friction, L the shell's maximum radius). Only the
+    /// ε measure depends on it; force closure itself holds for any γ > 0 (Theorem 3).
+    pub torsion: f64,
 }
 
 impl Default for SpatialPlanOptions {
@@ -78,6 +97,10 @@ impl Default for SpatialPlanOptions {
             top_k: 10,
             kinds: KindFilter::All,
             method: SearchMethod::Pruned,
+            rank: Ranking::Width,
+            gripper: Gripper::default(),
+            reachable_only: false,
+            torsion: DEFAULT_TORSION,
         }
     }
 }
@@ -114,14 +137,16 @@ struct Candidate {
     a: usize,
     b: usize,
     grasp: PieceGrasp,
+    /// Primary key of a non-width [`Ranking`], larger is better; 0 under [`Ranking::Width`].
+    score: f64,
 }
 
 impl Candidate {
     fn rank_cmp(&self, other: &Candidate) -> Ordering {
         other
-            .grasp
-            .min_width()
-            .total_cmp(&self.grasp.min_width())
+            .score
+            .total_cmp(&self.score)
+            .then(other.grasp.min_width().total_cmp(&self.grasp.min_width()))
             .then(other.grasp.max_width().total_cmp(&self.grasp.max_width()))
             .then(self.a.cmp(&other.a))
             .then(self.b.cmp(&other.b))
@@ -154,14 +179,28 @@ impl TopK {
         }
     }
 
+    /// The K-th best candidate, once K are held.
+    fn kth(&self) -> Option<&Candidate> {
+        if self.items.len() < self.k {
+            None
+        } else {
+            self.items.last()
+        }
+    }
+
+    /// Whether `c` would enter the list.
+    fn accepts(&self, c: &Candidate) -> bool {
+        self.k > 0
+            && self
+                .kth()
+                .is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
+    }
+
     fn push(&mut self, c: Candidate) {
-        if self.k == 0 {
+        if !self.accepts(&c) {
             return;
         }
         if self.items.len() == self.k {
-            if c.rank_cmp(self.items.last().expect("k > 0")) != Ordering::Less {
-                return;
-            }
             self.items.pop();
         }
         let at = self
@@ -194,15 +233,57 @@ impl Tally {
     }
 }
 
+/// What every pair evaluation needs.
+struct SearchContext<'a> {
+    faces: &'a FaceSet,
+    options: &'a SpatialPlanOptions,
+    obstacles: &'a Obstacles,
+}
+
+impl SearchContext<'_> {
+    /// The two soft contacts at the region midpoints of `grasp` on pieces a and b.
+    fn soft_contacts(&self, a: usize, b: usize, grasp: &PieceGrasp) -> [SoftContact; 2] {
+        let faces = self.faces;
+        let length = faces.shells[faces.pieces[a].shell].max_radius;
+        [(a, grasp.regions[0]), (b, grasp.regions[1])].map(|(piece, [s, e])| {
+            let face = &faces.faces[faces.pieces[piece].face];
+            SoftContact {
+                point: 0.5 * (s + e),
+                normal: face.frame.normal,
+                friction: face.friction,
+                torsion: self.options.torsion * face.friction * length,
+            }
+        })
+    }
+
+    fn quality(&self, a: usize, b: usize, grasp: &PieceGrasp) -> GraspQuality {
+        let shell = &self.faces.shells[self.faces.pieces[a].shell];
+        let [p, q] = self.soft_contacts(a, b, grasp);
+        spatial_quality(grasp.kind, &p, &q, shell.centroid, shell.max_radius)
+    }
+
+    fn reach(&self, c: &Candidate) -> SpatialReach {
+        check_spatial_reach(
+            self.obstacles,
+            &self.options.gripper,
+            c.grasp.kind,
+            &contacts(self.faces, c),
+        )
+    }
+}
+
+/// Solves one pair, then applies the kind filter, the aperture trim, the ranking score and, for
+/// candidates that would enter `top`, the reachability filter.
 fn evaluate(
-    faces: &FaceSet,
+    ctx: &SearchContext,
     a: usize,
     b: usize,
-    kinds: KindFilter,
     floor: f64,
     top: &mut TopK,
     tally: &mut Tally,
 ) {
+    let faces = ctx.faces;
+    let options = ctx.options;
     let (a, b) = (a.min(b), a.max(b));
     let (pa, pb) = (&faces.pieces[a], &faces.pieces[b]);
     let min_width = MIN_WIDTH_REL * faces.scale;
@@ -221,10 +302,54 @@ fn evaluate(
     tally.evaluated += 1;
     tally.segment_pairs += u64::from(counters.segment_pairs);
     tally.shrunk += u64::from(counters.shrunk);
-    for grasp in found.into_iter().flatten() {
-        if kinds.admits(grasp.kind) {
-            top.push(Candidate { a, b, grasp });
+    let gripper = &options.gripper;
+    for mut grasp in found.into_iter().flatten() {
+        if !options.kinds.admits(grasp.kind) {
+            continue;
         }
+        if gripper.limits_aperture() {
+            let [i, j] = grasp.regions;
+            let Some(lambda) = trim_factor(i, j, gripper.min_aperture, gripper.max_aperture) else {
+                continue;
+            };
+            if lambda < 1.0 {
+                grasp.regions = grasp.regions.map(|r| scale_about_centre(r, lambda));
+                if grasp.min_width() <= min_width {
+                    continue;
+                }
+            }
+        }
+        let mut candidate = Candidate {
+            a,
+            b,
+            grasp,
+            score: 0.0,
+        };
+        if options.rank == Ranking::Epsilon {
+            // Exact ε only for candidates whose cheap upper bound could still enter.
+            let shell = &faces.shells[pa.shell];
+            let [p, q] = ctx.soft_contacts(a, b, &grasp);
+            candidate.score = epsilon_upper_bound(&p, &q, shell.centroid, shell.max_radius);
+            if !top.accepts(&candidate) {
+                continue;
+            }
+        }
+        if options.rank != Ranking::Width {
+            let q = ctx.quality(a, b, &grasp);
+            candidate.score = match options.rank {
+                Ranking::Width => 0.0,
+                Ranking::Epsilon => q.epsilon,
+                Ranking::MuRequired => -q.mu_required,
+                Ranking::AxisOffset => -q.axis_offset,
+            };
+        }
+        if !top.accepts(&candidate) {
+            continue;
+        }
+        if options.reachable_only && !ctx.reach(&candidate).is_reachable() {
+            continue;
+        }
+        top.push(candidate);
     }
 }
 
@@ -243,15 +368,21 @@ pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan 
         .iter()
         .map(|s| (s.len() as u64) * (s.len() as u64).saturating_sub(1) / 2)
         .sum();
+    let obstacles = Obstacles::new(faces.corners.clone(), faces.scale);
+    let ctx = SearchContext {
+        faces,
+        options,
+        obstacles: &obstacles,
+    };
     let (top, tally) = match options.method {
-        SearchMethod::Exhaustive => exhaustive(faces, options),
-        SearchMethod::Pruned => pruned(faces, options),
+        SearchMethod::Exhaustive => exhaustive(&ctx),
+        SearchMethod::Pruned => pruned(&ctx),
     };
     let mut rejected = 0;
     let grasps = top
         .items
         .iter()
-        .map(|c| to_grasp(faces, c))
+        .map(|c| to_grasp(&ctx, c))
         .filter(|g| {
             let ok = verify_spatial_grasp(faces, g).is_ok();
             rejected += usize::from(!ok);
@@ -285,7 +416,8 @@ pub fn plan_mesh(
     Ok((faces, plan))
 }
 
-fn exhaustive(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
+fn exhaustive(ctx: &SearchContext) -> (TopK, Tally) {
+    let (faces, options) = (ctx.faces, ctx.options);
     let n = faces.pieces.len();
     (0..n)
         .into_par_iter()
@@ -296,15 +428,7 @@ fn exhaustive(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
                 for b in a + 1..n {
                     let pb = &faces.pieces[b];
                     if pb.shell == pa.shell && pb.face != pa.face {
-                        evaluate(
-                            faces,
-                            a,
-                            b,
-                            options.kinds,
-                            f64::NEG_INFINITY,
-                            &mut top,
-                            &mut tally,
-                        );
+                        evaluate(ctx, a, b, f64::NEG_INFINITY, &mut top, &mut tally);
                     }
                 }
                 (top, tally)
@@ -316,7 +440,11 @@ fn exhaustive(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
         )
 }
 
-fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
+fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
+    let (faces, options) = (ctx.faces, ctx.options);
+    // The diameter bound limits the smaller width: it prunes only under the width order (under
+    // the others every pair the normal index admits is solved).
+    let by_width = options.rank == Ranking::Width;
     let n = faces.pieces.len();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&x, &y| {
@@ -345,6 +473,9 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
     // that every worker prunes with it (non-negative f64 bits order like the values).
     let shared = AtomicU64::new(0);
     let threshold = |top: &TopK| {
+        if !by_width {
+            return f64::NEG_INFINITY;
+        }
         top.threshold()
             .max(f64::from_bits(shared.load(AtomicOrdering::Relaxed)))
     };
@@ -374,7 +505,7 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
                 {
                     continue;
                 }
-                evaluate(faces, a, b, options.kinds, floor, &mut top, &mut tally);
+                evaluate(ctx, a, b, floor, &mut top, &mut tally);
                 raise(&top);
             }
         }
@@ -398,7 +529,8 @@ fn pruned(faces: &FaceSet, options: &SpatialPlanOptions) -> (TopK, Tally) {
     (first.0.merge(rest.0), first.1.add(rest.1))
 }
 
-fn to_grasp(faces: &FaceSet, c: &Candidate) -> SpatialGrasp {
+/// The world-space contact regions of a candidate.
+fn contacts(faces: &FaceSet, c: &Candidate) -> [SpatialContact; 2] {
     let contact = |piece: usize, region: [glam::DVec3; 2]| {
         let p = &faces.pieces[piece];
         let f = &faces.faces[p.face];
@@ -412,12 +544,18 @@ fn to_grasp(faces: &FaceSet, c: &Candidate) -> SpatialGrasp {
             friction: f.friction,
         }
     };
+    [
+        contact(c.a, c.grasp.regions[0]),
+        contact(c.b, c.grasp.regions[1]),
+    ]
+}
+
+fn to_grasp(ctx: &SearchContext, c: &Candidate) -> SpatialGrasp {
     SpatialGrasp {
         kind: c.grasp.kind,
-        contacts: [
-            contact(c.a, c.grasp.regions[0]),
-            contact(c.b, c.grasp.regions[1]),
-        ],
+        contacts: contacts(ctx.faces, c),
         unique: c.grasp.unique,
+        quality: ctx.quality(c.a, c.b, &c.grasp),
+        reach: ctx.reach(c),
     }
 }
