@@ -252,6 +252,7 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
             &MeshSvgOptions {
                 title: &title,
                 friction: mu,
+                search: options,
             },
         );
         write_file(svg, &picture)?;

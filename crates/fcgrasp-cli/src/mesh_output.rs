@@ -54,7 +54,9 @@ use fcgrasp::spatial::{MeshNote, SpatialContact, SpatialGrasp, SpatialPlan, Spat
 use glam::DVec3;
 use serde::Serialize;
 
-use crate::output::{finger_name, fmt_num, gripper_summary, quality_lines, ranking_name, NO_GRASP};
+use crate::output::{
+    finger_name, fmt_num, gripper_summary, no_grasp_within, quality_lines, ranking_name,
+};
 
 #[derive(Debug, Serialize)]
 pub struct MeshPlanJson {
@@ -210,13 +212,8 @@ pub fn mesh_plan_text(
 ) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
-        let limited = options.gripper.limits_aperture() || options.reachable_only;
-        let within = if limited {
-            " within the gripper's limits"
-        } else {
-            ""
-        };
-        let _ = writeln!(out, "{title}: {NO_GRASP}{within}");
+        let sentence = no_grasp_within(&options.gripper, options.reachable_only);
+        let _ = writeln!(out, "{title}: {sentence}");
     } else {
         let n = plan.grasps.len();
         let _ = writeln!(
@@ -470,7 +467,7 @@ mod tests {
         };
         assert!(
             mesh_plan_text("t.off", &empty, 1.0, 4, &SpatialPlanOptions::default())
-                .starts_with(&format!("t.off: {NO_GRASP}\n"))
+                .starts_with(&format!("t.off: {}\n", crate::output::NO_GRASP))
         );
     }
 

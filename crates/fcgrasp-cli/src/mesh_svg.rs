@@ -16,16 +16,25 @@
 //! covers its projection at a depth smaller than **p**·**d** − 10⁻⁶·scale; segments are
 //! classified at the midpoints of 48 equal pieces. A region on a face turned away from the
 //! viewer (**n**·**d** > 0) is hidden as a whole: it is on the far side of the surface.
+//!
+//! The fingers: for every grasp, each finger as a sphere of the gripper's radius r at its
+//! contact point (its outline, a circle of radius r, centred at the projection of **c** + r**n**;
+//! a dot for point fingers), and its approach, the sweep of the sphere's centre to the contact
+//! ([`fcgrasp::spatial::reach::grasp_sweeps`] at the grasp's points) as a translucent band of
+//! width 2r clipped to the drawing (a dotted line for r = 0). Unreachable grasps are drawn in
+//! grey with dashed regions and fingers, and a ✗ at the obstacle point.
 
 use std::fmt::Write as _;
 
+use fcgrasp::spatial::reach::{grasp_sweeps, SpatialReach};
 use fcgrasp::spatial::{
-    view_grasp, view_mesh, FaceSet, OrthoView, SpatialGrasp, TriangleMesh, ViewTriangle,
+    view_grasp, view_mesh, FaceSet, OrthoView, SpatialGrasp, SpatialPlanOptions, TriangleMesh,
+    ViewTriangle,
 };
 use glam::{DVec2, DVec3};
 
 use crate::mesh_output::aperture;
-use crate::output::{fmt_num, NO_GRASP};
+use crate::output::{finger_name, fmt_num, gripper_summary, no_grasp_within, ranking_name};
 use crate::svg::{color, escape, wrap_words};
 
 /// What to write besides the mesh and its grasps.
@@ -34,7 +43,12 @@ pub struct MeshSvgOptions<'a> {
     pub title: &'a str,
     /// The friction coefficient of every face.
     pub friction: f64,
+    /// The search's options: the gripper (finger radius, aperture) and the ranking.
+    pub search: SpatialPlanOptions,
 }
+
+/// The colour of an unreachable grasp.
+const UNREACHABLE: &str = "#8a8a8a";
 
 const DRAW_MAX: f64 = 680.0;
 const MARGIN_PX: f64 = 56.0;
@@ -261,6 +275,18 @@ pub fn render_mesh(
         lo = lo.min(*p);
         hi = hi.max(*p);
     }
+    // Room for the finger spheres, up to the mesh's projected size on each side (larger fingers
+    // are clipped, so that the mesh stays visible).
+    let radius = options.search.gripper.finger_radius;
+    let room = DVec2::splat((hi - lo).max_element());
+    let (box_lo, box_hi) = (lo - room, hi + room);
+    for g in grasps {
+        for centre in finger_centres(g, radius) {
+            let c = view.project(centre);
+            lo = lo.min((c - DVec2::splat(radius)).max(box_lo));
+            hi = hi.max((c + DVec2::splat(radius)).min(box_hi));
+        }
+    }
     let size = (hi - lo).max(DVec2::splat((hi - lo).max_element().max(1e-300) * 0.05));
     let inner = DRAW_MAX - 2.0 * MARGIN_PX;
     let scale = (inner / size.x).min(inner / size.y);
@@ -345,9 +371,24 @@ pub fn render_mesh(
         painted: &painted,
         tol: 1e-6 * scale3,
     };
+    // The fingers and their sweeps, under the grasps, clipped to the drawing.
+    let _ = writeln!(
+        s,
+        r##"<clipPath id="drawing"><rect x="0" y="0" width="{}" height="{}"/></clipPath>"##,
+        f(draw_w),
+        f(draw_h)
+    );
+    let _ = writeln!(s, r##"<g class="fingers" clip-path="url(#drawing)">"##);
+    for (rank, g) in grasps.iter().enumerate().rev() {
+        write_fingers(&mut s, &frame, &view, g, rank, &options.search, scale3);
+    }
+    let _ = writeln!(s, "</g>");
     // Grasps, worst first so that the best is on top.
     for (rank, g) in grasps.iter().enumerate().rev() {
         write_grasp(&mut s, &frame, &view, &occluders, g, rank, cones.get(rank));
+    }
+    for (rank, g) in grasps.iter().enumerate() {
+        write_obstacle(&mut s, &frame, &view, g, rank);
     }
     write_axes(&mut s, &view, draw_h);
     s.push_str(&legend);
@@ -369,6 +410,120 @@ fn cone_outline(view: &OrthoView, c: DVec3, n: DVec3, mu: f64, h: f64) -> Vec<DV
     hull(pts)
 }
 
+/// The sphere centres **c** + r**n** at the grasp's contact points.
+fn finger_centres(g: &SpatialGrasp, radius: f64) -> [DVec3; 2] {
+    let points = g.points();
+    [0, 1].map(|k| points[k] + radius * g.contacts[k].normal)
+}
+
+/// The colour of grasp `rank`: its own, or grey when the fingers cannot reach it.
+fn grasp_color(g: &SpatialGrasp, rank: usize) -> &'static str {
+    if g.reach.is_reachable() {
+        color(rank)
+    } else {
+        UNREACHABLE
+    }
+}
+
+/// The fingers of `g` as spheres at its contact points and the bands their centres sweep.
+fn write_fingers(
+    s: &mut String,
+    frame: &Frame,
+    view: &OrthoView,
+    g: &SpatialGrasp,
+    rank: usize,
+    search: &SpatialPlanOptions,
+    scale3: f64,
+) {
+    let col = grasp_color(g, rank);
+    let best = rank == 0;
+    let radius = search.gripper.finger_radius;
+    let r_px = radius * frame.scale;
+    let reachable = g.reach.is_reachable();
+    for sweep in grasp_sweeps(scale3, &search.gripper, g.kind, &g.contacts)
+        .iter()
+        .take(2)
+    {
+        let (a, b) = (
+            frame.px(view.project(sweep.from)),
+            frame.px(view.project(sweep.to)),
+        );
+        if r_px >= 1.0 {
+            let _ = writeln!(
+                s,
+                r##"<line class="sweep" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="{}" stroke-linecap="round"/>"##,
+                f(a.x),
+                f(a.y),
+                f(b.x),
+                f(b.y),
+                if best { "0.16" } else { "0.09" },
+                f(2.0 * r_px)
+            );
+        }
+        let _ = writeln!(
+            s,
+            r##"<line class="sweep-centre" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
+            f(a.x),
+            f(a.y),
+            f(b.x),
+            f(b.y),
+            if best { "0.9" } else { "0.6" }
+        );
+    }
+    if r_px < 1.0 {
+        return;
+    }
+    let (fill_op, stroke_op) = if best {
+        ("0.22", "0.9")
+    } else {
+        ("0.1", "0.6")
+    };
+    let dash = if reachable {
+        ""
+    } else {
+        r##" stroke-dasharray="5 3""##
+    };
+    for centre in finger_centres(g, radius) {
+        let c = frame.px(view.project(centre));
+        let _ = writeln!(
+            s,
+            r##"<circle class="finger-sphere" cx="{}" cy="{}" r="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="{}"{dash}/>"##,
+            f(c.x),
+            f(c.y),
+            f(r_px),
+            if best { 1.8 } else { 1.2 }
+        );
+    }
+}
+
+/// A ✗ at the obstacle of an unreachable grasp.
+fn write_obstacle(s: &mut String, frame: &Frame, view: &OrthoView, g: &SpatialGrasp, rank: usize) {
+    let SpatialReach::Blocked(o) = g.reach else {
+        return;
+    };
+    let c = frame.px(view.project(o.point));
+    let h = if rank == 0 { 7.0 } else { 5.5 };
+    let d = format!(
+        "M{} L{} M{} L{}",
+        pt(c + DVec2::new(-h, -h)),
+        pt(c + DVec2::new(h, h)),
+        pt(c + DVec2::new(-h, h)),
+        pt(c + DVec2::new(h, -h))
+    );
+    let _ = writeln!(
+        s,
+        r##"<path class="obstacle-halo" d="{d}" stroke="white" stroke-width="5.5" stroke-linecap="round"/>"##
+    );
+    let _ = writeln!(
+        s,
+        r##"<path class="obstacle" d="{d}" stroke="{}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits triangle {}</title></path>"##,
+        color(rank),
+        rank + 1,
+        finger_name(o.finger),
+        o.triangle
+    );
+}
+
 fn write_grasp(
     s: &mut String,
     frame: &Frame,
@@ -379,7 +534,7 @@ fn write_grasp(
     cones: Option<&[Vec<DVec2>; 2]>,
 ) {
     let best = rank == 0;
-    let col = color(rank);
+    let col = grasp_color(g, rank);
     let gv = view_grasp(g, view);
     let _ = writeln!(s, r##"<g class="grasp" id="grasp-{}">"##, rank + 1);
     // A contact on a face turned away is on the far side of the surface (seen only through an
@@ -412,6 +567,9 @@ fn write_grasp(
                    (w, hidden_w): (f64, f64),
                    away: bool| {
         let runs = if away {
+            vec![(0.0, 1.0, true)]
+        } else if !g.reach.is_reachable() && class == "region" {
+            // Unreachable: dashed throughout.
             vec![(0.0, 1.0, true)]
         } else {
             occluders.runs(view, a, b)
@@ -556,13 +714,20 @@ fn write_legend(
         ),
         "view along (−1, 1.4, −0.9), z up".to_string(),
     ];
-    for body in &summary {
+    let gripper = gripper_summary(&options.search.gripper).map(|g| {
+        format!(
+            "gripper: {}",
+            g.replace("finger radius", "sphere finger radius")
+        )
+    });
+    for body in summary.iter().chain(gripper.iter()) {
         text(s, x0, y, 13, "normal", "#333", body);
         y += line;
     }
     y += line * 0.4;
     if grasps.is_empty() {
-        for part in wrap_words(NO_GRASP, 38) {
+        let sentence = no_grasp_within(&options.search.gripper, options.search.reachable_only);
+        for part in wrap_words(&sentence, 38) {
             text(s, x0, y, 14, "bold", color(0), &part);
             y += line;
         }
@@ -574,7 +739,7 @@ fn write_legend(
             13,
             "bold",
             "#111",
-            "grasps, best first (region widths)",
+            &format!("grasps, best first ({})", ranking_name(options.search.rank)),
         );
         y += line;
         for (rank, g) in grasps.iter().enumerate() {
@@ -606,11 +771,17 @@ fn write_legend(
             );
             y += line * 0.8;
             let detail = format!(
-                "faces {} and {}, aperture {}{}",
+                "faces {} and {}, aperture {}{}, ε {}{}",
                 g.contacts[0].face,
                 g.contacts[1].face,
                 fmt_num(aperture(g)),
-                if g.unique { "" } else { ", not unique" }
+                if g.unique { "" } else { ", not unique" },
+                fmt_num(g.quality.epsilon),
+                if g.reach.is_reachable() {
+                    ""
+                } else {
+                    ", ✗ unreachable"
+                }
             );
             text(s, x0 + 30.0, y, 11, "normal", "#555", &detail);
             y += line;
@@ -718,6 +889,7 @@ mod tests {
             &MeshSvgOptions {
                 title: "cube",
                 friction: 0.5,
+                search: SpatialPlanOptions::default(),
             },
         );
         // Three faces seen from a corner: six triangles, the nine visible cube edges.

@@ -264,8 +264,13 @@ fn fmt_point(p: DVec2, scale: f64) -> String {
 /// The sentence printed when the search finds nothing: [`NO_GRASP`], and when gripper limits
 /// or `--reachable-only` applied, that they did.
 pub fn no_grasp_sentence(options: &PlanOptions) -> String {
-    let g = &options.gripper;
-    if g.limits_aperture() || options.reachable_only {
+    no_grasp_within(&options.gripper, options.reachable_only)
+}
+
+/// [`NO_GRASP`], and when the gripper's aperture limits or `--reachable-only` applied, that
+/// they did.
+pub fn no_grasp_within(g: &Gripper, reachable_only: bool) -> String {
+    if g.limits_aperture() || reachable_only {
         format!("{NO_GRASP} within the gripper's limits")
     } else {
         NO_GRASP.to_string()
