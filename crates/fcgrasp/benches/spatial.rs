@@ -50,6 +50,7 @@ fn run(label: &str, rings: usize, segments: usize, jitter: f64, exhaustive: bool
         top_k: 10,
         kinds: KindFilter::All,
         method,
+        ..SpatialPlanOptions::default()
     };
     let pruned = plan_faces(&faces, &options(SearchMethod::Pruned));
     println!(

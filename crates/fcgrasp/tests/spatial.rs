@@ -28,6 +28,7 @@ fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> SpatialPlan {
             top_k,
             kinds: KindFilter::All,
             method,
+            ..SpatialPlanOptions::default()
         },
     )
 }
