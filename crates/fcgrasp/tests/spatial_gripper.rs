@@ -1,0 +1,295 @@
+//! The gripper on meshes: aperture limits checked pair by pair by brute force, exact top-K under
+//! every ranking (against a sort of every candidate), pruned = exhaustive under every option.
+
+use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, RawMesh};
+use fcgrasp::spatial::verify::is_force_closure;
+use fcgrasp::spatial::{
+    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialGrasp, SpatialPlan,
+    SpatialPlanOptions, TriangleMesh,
+};
+use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
+use glam::{DVec2, DVec3};
+
+fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
+    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
+    FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction,
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap()
+}
+
+fn plan(faces: &FaceSet, options: SpatialPlanOptions) -> SpatialPlan {
+    let p = plan_faces(faces, &options);
+    assert_eq!(p.stats.rejected_by_verification, 0);
+    p
+}
+
+fn gripper(max: Option<f64>, min: Option<f64>, r: f64) -> Gripper {
+    Gripper::try_new(max, min, Some(r)).unwrap()
+}
+
+/// Brute force over `n + 1` evenly spaced points of each region: every pair force-closure
+/// (closed at the corners, by the library's independent predicate with the end points nudged
+/// towards the centre) and within the aperture range.
+fn assert_every_pair_within(g: &SpatialGrasp, min: f64, max: f64, n: usize) {
+    let [a, b] = &g.contacts;
+    for i in 0..=n {
+        for j in 0..=n {
+            let t = |k: usize| (k as f64 / n as f64).clamp(1e-6, 1.0 - 1e-6);
+            let p = a.region[0].lerp(a.region[1], t(i));
+            let q = b.region[0].lerp(b.region[1], t(j));
+            assert!(
+                is_force_closure(g.kind, p, a.normal, a.friction, q, b.normal, b.friction),
+                "pair ({i}, {j}) of {g:?}"
+            );
+            let (p, q) = (
+                a.region[0].lerp(a.region[1], i as f64 / n as f64),
+                b.region[0].lerp(b.region[1], j as f64 / n as f64),
+            );
+            let d = p.distance(q);
+            assert!(
+                d <= max * (1.0 + 1e-12) && d >= min * (1.0 - 1e-12),
+                "pair ({i}, {j}) {d} outside [{min}, {max}]"
+            );
+        }
+    }
+}
+
+/// The axis of the faces' normals a grasp uses: 0 (x), 1 (y) or 2 (z).
+fn axis(g: &SpatialGrasp) -> usize {
+    let n = g.contacts[0].normal.abs();
+    if n.x > 0.9 {
+        0
+    } else if n.y > 0.9 {
+        1
+    } else {
+        2
+    }
+}
+
+#[test]
+fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
+    // A 10 × 1 × 1 bar, μ = 0.5: end to end (aperture 10) and across (aperture 1) grasps.
+    let faces = faces_of(
+        &cuboid(DVec3::new(10.0, 1.0, 1.0)),
+        MeshFriction::Uniform(0.5),
+    );
+    let free = plan(&faces, SpatialPlanOptions::default());
+    assert!(
+        free.grasps.iter().any(|g| axis(g) == 0),
+        "{:?}",
+        free.grasps
+    );
+    let limited = plan(
+        &faces,
+        SpatialPlanOptions {
+            gripper: gripper(Some(5.0), None, 0.0),
+            ..SpatialPlanOptions::default()
+        },
+    );
+    assert!(!limited.grasps.is_empty());
+    assert!(limited.grasps.iter().all(|g| axis(g) != 0));
+    for g in &limited.grasps {
+        assert_every_pair_within(g, 0.0, 5.0, 16);
+        assert!(g.quality.aperture <= 5.0);
+    }
+    // A tight bound trims the across regions: at most √(1 + w²) ≤ 1.1 apart.
+    let tight = plan(
+        &faces,
+        SpatialPlanOptions {
+            gripper: gripper(Some(1.1), None, 0.0),
+            ..SpatialPlanOptions::default()
+        },
+    );
+    assert!(!tight.grasps.is_empty());
+    for g in &tight.grasps {
+        assert_every_pair_within(g, 0.0, 1.1, 16);
+        assert!(g.min_width() < 0.5, "trimmed below μ·1: {}", g.min_width());
+    }
+    // A lower bound of 2 keeps only the end-to-end grasp.
+    let wide = plan(
+        &faces,
+        SpatialPlanOptions {
+            gripper: gripper(None, Some(2.0), 0.0),
+            ..SpatialPlanOptions::default()
+        },
+    );
+    assert!(!wide.grasps.is_empty());
+    for g in &wide.grasps {
+        assert_eq!(axis(g), 0);
+        assert_every_pair_within(g, 2.0, f64::INFINITY, 16);
+    }
+    // Nothing fits a bound below the bar's thickness.
+    let none = plan(
+        &faces,
+        SpatialPlanOptions {
+            gripper: gripper(Some(0.9), None, 0.0),
+            ..SpatialPlanOptions::default()
+        },
+    );
+    assert!(none.grasps.is_empty());
+}
+
+/// Random points → convex hull with mixed per-triangle friction.
+fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
+    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
+    let mut rnd = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let pts: Vec<DVec3> = (0..n)
+        .map(|_| DVec3::new(rnd() * 4.0 - 2.0, rnd() * 2.0 - 1.0, rnd() * 3.0 - 1.5))
+        .collect();
+    let raw = convex_hull(&pts).unwrap();
+    let friction = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rnd()).collect();
+    (raw, friction)
+}
+
+/// A C-shaped prism (slot of width 1 between two arms), for expand grasps and blocked fingers.
+fn c_prism() -> RawMesh {
+    let ring = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 2.0),
+        (4.0, 2.0),
+        (4.0, 3.0),
+        (0.0, 3.0),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    extrude(&ring, 1.5)
+}
+
+fn meshes() -> Vec<(String, FaceSet)> {
+    let mut out = vec![
+        (
+            "c-prism".to_string(),
+            faces_of(&c_prism(), MeshFriction::Uniform(0.6)),
+        ),
+        (
+            "bar".to_string(),
+            faces_of(
+                &cuboid(DVec3::new(3.0, 1.0, 0.5)),
+                MeshFriction::Uniform(0.4),
+            ),
+        ),
+    ];
+    for seed in 0..8 {
+        let (raw, friction) = random_hull(seed, 10 + seed as usize * 2);
+        out.push((
+            format!("hull {seed}"),
+            faces_of(&raw, MeshFriction::PerTriangle(friction)),
+        ));
+    }
+    out
+}
+
+fn grippers() -> Vec<Gripper> {
+    vec![
+        Gripper::default(),
+        gripper(Some(2.5), None, 0.0),
+        gripper(Some(3.5), Some(1.2), 0.0),
+        gripper(None, None, 0.3),
+        gripper(Some(3.0), None, 0.15),
+    ]
+}
+
+const RANKS: [Ranking; 4] = [
+    Ranking::Width,
+    Ranking::Epsilon,
+    Ranking::MuRequired,
+    Ranking::AxisOffset,
+];
+
+#[test]
+fn pruned_equals_exhaustive_under_every_option() {
+    for (name, faces) in meshes() {
+        for g in grippers() {
+            for rank in RANKS {
+                for reachable_only in [false, true] {
+                    for k in [1, 5] {
+                        let options = |method| SpatialPlanOptions {
+                            top_k: k,
+                            kinds: KindFilter::All,
+                            method,
+                            rank,
+                            gripper: g,
+                            reachable_only,
+                            ..SpatialPlanOptions::default()
+                        };
+                        let p = plan(&faces, options(SearchMethod::Pruned));
+                        let e = plan(&faces, options(SearchMethod::Exhaustive));
+                        assert_eq!(
+                            p.grasps, e.grasps,
+                            "{name}, {g:?}, {rank:?}, reachable only {reachable_only}, k {k}"
+                        );
+                        if reachable_only {
+                            assert!(p.grasps.iter().all(|g| g.reach.is_reachable()));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The ranking key of a grasp under `rank` (larger is better), as the search documents it.
+fn score(g: &SpatialGrasp, rank: Ranking) -> f64 {
+    match rank {
+        Ranking::Width => 0.0,
+        Ranking::Epsilon => g.quality.epsilon,
+        Ranking::MuRequired => -g.quality.mu_required,
+        Ranking::AxisOffset => -g.quality.axis_offset,
+    }
+}
+
+#[test]
+fn top_k_under_every_order_is_exact_not_a_resort_of_the_width_top_k() {
+    let mut differs = 0;
+    for (name, faces) in meshes() {
+        for g in grippers() {
+            // Every candidate (all pairs, all kinds), in the width order.
+            let all = plan(
+                &faces,
+                SpatialPlanOptions {
+                    top_k: usize::MAX,
+                    method: SearchMethod::Exhaustive,
+                    gripper: g,
+                    ..SpatialPlanOptions::default()
+                },
+            )
+            .grasps;
+            for rank in RANKS {
+                let mut sorted = all.clone();
+                // Stable sort: equal scores keep the width order, which is the documented tie
+                // order (widths, then pieces, then kind).
+                sorted.sort_by(|x, y| score(y, rank).total_cmp(&score(x, rank)));
+                for k in [1, 3, 7] {
+                    let got = plan(
+                        &faces,
+                        SpatialPlanOptions {
+                            top_k: k,
+                            rank,
+                            gripper: g,
+                            ..SpatialPlanOptions::default()
+                        },
+                    )
+                    .grasps;
+                    let want: Vec<_> = sorted.iter().take(k).cloned().collect();
+                    assert_eq!(got, want, "{name}, {g:?}, {rank:?}, k {k}");
+                    let width_top: Vec<_> = all.iter().take(k).cloned().collect();
+                    differs += usize::from(got != width_top);
+                }
+            }
+        }
+    }
+    // The orders really differ from the width order on these shapes.
+    assert!(differs > 20, "{differs}");
+}
