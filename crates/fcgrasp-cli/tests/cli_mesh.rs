@@ -1295,3 +1295,149 @@ fn tolerances_follow_the_mesh_scale() {
         }
     }
 }
+
+/// The mesh of a prism over a simple counter-clockwise ring (ear-clipped caps), from the
+/// library's shape builders.
+fn extruded(ring: &[[f64; 2]], h: f64) -> Mesh {
+    let ring: Vec<glam::DVec2> = ring.iter().map(|p| glam::DVec2::new(p[0], p[1])).collect();
+    let (p, t) = fcgrasp::spatial::shapes::extrude(&ring, h);
+    Mesh {
+        positions: p.iter().map(|v| [v.x, v.y, v.z]).collect(),
+        triangles: t,
+    }
+}
+
+/// A C-shaped prism: arms 1 thick around a slot 1 wide and 3 deep (y from 1 to 2), 1.5 high.
+fn c_prism() -> Mesh {
+    extruded(
+        &[
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [4.0, 2.0],
+            [4.0, 3.0],
+            [0.0, 3.0],
+        ],
+        1.5,
+    )
+}
+
+#[test]
+fn gripper_limits_reach_and_quality_on_meshes() {
+    let dir = scratch("mesh-gripper");
+    // A 10 × 1 × 1 bar: end to end (10 apart) and across (1 apart).
+    let bar = extruded(&[[0.0, 0.0], [10.0, 0.0], [10.0, 1.0], [0.0, 1.0]], 1.0);
+    let bar_file = write(&dir, "bar.obj", obj(&bar).as_bytes());
+    let free = plan_json(&bar_file, &[]);
+    let along_x = |g: &Value| v3(&g["contacts"][0]["normal"])[0].abs() > 0.9;
+    assert!(grasps(&free).iter().any(along_x));
+    let limited = plan_json(&bar_file, &["--max-aperture", "5"]);
+    assert!(!grasps(&limited).is_empty());
+    for g in grasps(&limited) {
+        assert!(!along_x(g), "{g}");
+        // Distance is convex: its maximum over the two regions is at a corner pair.
+        let (a, b) = (&g["contacts"][0]["region"], &g["contacts"][1]["region"]);
+        for i in 0..2 {
+            for j in 0..2 {
+                assert!(norm(sub(v3(&a[i]), v3(&b[j]))) <= 5.0 + 1e-9, "{g}");
+            }
+        }
+        for key in [
+            "aperture",
+            "mu_required",
+            "epsilon",
+            "axis_offset",
+            "reachable",
+        ] {
+            assert!(!g[key].is_null(), "{key} in {g}");
+        }
+        assert!(g["obstacle"].is_null());
+        assert!(g["epsilon"].as_f64().unwrap() > 0.0);
+        recheck(&bar, g, true);
+    }
+
+    // Every ranking orders by its key.
+    let key_order = [
+        ("epsilon", "epsilon", -1.0),
+        ("mu", "mu_required", 1.0),
+        ("offset", "axis_offset", 1.0),
+    ];
+    for (rank, key, sign) in key_order {
+        let doc = plan_json(&bar_file, &["--rank", rank, "--top", "6"]);
+        let values: Vec<f64> = grasps(&doc)
+            .iter()
+            .map(|g| sign * g[key].as_f64().unwrap())
+            .collect();
+        assert!(values.len() >= 2, "{rank}");
+        assert!(
+            values.windows(2).all(|w| w[0] <= w[1] + 1e-12),
+            "{rank}: {values:?}"
+        );
+    }
+
+    // The C-prism's slot is 1 wide: a sphere of radius 0.6 cannot expand in it, 0.3 can.
+    let c = c_prism();
+    let c_file = write(&dir, "c.obj", obj(&c).as_bytes());
+    let in_slot = |g: &Value| {
+        (0..2).all(|k| {
+            let p = v3(&g["contacts"][k]["point"]);
+            p[1] > 0.99 && p[1] < 2.01 && p[0] > 1.0
+        })
+    };
+    let big = plan_json(&c_file, &["--kind", "expand", "--finger-radius", "0.6"]);
+    let slot: Vec<&Value> = grasps(&big).iter().filter(|g| in_slot(g)).collect();
+    assert!(!slot.is_empty(), "{big}");
+    for g in &slot {
+        assert_eq!(g["reachable"], false, "{g}");
+        let t = g["obstacle"]["triangle"].as_u64().unwrap() as usize;
+        assert!(t < c.triangles.len());
+        let finger = g["obstacle"]["finger"].as_u64().unwrap();
+        assert!(finger <= 1);
+    }
+    let small = plan_json(&c_file, &["--kind", "expand", "--finger-radius", "0.3"]);
+    assert!(grasps(&small)
+        .iter()
+        .any(|g| in_slot(g) && g["reachable"] == true));
+    // --reachable-only drops what the big fingers cannot reach.
+    let only = plan_json(
+        &c_file,
+        &[
+            "--kind",
+            "expand",
+            "--finger-radius",
+            "0.6",
+            "--reachable-only",
+        ],
+    );
+    assert!(grasps(&only).iter().all(|g| g["reachable"] == true));
+    assert!(!grasps(&only).iter().any(in_slot));
+
+    // Text: the gripper line and the reach verdicts; SVG: spheres, sweeps, obstacles.
+    let svg = dir.join("c.svg");
+    let out = run(&[
+        "plan",
+        &c_file,
+        "--kind",
+        "expand",
+        "--finger-radius",
+        "0.6",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    let text = stdout(&out);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(text.contains("gripper: sphere finger radius 0.6"), "{text}");
+    assert!(text.contains("finger hits triangle"), "{text}");
+    assert!(text.contains("ε "), "{text}");
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    assert!(picture.contains("class=\"finger-sphere\""));
+    assert!(picture.contains("class=\"sweep\""));
+    assert!(picture.contains("class=\"obstacle\""));
+    assert!(picture.contains("✗ unreachable"));
+    // Limits nothing can meet: the sentence says so.
+    let out = run(&["plan", &bar_file, "--max-aperture", "0.5"]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(stdout(&out).contains("within the gripper's limits"));
+}
