@@ -25,10 +25,21 @@
 //! ε = max { r : B(0, r) ⊆ W } = min over the facets {**u**·**x** = b} of W (outward unit **u**) of b,
 //!
 //! or 0 when the origin is not strictly inside W (in particular when W is not full-dimensional).
-//! Equivalently ε = min over unit **u** of the support value h(**u**) = maxᵢ **u**·**w**ᵢ. Since
-//! the pyramid lies inside the cone, ε > 0 needs μ > [`mu_required`], and μ·cos(π/4) >
-//! `mu_required` (the pyramid's inscribed cone) is enough when γ > 0. The measure does not depend
-//! on the grasp kind: a pair with μ < ∞ is force-closure for at most one kind.
+//! Equivalently ε = min over unit **u** of the support value h(**u**) = maxᵢ **u**·**w**ᵢ. The
+//! measure does not depend on the grasp kind: a pair with μ < ∞ is force-closure for at most one
+//! kind.
+//!
+//! Relation to [`mu_required`] (both contacts at friction μ, γ > 0):
+//! * μ > `mu_required` ⇒ ε > 0. The pyramid's inscribed cone only guarantees this for
+//!   μ·cos(π/4) > `mu_required`, but **t**₁ below follows the axis, so a pyramid edge lies in
+//!   the axis's tangential direction and the axis is strictly inside both pyramids already for
+//!   μ > `mu_required`; with γ > 0 that is force closure.
+//! * μ < `mu_required` ⇒ ε = 0 when the two normals, the axis and **o** are coplanar: the planar
+//!   separating wrench functional has its moment ⊥ both normals, so torsion cannot help.
+//!   Otherwise the coupled torsional moments |τₙ| ≤ γ·fₙ about two non-parallel normals can
+//!   balance a small moment (**p** − **q**) × **f** of an off-axis force, and ε may be slightly
+//!   positive just beyond the cones: Theorem 3's "only if" does not hold for this contact model
+//!   (found by the tests; 3 of 40 random pairs at μ = 0.999·`mu_required`).
 //!
 //! With γ = 0 the two contacts cannot resist a moment about the line **pq** (every primitive
 //! force passes through the line), so W lies in a hyperplane through the origin and ε = 0.
@@ -224,9 +235,11 @@ struct Facet {
 
 /// State of the depth-first facet enumeration.
 struct FacetSearch<'a> {
-    points: &'a [Wrench],
+    points: &'a [Wrench; PRIMITIVE_WRENCHES],
     rank_tol: f64,
     side_tol: f64,
+    /// The differences **w**ⱼ − **w**_first of all points to the current first point.
+    diffs: [Wrench; PRIMITIVE_WRENCHES],
     /// Elimination rows (reduced differences to the first point) and their pivot columns.
     rows: [Wrench; 5],
     pivots: [usize; 5],
@@ -236,29 +249,28 @@ struct FacetSearch<'a> {
 }
 
 impl FacetSearch<'_> {
-    /// Extends the subset (first point `first`, `depth` rows so far) by points after `from`.
-    fn extend(&mut self, first: usize, depth: usize, from: usize) {
+    /// Extends the subset (first point `first`, `depth` rows so far, their pivot columns the
+    /// bit set `used`) by points after `from`.
+    fn extend(&mut self, first: usize, depth: usize, from: usize, used: u32) {
         for next in from..self.points.len() {
             if self.outside {
                 return;
             }
-            let mut r = [0.0; 6];
-            for (j, x) in r.iter_mut().enumerate() {
-                *x = self.points[next][j] - self.points[first][j];
-            }
+            let mut r = self.diffs[next];
             for k in 0..depth {
-                let (row, c) = (self.rows[k], self.pivots[k]);
+                let (row, c) = (&self.rows[k], self.pivots[k]);
                 let f = r[c] / row[c];
                 for j in 0..6 {
                     r[j] -= f * row[j];
                 }
                 r[c] = 0.0;
             }
-            let used = &self.pivots[..depth];
-            let (pivot, size) = (0..6)
-                .filter(|c| !used.contains(c))
-                .map(|c| (c, r[c].abs()))
-                .fold((usize::MAX, 0.0), |m, x| if x.1 > m.1 { x } else { m });
+            let (mut pivot, mut size) = (usize::MAX, 0.0);
+            for (c, x) in r.iter().enumerate() {
+                if used & (1 << c) == 0 && x.abs() > size {
+                    (pivot, size) = (c, x.abs());
+                }
+            }
             if size <= self.rank_tol {
                 continue; // dependent on the prefix: every extension is rank-deficient
             }
@@ -267,7 +279,7 @@ impl FacetSearch<'_> {
             if depth == 4 {
                 self.hyperplane(first);
             } else {
-                self.extend(first, depth + 1, next + 1);
+                self.extend(first, depth + 1, next + 1, used | 1 << pivot);
             }
         }
     }
@@ -286,17 +298,19 @@ impl FacetSearch<'_> {
         if !(norm.is_finite() && norm > 0.0) {
             return;
         }
-        u.iter_mut().for_each(|x| *x /= norm);
-        let b = dot6(&u, &self.points[first]);
+        // Side test on the unnormalised normal first: most hyperplanes fail it.
+        let tol = self.side_tol * norm;
         let (mut above, mut below) = (false, false);
-        for x in self.points {
-            let s = dot6(&u, x) - b;
-            above |= s > self.side_tol;
-            below |= s < -self.side_tol;
+        for d in &self.diffs {
+            let s = dot6(&u, d);
+            above |= s > tol;
+            below |= s < -tol;
             if above && below {
                 return;
             }
         }
+        u.iter_mut().for_each(|x| *x /= norm);
+        let b = dot6(&u, &self.points[first]);
         let (u, b) = match (above, below) {
             (false, false) => {
                 self.outside = true; // all points on one hyperplane: W is flat
@@ -318,7 +332,7 @@ impl FacetSearch<'_> {
 
 /// The facet of conv(`points`) nearest to the origin, if the origin is strictly inside the
 /// (full-dimensional) hull.
-fn nearest_facet(points: &[Wrench]) -> Option<Facet> {
+fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<Facet> {
     let scale = points.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
     if !(scale.is_finite() && scale > 0.0) || points.iter().flatten().any(|x| !x.is_finite()) {
         return None;
@@ -327,13 +341,17 @@ fn nearest_facet(points: &[Wrench]) -> Option<Facet> {
         points,
         rank_tol: RANK_REL_TOL * scale,
         side_tol: SIDE_REL_TOL * scale,
+        diffs: [[0.0; 6]; PRIMITIVE_WRENCHES],
         rows: [[0.0; 6]; 5],
         pivots: [usize::MAX; 5],
         nearest: None,
         outside: false,
     };
     for first in 0..points.len() {
-        search.extend(first, 0, first + 1);
+        for (d, x) in search.diffs.iter_mut().zip(points) {
+            *d = std::array::from_fn(|j| x[j] - points[first][j]);
+        }
+        search.extend(first, 0, first + 1, 0);
     }
     if search.outside {
         None
