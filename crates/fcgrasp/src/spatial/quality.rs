@@ -74,9 +74,10 @@
 //! through each affinely independent subset, keeps it if all 16 wrenches lie on one side of it
 //! (tolerance 10⁻⁹ × the largest wrench norm), orients it, and returns the smallest offset of
 //! the origin — or 0 as soon as a supporting hyperplane has the origin on or outside it, or
-//! when all wrenches lie on one hyperplane. Measured: about 0.3 ms per call in release on the
-//! development machine (`cargo test --release -p fcgrasp --lib spatial::quality::tests::timing
-//! -- --nocapture`; the test prints, it does not assert).
+//! when all wrenches lie on one hyperplane. Measured: about 1.1 ms per call in release (best of
+//! 5 rounds over 200 random force-closure pairs, on the shared 2-core development machine at
+//! load ≈ 3.7): `cargo test --release -p fcgrasp --lib spatial::quality::tests::timing --
+//! --nocapture` (the test prints, it does not assert on time).
 //!
 //! [`epsilon_upper_bound`] is the minimum of h(**u**) over 32 fixed directions adapted to the
 //! grasp axis and to the coordinate axes (plus a relative rounding margin): cheap, and never
@@ -119,6 +120,18 @@ const SIDE_REL_TOL: f64 = 1e-9;
 
 /// All four measures of the contact pair; torques about `centroid` scaled by the length
 /// `length` (> 0).
+///
+/// ```
+/// use fcgrasp::spatial::quality::{spatial_quality, SoftContact};
+/// use fcgrasp::GraspKind;
+/// use glam::DVec3;
+///
+/// // Squeezing the cube [−1, 1]³ across its x faces: ε = min(γ/√3, μ/√(μ² + 8)).
+/// let side = |s: f64| SoftContact { point: s * DVec3::X, normal: s * DVec3::X, friction: 0.5, torsion: 0.5 };
+/// let q = spatial_quality(GraspKind::Squeeze, &side(1.0), &side(-1.0), DVec3::ZERO, 3f64.sqrt());
+/// assert_eq!((q.aperture, q.mu_required, q.axis_offset), (2.0, 0.0, 0.0));
+/// assert!((q.epsilon - 0.5 / 8.25f64.sqrt()).abs() < 1e-12);
+/// ```
 pub fn spatial_quality(
     kind: GraspKind,
     a: &SoftContact,
@@ -771,14 +784,19 @@ mod tests {
         let pairs: Vec<_> = (0..200)
             .map(|_| random_pair(&mut rng, (0.0, 0.65)))
             .collect();
-        let start = std::time::Instant::now();
-        let total: f64 = pairs
-            .iter()
-            .map(|(a, b, o, l)| epsilon_soft(a, b, *o, *l))
-            .sum();
-        let per_call = start.elapsed() / pairs.len() as u32;
+        // The least of five rounds: the machine is shared.
+        let mut per_call = std::time::Duration::MAX;
+        let mut total = 0.0;
+        for _ in 0..5 {
+            let start = std::time::Instant::now();
+            total = pairs
+                .iter()
+                .map(|(a, b, o, l)| epsilon_soft(a, b, *o, *l))
+                .sum::<f64>();
+            per_call = per_call.min(start.elapsed() / pairs.len() as u32);
+        }
         println!(
-            "epsilon_soft: {per_call:?} per call over {} pairs",
+            "epsilon_soft: {per_call:?} per call (best of 5 rounds over {} pairs)",
             pairs.len()
         );
         assert!(total > 0.0);
