@@ -8,7 +8,8 @@
 //! about the normal is bounded by |τₙ| ≤ γ·fₙ). With contacts **p** (contact `a`) and **q**
 //! (contact `b`), a squeeze pushes along **w** = **q** − **p** at **p** and along −**w** at **q**;
 //! an expand along **p** − **q** at **p** and **q** − **p** at **q**. Two soft-finger contacts are
-//! force-closure iff the segment **pq** lies strictly inside both friction cones (Theorem 3).
+//! force-closure iff the segment **pq** lies strictly inside both friction cones (Theorem 3; for
+//! the coupled torsion bound used here that holds exactly only in the coplanar case, see below).
 //!
 //! # The ε model
 //!
@@ -29,17 +30,18 @@
 //! measure does not depend on the grasp kind: a pair with μ < ∞ is force-closure for at most one
 //! kind.
 //!
-//! Relation to [`mu_required`] (both contacts at friction μ, γ > 0):
+//! Relation to [`mu_required`] (both contacts at friction μ, γ > 0 at one contact at least):
 //! * μ > `mu_required` ⇒ ε > 0. The pyramid's inscribed cone only guarantees this for
 //!   μ·cos(π/4) > `mu_required`, but **t**₁ below follows the axis, so a pyramid edge lies in
 //!   the axis's tangential direction and the axis is strictly inside both pyramids already for
-//!   μ > `mu_required`; with γ > 0 that is force closure.
+//!   μ > `mu_required`; with torsional friction that is force closure.
 //! * μ < `mu_required` ⇒ ε = 0 when the two normals, the axis and **o** are coplanar: the planar
 //!   separating wrench functional has its moment ⊥ both normals, so torsion cannot help.
 //!   Otherwise the coupled torsional moments |τₙ| ≤ γ·fₙ about two non-parallel normals can
 //!   balance a small moment (**p** − **q**) × **f** of an off-axis force, and ε may be slightly
 //!   positive just beyond the cones: Theorem 3's "only if" does not hold for this contact model
-//!   (found by the tests; 3 of 40 random pairs at μ = 0.999·`mu_required`).
+//!   (found by the tests and confirmed by the LP check: 3 of 40 random pairs have ε > 0 at
+//!   μ = 0.999·`mu_required`).
 //!
 //! With γ = 0 the two contacts cannot resist a moment about the line **pq** (every primitive
 //! force passes through the line), so W lies in a hyperplane through the origin and ε = 0.
@@ -775,6 +777,32 @@ mod tests {
         // 0.7·cos(π/4) ≈ 0.495 < 0.5 = mu_required, yet ε > 0: t₁ follows the axis, so a pyramid
         // edge lies in the axis's tangential direction and the pyramid is exact there.
         assert!(g.epsilon > 0.0);
+    }
+
+    #[test]
+    fn torsion_carries_slightly_beyond_the_cones() {
+        // Off the coplanar case, coupled torsion about two non-parallel normals balances the
+        // moment of a slightly off-axis force: ε > 0 at μ just below mu_required. The LP
+        // confirms the origin is interior; the Theorem 3 check says "not force-closure".
+        let mut rng = Rng(0x0bad_5eed_1234_4321);
+        let mut found = 0;
+        for _ in 0..300 {
+            let (mut a, mut b, o, l) = random_pair(&mut rng, (0.0, 1.5));
+            let m = [GraspKind::Squeeze, GraspKind::Expand]
+                .map(|k| (mu_required(k, a.point, a.normal, b.point, b.normal), k));
+            let (m, kind) = if m[0].0 < m[1].0 { m[0] } else { m[1] };
+            (a.friction, b.friction) = (0.999 * m, 0.999 * m);
+            let eps = epsilon_soft(&a, &b, o, l);
+            if eps > 1e-6 {
+                found += 1;
+                assert!(!crate::spatial::verify::is_force_closure(
+                    kind, a.point, a.normal, a.friction, b.point, b.normal, b.friction
+                ));
+                check_against_lp(&a, &b, o, l, &mut rng);
+                assert!(interior_margin(&soft_wrenches(&a, &b, o, l)) > 1e-9);
+            }
+        }
+        assert!(found >= 3, "{found}");
     }
 
     /// Prints the time per call; asserts only on the results.
