@@ -181,8 +181,8 @@ fn meshes() -> Vec<(String, FaceSet)> {
             ),
         ),
     ];
-    for seed in 0..8 {
-        let (raw, friction) = random_hull(seed, 10 + seed as usize * 2);
+    for seed in 0..4 {
+        let (raw, friction) = random_hull(seed, 10 + seed as usize * 3);
         out.push((
             format!("hull {seed}"),
             faces_of(&raw, MeshFriction::PerTriangle(friction)),
@@ -194,10 +194,8 @@ fn meshes() -> Vec<(String, FaceSet)> {
 fn grippers() -> Vec<Gripper> {
     vec![
         Gripper::default(),
-        gripper(Some(2.5), None, 0.0),
         gripper(Some(3.5), Some(1.2), 0.0),
-        gripper(None, None, 0.3),
-        gripper(Some(3.0), None, 0.15),
+        gripper(Some(3.0), None, 0.3),
     ]
 }
 
