@@ -45,6 +45,7 @@
 
 pub mod cone;
 pub mod convex;
+pub mod distance;
 pub mod face;
 pub mod face_pair;
 pub mod grasp;
