@@ -189,6 +189,8 @@ pub struct SegmentTriangleClosest {
     pub t: f64,
     /// The closest point of the triangle.
     pub on_triangle: DVec3,
+    /// Whether the segment meets the triangle, decided exactly.
+    pub meets: bool,
 }
 
 /// Distance between the segment [**p**, **q**] and the triangle `tri`, with closest points.
@@ -205,6 +207,7 @@ pub fn segment_triangle_closest(p: DVec3, q: DVec3, tri: [DVec3; 3]) -> SegmentT
             distance: x.distance(p),
             t: 0.0,
             on_triangle: x,
+            meets: false,
         }
     };
     let mut consider = |t: f64, on_triangle: DVec3| {
@@ -214,6 +217,7 @@ pub fn segment_triangle_closest(p: DVec3, q: DVec3, tri: [DVec3; 3]) -> SegmentT
                 distance,
                 t,
                 on_triangle,
+                meets: false,
             };
         }
     };
@@ -231,6 +235,7 @@ pub fn segment_triangle_closest(p: DVec3, q: DVec3, tri: [DVec3; 3]) -> SegmentT
             best.on_triangle = point_triangle_closest(p.lerp(q, t), tri);
         }
         best.distance = 0.0;
+        best.meets = true;
     }
     best
 }

@@ -1,1 +1,586 @@
-//! Whether sphere fingers can reach a grasp on a mesh (in progress).
+//! Whether sphere fingers can reach a grasp on a triangle mesh without hitting the object.
+//!
+//! The 3-D counterpart of [`planar::reach`](crate::planar::reach). Fingers are spheres of
+//! radius r ≥ 0. A finger touching a face at **c** has its centre at **E** = **c** + r**n**
+//! (**n** the face's *outward* unit normal, so **E** lies outside the material). Each sweep
+//! stops δ = 10⁻⁹·scale short of **E** along its direction, so that touching at the contact
+//! itself (also on a face edge or corner, where neighbouring triangles pass through **c**) is
+//! not a collision.
+//!
+//! * **Squeeze:** with **a** the unit push direction (from **c** towards the partner contact),
+//!   the finger closes along the grasp axis from the open position, half the opening A/2 from
+//!   the grasp midpoint **m**, to its contact: the centre sweeps **E** − s**a**,
+//!   s ∈ [δ, L + δ], L = max(0, A/2 − |**c** − **m**|). A is the gripper's max-aperture, or
+//!   twice the mesh's bounding-box diagonal when unset (so the fingers start clear of the
+//!   object). When **c** coincides with the partner, **a** = −**n**.
+//! * **Expand:** both fingers start together at the midpoint **m** of the contacts and move
+//!   apart: the centre sweeps from **m** towards **E** (direction −**n** when **E** = **m**, a
+//!   sweep of length δ).
+//!
+//! The approach is straight along these paths only. So a squeeze with a finger inside a cavity,
+//! or an expand whose axis midpoint lies in the material, is unreachable whatever r; a finger
+//! lowered into a slot along another direction is outside this model.
+//!
+//! The swept sphere collides with a triangle when the centre segment meets it (decided exactly,
+//! [`segment_meets_triangle`](crate::spatial::distance::segment_meets_triangle)) or passes
+//! within distance < r of it. Every triangle of the mesh is an obstacle, on every shell. A
+//! grasp is reachable when every sweep of [`grasp_sweeps`] is free: both fingers at the grasp
+//! point (the region midpoints), and each finger at both ends of its region with the partner at
+//! its midpoint.
+//!
+//! [`Obstacles`] keeps the triangles in a bounding-volume hierarchy (median split of triangle
+//! centroids along the longest axis, at most 4 triangles a leaf), built once per mesh; a sweep
+//! visits only the nodes whose box, grown by r, its segment crosses (slab test).
+
+use glam::DVec3;
+
+use crate::grasp::GraspKind;
+use crate::gripper::Gripper;
+use crate::spatial::distance::{point_triangle_closest, segment_triangle_closest};
+use crate::spatial::grasp::SpatialContact;
+use crate::spatial::mesh::TriangleMesh;
+
+/// What first blocks a finger's approach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialObstacle {
+    /// Which finger (0 or 1, as in `SpatialGrasp::contacts`).
+    pub finger: usize,
+    /// Index of the triangle hit, in the list given to [`Obstacles::new`] (for
+    /// [`Obstacles::from_mesh`], the mesh's triangle index).
+    pub triangle: usize,
+    /// The point of that triangle nearest the finger's path.
+    pub point: DVec3,
+}
+
+/// Verdict of the approach check.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SpatialReach {
+    Reachable,
+    Blocked(SpatialObstacle),
+}
+
+impl SpatialReach {
+    pub fn is_reachable(&self) -> bool {
+        matches!(self, SpatialReach::Reachable)
+    }
+}
+
+/// A straight sweep of a finger centre from `from` to `to`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialSweep {
+    pub finger: usize,
+    pub from: DVec3,
+    pub to: DVec3,
+}
+
+/// Most triangles in a leaf of the hierarchy.
+const LEAF_SIZE: usize = 4;
+
+/// A node of the bounding-volume hierarchy: a box and either a range of `order` (leaf,
+/// `count > 0`) or two children (`count == 0`: the left child follows the node, the right one
+/// is at `first`).
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    lo: DVec3,
+    hi: DVec3,
+    first: u32,
+    count: u32,
+}
+
+/// The triangles the fingers may hit, with a bounding-volume hierarchy over their bounding
+/// boxes built once.
+#[derive(Clone, Debug)]
+pub struct Obstacles {
+    triangles: Vec<[DVec3; 3]>,
+    scale: f64,
+    nodes: Vec<Node>,
+    /// Triangle indices in leaf order.
+    order: Vec<u32>,
+}
+
+fn triangle_box(t: &[DVec3; 3]) -> (DVec3, DVec3) {
+    (t[0].min(t[1]).min(t[2]), t[0].max(t[1]).max(t[2]))
+}
+
+/// Whether the segment [**p**, **q**] meets the box [**lo**, **hi**] (slab test; a zero
+/// component of **q** − **p** requires **p** inside that slab).
+fn segment_hits_box(p: DVec3, q: DVec3, lo: DVec3, hi: DVec3) -> bool {
+    let d = q - p;
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for k in 0..3 {
+        if d[k] == 0.0 {
+            if p[k] < lo[k] || p[k] > hi[k] {
+                return false;
+            }
+        } else {
+            let inv = 1.0 / d[k];
+            let (a, b) = ((lo[k] - p[k]) * inv, (hi[k] - p[k]) * inv);
+            let (a, b) = if a <= b { (a, b) } else { (b, a) };
+            t0 = t0.max(a);
+            t1 = t1.min(b);
+            if t0 > t1 {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+impl Obstacles {
+    /// Builds the hierarchy over `triangles`. `scale` is the object's length scale (the
+    /// bounding-box diagonal), which sets δ and the default opening.
+    pub fn new(triangles: Vec<[DVec3; 3]>, scale: f64) -> Obstacles {
+        let mut order: Vec<u32> = (0..triangles.len() as u32).collect();
+        let centroids: Vec<DVec3> = triangles
+            .iter()
+            .map(|t| (t[0] + t[1] + t[2]) / 3.0)
+            .collect();
+        let mut nodes = Vec::with_capacity(2 * triangles.len() / LEAF_SIZE + 1);
+        if !triangles.is_empty() {
+            build(&triangles, &centroids, &mut order, 0, &mut nodes);
+        }
+        Obstacles {
+            triangles,
+            scale,
+            nodes,
+            order,
+        }
+    }
+
+    /// All triangles of a mesh (every shell), indexed as in `mesh.triangles()`.
+    pub fn from_mesh(mesh: &TriangleMesh) -> Obstacles {
+        let triangles = (0..mesh.triangles().len())
+            .map(|t| mesh.corners(t))
+            .collect();
+        Obstacles::new(triangles, mesh.scale())
+    }
+
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    pub fn len(&self) -> usize {
+        self.triangles.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.triangles.is_empty()
+    }
+
+    pub fn triangles(&self) -> &[[DVec3; 3]] {
+        &self.triangles
+    }
+
+    /// The triangle a sphere of radius `radius` whose centre follows `sweep` meets first
+    /// (smallest parameter along the sweep at which it comes within `radius`; ties by triangle
+    /// index), if any.
+    pub fn sweep_obstacle(&self, sweep: &SpatialSweep, radius: f64) -> Option<SpatialObstacle> {
+        let (p, q) = (sweep.from, sweep.to);
+        let grow = DVec3::splat(radius);
+        let mut best: Option<(f64, usize, DVec3)> = None;
+        let mut stack = Vec::with_capacity(64);
+        if !self.nodes.is_empty() {
+            stack.push(0usize);
+        }
+        while let Some(i) = stack.pop() {
+            let node = self.nodes[i];
+            if !segment_hits_box(p, q, node.lo - grow, node.hi + grow) {
+                continue;
+            }
+            if node.count == 0 {
+                stack.push(node.first as usize);
+                stack.push(i + 1);
+                continue;
+            }
+            let range = node.first as usize..(node.first + node.count) as usize;
+            for &t in &self.order[range] {
+                let t = t as usize;
+                let tri = self.triangles[t];
+                let (lo, hi) = triangle_box(&tri);
+                if !segment_hits_box(p, q, lo - grow, hi + grow) {
+                    continue;
+                }
+                let c = segment_triangle_closest(p, q, tri);
+                let hit = if radius > 0.0 {
+                    c.distance < radius
+                } else {
+                    c.meets
+                };
+                if !hit {
+                    continue;
+                }
+                let entry = entry_parameter(p, q, tri, radius, c.t);
+                if best.is_none_or(|(bt, bi, _)| (entry, t) < (bt, bi)) {
+                    best = Some((entry, t, c.on_triangle));
+                }
+            }
+        }
+        best.map(|(_, triangle, point)| SpatialObstacle {
+            finger: sweep.finger,
+            triangle,
+            point,
+        })
+    }
+}
+
+/// The first parameter in [0, t_hit] at which the point **p** + t(**q** − **p**) comes within
+/// `radius` of the triangle, given that it does at t_hit. The distance to a convex set is convex
+/// along a line, so it decreases on [0, t_hit] and bisection finds the entry.
+fn entry_parameter(p: DVec3, q: DVec3, tri: [DVec3; 3], radius: f64, t_hit: f64) -> f64 {
+    let within = |t: f64| {
+        let x = p.lerp(q, t);
+        point_triangle_closest(x, tri).distance(x) < radius
+    };
+    if radius == 0.0 || within(0.0) {
+        return if radius == 0.0 { t_hit } else { 0.0 };
+    }
+    let (mut lo, mut hi) = (0.0, t_hit);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if within(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// Builds the subtree over `order` (whose first element has index `offset` in the full
+/// order) and returns its node index.
+fn build(
+    triangles: &[[DVec3; 3]],
+    centroids: &[DVec3],
+    order: &mut [u32],
+    offset: usize,
+    nodes: &mut Vec<Node>,
+) -> usize {
+    let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+    let (mut clo, mut chi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
+    for &t in order.iter() {
+        let (a, b) = triangle_box(&triangles[t as usize]);
+        lo = lo.min(a);
+        hi = hi.max(b);
+        clo = clo.min(centroids[t as usize]);
+        chi = chi.max(centroids[t as usize]);
+    }
+    let index = nodes.len();
+    nodes.push(Node {
+        lo,
+        hi,
+        first: offset as u32,
+        count: order.len() as u32,
+    });
+    let extent = chi - clo;
+    if order.len() <= LEAF_SIZE || extent.max_element() == 0.0 {
+        return index;
+    }
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    let half = order.len() / 2;
+    order.select_nth_unstable_by(half, |&a, &b| {
+        centroids[a as usize][axis].total_cmp(&centroids[b as usize][axis])
+    });
+    let (left, right) = order.split_at_mut(half);
+    build(triangles, centroids, left, offset, nodes);
+    let right_index = build(triangles, centroids, right, offset + half, nodes);
+    nodes[index].first = right_index as u32;
+    nodes[index].count = 0;
+    index
+}
+
+/// The centre path of finger `finger` touching the face with outward unit normal `normal` at
+/// `c`, with the partner contact at `partner`. `scale` sets δ = 10⁻⁹·scale and the default
+/// opening 2·scale.
+pub fn finger_sweep(
+    scale: f64,
+    gripper: &Gripper,
+    kind: GraspKind,
+    finger: usize,
+    normal: DVec3,
+    c: DVec3,
+    partner: DVec3,
+) -> SpatialSweep {
+    let lift = 1e-9 * scale;
+    let end = c + gripper.finger_radius * normal;
+    let mid = (c + partner) * 0.5;
+    let (from, dir) = match kind {
+        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(-normal)),
+        GraspKind::Squeeze => {
+            let axis = partner - c;
+            let a = axis.try_normalize().unwrap_or(-normal);
+            let open = gripper.max_aperture.unwrap_or(2.0 * scale);
+            let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
+            (end - (travel + lift) * a, a)
+        }
+    };
+    // Stop a hair (δ) short of the contact along the path, so that touching there, also on an
+    // edge or corner where neighbouring triangles pass through the contact, is not a collision.
+    SpatialSweep {
+        finger,
+        from,
+        to: end - lift * dir,
+    }
+}
+
+/// The 6 sweeps checked for a grasp: both fingers at the region midpoints, then finger 0 at
+/// both ends of its region (partner at its midpoint), then finger 1 likewise.
+pub fn grasp_sweeps(
+    scale: f64,
+    gripper: &Gripper,
+    kind: GraspKind,
+    contacts: &[SpatialContact; 2],
+) -> Vec<SpatialSweep> {
+    let m = [contacts[0].point(), contacts[1].point()];
+    let sweep = |finger: usize, c: DVec3| {
+        finger_sweep(
+            scale,
+            gripper,
+            kind,
+            finger,
+            contacts[finger].normal,
+            c,
+            m[1 - finger],
+        )
+    };
+    let mut out = vec![sweep(0, m[0]), sweep(1, m[1])];
+    for finger in 0..2 {
+        for c in contacts[finger].region {
+            out.push(sweep(finger, c));
+        }
+    }
+    out
+}
+
+/// Checks the sweeps of [`grasp_sweeps`] in order against every triangle of `obstacles`.
+/// Reports the obstacle met first along the first blocked sweep (ties by triangle index).
+pub fn check_spatial_reach(
+    obstacles: &Obstacles,
+    gripper: &Gripper,
+    kind: GraspKind,
+    contacts: &[SpatialContact; 2],
+) -> SpatialReach {
+    for sweep in grasp_sweeps(obstacles.scale(), gripper, kind, contacts) {
+        if let Some(obstacle) = obstacles.sweep_obstacle(&sweep, gripper.finger_radius) {
+            return SpatialReach::Blocked(obstacle);
+        }
+    }
+    SpatialReach::Reachable
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::shapes::{cuboid, scan_like_sphere};
+    use crate::spatial::{plan_faces, FaceOptions, FaceSet, MeshOptions, SpatialPlanOptions};
+
+    fn mesh_of(raw: crate::spatial::shapes::RawMesh) -> TriangleMesh {
+        TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).unwrap()
+    }
+
+    fn gripper(r: f64) -> Gripper {
+        Gripper {
+            finger_radius: r,
+            ..Gripper::default()
+        }
+    }
+
+    #[test]
+    fn point_and_sphere_fingers_reach_a_cube_from_outside() {
+        let mesh = mesh_of(cuboid(DVec3::ONE));
+        let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        let obstacles = Obstacles::from_mesh(&mesh);
+        assert_eq!(obstacles.len(), 12);
+        let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+        assert_eq!(plan.grasps.len(), 3);
+        for g in &plan.grasps {
+            for r in [0.0, 0.05, 0.3, 2.0] {
+                assert_eq!(
+                    check_spatial_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
+                    SpatialReach::Reachable,
+                    "r = {r}"
+                );
+            }
+        }
+    }
+
+    fn contact(region: [DVec3; 2], normal: DVec3) -> SpatialContact {
+        SpatialContact {
+            shell: 0,
+            face: 0,
+            piece: 0,
+            triangles: vec![],
+            region,
+            normal,
+            friction: 0.5,
+        }
+    }
+
+    #[test]
+    fn touching_at_a_cube_corner_is_allowed() {
+        let obstacles = Obstacles::from_mesh(&mesh_of(cuboid(DVec3::ONE)));
+        // Bottom face to top face, regions ending on the corners (0, 0, 0) and (1, 1, 1).
+        let contacts = [
+            contact([DVec3::ZERO, DVec3::new(0.5, 0.5, 0.0)], DVec3::NEG_Z),
+            contact([DVec3::new(0.5, 0.5, 1.0), DVec3::ONE], DVec3::Z),
+        ];
+        for r in [0.0, 0.1, 0.5] {
+            assert_eq!(
+                check_spatial_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
+                SpatialReach::Reachable,
+                "r = {r}"
+            );
+        }
+    }
+
+    #[test]
+    fn point_fingers_may_touch_a_hole_edge_spheres_may_not() {
+        // Expand in the square through hole [−½, ½]² × [0, 1] of a frame: opposite hole walls,
+        // regions ending on the hole's vertical edge x = −½, y = −½ (a concave edge).
+        let sq = |h: f64| [[-h, -h], [h, -h], [h, h], [-h, h]].map(|[x, y]| glam::DVec2::new(x, y));
+        let mesh = mesh_of(crate::spatial::shapes::extrude_frame(
+            &sq(2.0),
+            &sq(0.5),
+            1.0,
+        ));
+        let obstacles = Obstacles::from_mesh(&mesh);
+        let contacts = [
+            contact(
+                [DVec3::new(-0.5, -0.5, 0.5), DVec3::new(-0.5, 0.0, 0.5)],
+                DVec3::X,
+            ),
+            contact(
+                [DVec3::new(0.5, -0.5, 0.5), DVec3::new(0.5, 0.0, 0.5)],
+                DVec3::NEG_X,
+            ),
+        ];
+        let check =
+            |r: f64| check_spatial_reach(&obstacles, &gripper(r), GraspKind::Expand, &contacts);
+        assert_eq!(check(0.0), SpatialReach::Reachable);
+        match check(0.1) {
+            SpatialReach::Blocked(o) => {
+                assert_eq!(o.finger, 0);
+                // On the hole wall y = −½, next to the corner.
+                let t = obstacles.triangles()[o.triangle];
+                assert!(t.iter().all(|p| p.y == -0.5), "{t:?}");
+                assert!(o.point.distance(DVec3::new(-0.5, -0.5, 0.5)) < 0.1 + 1e-7, "{o:?}");
+            }
+            SpatialReach::Reachable => {
+                panic!("a sphere in the concave corner overlaps the side wall")
+            }
+        }
+        // Squeeze with the fingers in the hole: from outside along the axis, through material.
+        let squeeze = check_spatial_reach(&obstacles, &gripper(0.0), GraspKind::Squeeze, &contacts);
+        assert!(!squeeze.is_reachable());
+    }
+
+    #[test]
+    fn zero_length_expand_sweep() {
+        // E = m: contacts 2r apart facing each other, finger radius r.
+        let r = 0.25;
+        let contacts = [
+            contact([DVec3::new(0.0, 0.0, 0.0); 2], DVec3::X),
+            contact([DVec3::new(0.5, 0.0, 0.0); 2], DVec3::NEG_X),
+        ];
+        let s = grasp_sweeps(1.0, &gripper(r), GraspKind::Expand, &contacts);
+        assert!(s[0].from.distance(DVec3::new(0.25, 0.0, 0.0)) < 1e-15);
+        // A sweep of length δ, away from the finger's own face.
+        assert!((s[0].from.distance(s[0].to) - 1e-9).abs() < 1e-15);
+        assert!(s[0].to.x > s[0].from.x && s[1].to.x < s[1].from.x);
+        let wall = |x: f64| {
+            [
+                [
+                    DVec3::new(x, -1.0, -1.0),
+                    DVec3::new(x, 1.0, -1.0),
+                    DVec3::new(x, 1.0, 1.0),
+                ],
+                [
+                    DVec3::new(x, -1.0, -1.0),
+                    DVec3::new(x, 1.0, 1.0),
+                    DVec3::new(x, -1.0, 1.0),
+                ],
+            ]
+        };
+        // Finger 0's own wall alone does not block its zero-length sweep, however it is
+        // rounded: the sweep leaves the wall.
+        let own = Obstacles::new(wall(0.0).to_vec(), 1.0);
+        assert_eq!(own.sweep_obstacle(&s[0], r), None);
+        assert_eq!(own.sweep_obstacle(&s[2], r), None);
+        // Both walls: the sphere fits a gap wider than 2r; an exact fit counts as blocked (each
+        // finger stops δ off its own wall, so δ inside the other's reach).
+        let mut tris = wall(0.0).to_vec();
+        tris.extend(wall(0.5));
+        let both = Obstacles::new(tris, 1.0);
+        let verdict =
+            |r: f64| check_spatial_reach(&both, &gripper(r), GraspKind::Expand, &contacts);
+        assert!(verdict(0.0).is_reachable());
+        assert!(verdict(0.2499).is_reachable());
+        match verdict(0.25) {
+            SpatialReach::Blocked(o) => {
+                assert_eq!(o.finger, 0);
+                assert!(o.triangle >= 2, "the partner's wall");
+            }
+            SpatialReach::Reachable => panic!("exact fit"),
+        }
+        assert!(!verdict(0.26).is_reachable());
+    }
+
+    #[test]
+    fn hierarchy_agrees_with_a_linear_scan() {
+        let mesh = mesh_of(scan_like_sphere(1.0, 20, 30, 0.05, 0.3, 3));
+        let obstacles = Obstacles::from_mesh(&mesh);
+        let mut s = 0x2545F4914F6CDD1Du64;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut hits = 0;
+        for k in 0..300 {
+            let p = 1.5 * DVec3::new(rnd(), rnd(), rnd());
+            let q = p + 0.6 * DVec3::new(rnd(), rnd(), rnd());
+            let r = [0.0, 0.01, 0.1][k % 3];
+            let sweep = SpatialSweep {
+                finger: 0,
+                from: p,
+                to: q,
+            };
+            let found = obstacles.sweep_obstacle(&sweep, r);
+            let linear = obstacles
+                .triangles()
+                .iter()
+                .enumerate()
+                .filter(|(_, t)| {
+                    let c = segment_triangle_closest(p, q, **t);
+                    if r > 0.0 {
+                        c.distance < r
+                    } else {
+                        c.meets
+                    }
+                })
+                .map(|(i, t)| {
+                    (
+                        entry_parameter(p, q, *t, r, segment_triangle_closest(p, q, *t).t),
+                        i,
+                    )
+                })
+                .min_by(|a, b| a.partial_cmp(b).unwrap());
+            assert_eq!(
+                found.map(|o| o.triangle),
+                linear.map(|(_, i)| i),
+                "sweep {k}"
+            );
+            hits += found.is_some() as usize;
+        }
+        assert!(hits > 50 && hits < 280, "{hits}");
+    }
+}
