@@ -23,7 +23,9 @@
 //!
 //! The swept sphere collides with a triangle when the centre segment meets it (decided exactly,
 //! [`segment_meets_triangle`](crate::spatial::distance::segment_meets_triangle)) or passes
-//! within distance < r of it. Every triangle of the mesh is an obstacle, on every shell. A
+//! within distance < r of it. Every triangle of the mesh is an obstacle, on every shell. (Where
+//! a face is planar only within the merge tolerance, its contact points are first moved onto
+//! the actual surface, see [`check_spatial_reach`].) A
 //! grasp is reachable when every sweep of [`grasp_sweeps`] is free: both fingers at the grasp
 //! point (the region midpoints), and each finger at both ends of its region with the partner at
 //! its midpoint.
@@ -221,6 +223,22 @@ impl Obstacles {
             point,
         })
     }
+
+    /// How far the triangles of a contact's face ([`SpatialContact::triangles`], indices into
+    /// this list) rise above the fitted plane its region lies on: ε = max(0, max over their
+    /// corners **v** of (**v** − **c**)·**n**), **c** the region midpoint. Zero for an exactly
+    /// planar face; at most the face merge's tolerance (`FaceOptions::coplanar_rel`·scale).
+    /// Out-of-range indices are ignored.
+    pub fn face_rise(&self, contact: &SpatialContact) -> f64 {
+        let origin = contact.point();
+        contact
+            .triangles
+            .iter()
+            .filter_map(|&t| self.triangles.get(t))
+            .flatten()
+            .map(|v| contact.normal.dot(*v - origin))
+            .fold(0.0, f64::max)
+    }
 }
 
 /// The first parameter in [0, t_hit] at which the point **p** + t(**q** − **p**) comes within
@@ -339,15 +357,27 @@ pub fn grasp_sweeps(
     kind: GraspKind,
     contacts: &[SpatialContact; 2],
 ) -> Vec<SpatialSweep> {
+    lifted_sweeps(scale, gripper, kind, contacts, [0.0, 0.0])
+}
+
+/// [`grasp_sweeps`] with finger k's contact points moved by `lift[k]` along its normal.
+fn lifted_sweeps(
+    scale: f64,
+    gripper: &Gripper,
+    kind: GraspKind,
+    contacts: &[SpatialContact; 2],
+    lift: [f64; 2],
+) -> Vec<SpatialSweep> {
     let m = [contacts[0].point(), contacts[1].point()];
     let sweep = |finger: usize, c: DVec3| {
+        let n = contacts[finger].normal;
         finger_sweep(
             scale,
             gripper,
             kind,
             finger,
-            contacts[finger].normal,
-            c,
+            n,
+            c + lift[finger] * n,
             m[1 - finger],
         )
     };
@@ -362,13 +392,24 @@ pub fn grasp_sweeps(
 
 /// Checks the sweeps of [`grasp_sweeps`] in order against every triangle of `obstacles`.
 /// Reports the obstacle met first along the first blocked sweep (ties by triangle index).
+///
+/// A contact's face is planar only up to the face merge's tolerance, and its region lies on
+/// the fitted plane, which the face's triangles (and so the edges it shares with its
+/// neighbours) may rise above by ε ([`Obstacles::face_rise`]). Each finger's contact points
+/// are therefore first moved ε along the normal onto the actual surface, so that a finger
+/// touching the face is not taken to collide with it or with a neighbour at the region's end.
+/// For an exactly planar face (ε = 0) the sweeps are those of [`grasp_sweeps`].
 pub fn check_spatial_reach(
     obstacles: &Obstacles,
     gripper: &Gripper,
     kind: GraspKind,
     contacts: &[SpatialContact; 2],
 ) -> SpatialReach {
-    for sweep in grasp_sweeps(obstacles.scale(), gripper, kind, contacts) {
+    let lift = [
+        obstacles.face_rise(&contacts[0]),
+        obstacles.face_rise(&contacts[1]),
+    ];
+    for sweep in lifted_sweeps(obstacles.scale(), gripper, kind, contacts, lift) {
         if let Some(obstacle) = obstacles.sweep_obstacle(&sweep, gripper.finger_radius) {
             return SpatialReach::Blocked(obstacle);
         }
@@ -471,7 +512,10 @@ mod tests {
                 // On the hole wall y = −½, next to the corner.
                 let t = obstacles.triangles()[o.triangle];
                 assert!(t.iter().all(|p| p.y == -0.5), "{t:?}");
-                assert!(o.point.distance(DVec3::new(-0.5, -0.5, 0.5)) < 0.1 + 1e-7, "{o:?}");
+                assert!(
+                    o.point.distance(DVec3::new(-0.5, -0.5, 0.5)) < 0.1 + 1e-7,
+                    "{o:?}"
+                );
             }
             SpatialReach::Reachable => {
                 panic!("a sphere in the concave corner overlaps the side wall")
