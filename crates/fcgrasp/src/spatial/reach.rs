@@ -578,6 +578,71 @@ mod tests {
     }
 
     #[test]
+    fn fingers_touch_a_face_that_is_planar_only_within_the_merge_tolerance() {
+        // A unit cube with the top corner (1, 1, 1) raised by 10⁻⁸ (below the coplanar merge
+        // tolerance 10⁻⁶·√3): the top face is one fitted face, its triangles rise above the
+        // fitted plane by up to about 10⁻⁸, far more than δ = 1.7·10⁻⁹.
+        let (mut p, t) = cuboid(DVec3::ONE);
+        p[7].z += 1e-8;
+        let mesh = mesh_of((p, t));
+        let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        let obstacles = Obstacles::from_mesh(&mesh);
+        let grasps = plan_faces(&faces, &SpatialPlanOptions::default()).grasps;
+        let top: Vec<_> = grasps
+            .iter()
+            .filter(|g| g.contacts.iter().any(|c| c.normal.z > 0.99))
+            .collect();
+        assert_eq!(top.len(), 1);
+        let g = top[0];
+        let k = if g.contacts[0].normal.z > 0.99 { 0 } else { 1 };
+        let rise = obstacles.face_rise(&g.contacts[k]);
+        assert!(rise > 1e-9 && rise < 1.1e-8, "{rise}");
+        assert_eq!(obstacles.face_rise(&g.contacts[1 - k]), 0.0);
+        for r in [0.0, 0.1, 0.5] {
+            assert_eq!(
+                check_spatial_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
+                SpatialReach::Reachable,
+                "r = {r}"
+            );
+        }
+        // A region on the plane z = 1, ending just short of the raised corner, where the top
+        // face is 0.99·10⁻⁸ above it: reachable after the lift (by the rise, 10⁻⁸); the raw
+        // sweep to that end crosses the top face.
+        let top_tris: Vec<usize> = (0..12).filter(|&t| mesh.normal(t).z > 0.99).collect();
+        let top = SpatialContact {
+            triangles: top_tris.clone(),
+            ..contact(
+                [DVec3::new(0.5, 0.5, 1.0), DVec3::new(0.99, 0.99, 1.0)],
+                DVec3::Z,
+            )
+        };
+        let bottom = contact(
+            [DVec3::new(0.5, 0.5, 0.0), DVec3::new(0.6, 0.6, 0.0)],
+            DVec3::NEG_Z,
+        );
+        let contacts = [bottom, top];
+        assert!((obstacles.face_rise(&contacts[1]) - 1e-8).abs() < 1e-15);
+        for r in [0.0, 0.1] {
+            assert_eq!(
+                check_spatial_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
+                SpatialReach::Reachable,
+                "r = {r}"
+            );
+            let raw = grasp_sweeps(
+                obstacles.scale(),
+                &gripper(r),
+                GraspKind::Squeeze,
+                &contacts,
+            );
+            let hit = obstacles
+                .sweep_obstacle(&raw[5], r)
+                .expect("raw sweep to the region end");
+            assert_eq!(hit.finger, 1);
+            assert!(top_tris.contains(&hit.triangle));
+        }
+    }
+
+    #[test]
     fn hierarchy_agrees_with_a_linear_scan() {
         let mesh = mesh_of(scan_like_sphere(1.0, 20, 30, 0.05, 0.3, 3));
         let obstacles = Obstacles::from_mesh(&mesh);
