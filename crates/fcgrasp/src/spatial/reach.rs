@@ -382,8 +382,8 @@ fn lifted_sweeps(
         )
     };
     let mut out = vec![sweep(0, m[0]), sweep(1, m[1])];
-    for finger in 0..2 {
-        for c in contacts[finger].region {
+    for (finger, contact) in contacts.iter().enumerate() {
+        for c in contact.region {
             out.push(sweep(finger, c));
         }
     }
