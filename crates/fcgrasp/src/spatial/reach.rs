@@ -33,6 +33,30 @@
 //! [`Obstacles`] keeps the triangles in a bounding-volume hierarchy (median split of triangle
 //! centroids along the longest axis, at most 4 triangles a leaf), built once per mesh; a sweep
 //! visits only the nodes whose box, grown by r, its segment crosses (slab test).
+//!
+//! Cost on a 50,000-triangle sphere, `cargo run --release -p fcgrasp --example
+//! spatial_reach_cost` (2 shared cores, top 10 grasps, default opening, so the squeeze sweeps
+//! are about 2.5 long): hierarchy built in 16–34 ms; one check (6 sweeps) takes 4–5 µs with
+//! point fingers and 8–33 µs with r = 0.01–0.05 on the regular (convex) UV sphere, where every
+//! grasp is reachable; 7–70 µs on the scan-like sphere (`shapes::scan_like_sphere(1, 126, 200,
+//! 0.002, 0.3, 42)`), where sphere fingers are blocked by its slightly concave edges.
+//!
+//! ```
+//! use fcgrasp::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
+//! use fcgrasp::spatial::{shapes, plan_faces, FaceOptions, FaceSet, MeshOptions, SpatialPlanOptions, TriangleMesh};
+//! use fcgrasp::Gripper;
+//! use glam::DVec3;
+//!
+//! let (positions, triangles) = shapes::cuboid(DVec3::ONE);
+//! let mesh = TriangleMesh::try_new(positions, triangles, MeshOptions::default())?;
+//! let faces = FaceSet::build(&mesh, &FaceOptions::default())?;
+//! let grasp = &plan_faces(&faces, &SpatialPlanOptions::default()).grasps[0];
+//! let obstacles = Obstacles::from_mesh(&mesh); // once per mesh
+//! let fingers = Gripper { finger_radius: 0.1, ..Gripper::default() };
+//! // Opposite faces of a cube, squeezed from outside: free.
+//! assert_eq!(check_spatial_reach(&obstacles, &fingers, grasp.kind, &grasp.contacts), SpatialReach::Reachable);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use glam::DVec3;
 
