@@ -6,7 +6,9 @@
 use fcgrasp::spatial::reach::{
     check_spatial_reach, grasp_sweeps, Obstacles, SpatialReach, SpatialSweep,
 };
-use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, extrude_frame, transform, RawMesh};
+use fcgrasp::spatial::shapes::{
+    convex_hull, cuboid, extrude, extrude_frame, noisy_sphere, transform, RawMesh,
+};
 use fcgrasp::spatial::{
     plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialContact, SpatialGrasp,
     SpatialPlanOptions, TriangleMesh,
@@ -46,8 +48,25 @@ fn fingers(r: f64) -> Gripper {
     }
 }
 
+/// `check_spatial_reach`, and for a blocked verdict the brute-force check that the reported
+/// triangle comes within r of a sweep of that finger (the faces here are exactly planar, so the
+/// checked sweeps are those of `grasp_sweeps`).
 fn reach(obstacles: &Obstacles, r: f64, g: &SpatialGrasp) -> SpatialReach {
-    check_spatial_reach(obstacles, &fingers(r), g.kind, &g.contacts)
+    let verdict = check_spatial_reach(obstacles, &fingers(r), g.kind, &g.contacts);
+    if let SpatialReach::Blocked(o) = verdict {
+        let tri = obstacles.triangles()[o.triangle];
+        let near = grasp_sweeps(obstacles.scale(), &fingers(r), g.kind, &g.contacts)
+            .iter()
+            .filter(|s| s.finger == o.finger)
+            .map(|s| sampled_clearance(s, tri))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            near < r + 1e-11 * obstacles.scale(),
+            "{o:?} is {near} from the paths, r = {r}"
+        );
+        assert!(point_triangle_distance(o.point, tri) < 1e-9 * obstacles.scale());
+    }
+    verdict
 }
 
 /// Distance from `p` to the triangle, independently of the library: the foot of the
@@ -461,6 +480,7 @@ fn every_sweep_agrees_with_a_sampled_reference() {
         ("frame".into(), extrude_frame(&sq(2.0), &sq(0.5), 1.0)),
         ("C prism".into(), c_prism(2.0)),
         ("U prism".into(), u_prism(1.0)),
+        ("noisy sphere".into(), noisy_sphere(1.0, 7, 9, 0.05, 5)),
     ];
     for seed in 0..4u64 {
         let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
@@ -507,5 +527,38 @@ fn every_sweep_agrees_with_a_sampled_reference() {
             tally.close * 100 <= tally.sweeps,
             "{what}: too many undecided: {tally:?}"
         );
+    }
+}
+
+#[test]
+fn other_shells_are_obstacles_too() {
+    // Cube A = [0, 1]³ and cube B = [1.5, 2.5] × [0, 1]²: closing on A's x-faces from outside
+    // runs into B; A's other grasps are free.
+    let a = cuboid(DVec3::ONE);
+    let b = transform(&a, DMat3::IDENTITY, DVec3::new(1.5, 0.0, 0.0));
+    let mut positions = a.0.clone();
+    positions.extend(&b.0);
+    let mut triangles = a.1.clone();
+    triangles.extend(b.1.iter().map(|t| t.map(|i| i + 8)));
+    let (mesh, grasps) = mesh_and_grasps(&(positions, triangles), 0.5, 100);
+    assert_eq!(mesh.shells().len(), 2);
+    let obstacles = Obstacles::from_mesh(&mesh);
+    let on_a: Vec<_> = grasps
+        .iter()
+        .filter(|g| g.shell() == mesh.shell_of(0))
+        .collect();
+    assert_eq!(on_a.len(), 3);
+    for g in on_a {
+        let across_x = g.contacts[0].normal.x.abs() > 0.99;
+        for r in [0.0, 0.1] {
+            match reach(&obstacles, r, g) {
+                SpatialReach::Blocked(o) => {
+                    assert!(across_x, "r = {r}: {g:?} blocked by {o:?}");
+                    assert!(o.triangle >= 12, "blocked by cube B, not {o:?}");
+                    assert!(g.contacts[o.finger].point().x > 0.5, "the finger on x = 1");
+                }
+                SpatialReach::Reachable => assert!(!across_x, "r = {r}: {g:?} reached through B"),
+            }
+        }
     }
 }
