@@ -202,7 +202,15 @@ impl Obstacles {
     /// index), if any.
     pub fn sweep_obstacle(&self, sweep: &SpatialSweep, radius: f64) -> Option<SpatialObstacle> {
         let (p, q) = (sweep.from, sweep.to);
-        let grow = DVec3::splat(radius);
+        // Boxes are grown by r and a margin far above the rounding of the slab test (relative
+        // to the coordinates' magnitude), so that the prefilter never drops a triangle the
+        // exact test would count, touching ones included.
+        let magnitude = p.abs().max(q.abs()).max_element()
+            + self
+                .nodes
+                .first()
+                .map_or(0.0, |n| n.lo.abs().max(n.hi.abs()).max_element());
+        let grow = DVec3::splat(radius + 1e-12 * magnitude);
         let mut best: Option<(f64, usize, DVec3)> = None;
         let mut stack = Vec::with_capacity(64);
         if !self.nodes.is_empty() {
@@ -664,6 +672,35 @@ mod tests {
             assert_eq!(hit.finger, 1);
             assert!(top_tris.contains(&hit.triangle));
         }
+    }
+
+    #[test]
+    fn grazing_an_edge_counts_for_point_fingers() {
+        // The segment touches the unit cube only at the point (1, 0, ½) of its edge.
+        let obstacles = Obstacles::from_mesh(&mesh_of(cuboid(DVec3::ONE)));
+        let graze = SpatialSweep {
+            finger: 1,
+            from: DVec3::new(0.0, -1.0, 0.5),
+            to: DVec3::new(2.0, 1.0, 0.5),
+        };
+        let o = obstacles
+            .sweep_obstacle(&graze, 0.0)
+            .expect("touches the edge");
+        assert_eq!(o.finger, 1);
+        assert!(o.point.distance(DVec3::new(1.0, 0.0, 0.5)) < 1e-15, "{o:?}");
+        // Moved by 10⁻¹⁵ away from the edge: free for point fingers, not for r = 10⁻¹².
+        let off = SpatialSweep {
+            from: graze.from + DVec3::new(1e-15, -1e-15, 0.0),
+            to: graze.to + DVec3::new(1e-15, -1e-15, 0.0),
+            ..graze
+        };
+        assert_eq!(obstacles.sweep_obstacle(&off, 0.0), None);
+        assert!(obstacles.sweep_obstacle(&off, 1e-12).is_some());
+        // No triangles: nothing to hit.
+        let empty = Obstacles::new(vec![], 1.0);
+        assert!(empty.is_empty());
+        assert_eq!(empty.len(), 0);
+        assert_eq!(empty.sweep_obstacle(&graze, 1.0), None);
     }
 
     #[test]
