@@ -35,11 +35,16 @@
 //! visits only the nodes whose box, grown by r, its segment crosses (slab test).
 //!
 //! Cost on a 50,000-triangle sphere, `cargo run --release -p fcgrasp --example
-//! spatial_reach_cost` (2 shared cores, top 10 grasps, default opening, so the squeeze sweeps
-//! are about 2.5 long): hierarchy built in 16–34 ms; one check (6 sweeps) takes 4–5 µs with
-//! point fingers and 8–33 µs with r = 0.01–0.05 on the regular (convex) UV sphere, where every
-//! grasp is reachable; 7–70 µs on the scan-like sphere (`shapes::scan_like_sphere(1, 126, 200,
-//! 0.002, 0.3, 42)`), where sphere fingers are blocked by its slightly concave edges.
+//! spatial_reach_cost` (2 shared cores, top 10 grasps; ranges over two runs and over the default
+//! opening, where the squeeze sweeps are about 2.5 long, and an opening of 2.2):
+//!
+//! | mesh                                        | hierarchy | r = 0      | r = 0.01–0.05 |
+//! |---------------------------------------------|-----------|------------|---------------|
+//! | regular UV sphere (convex, all reachable)   | 8–16 ms   | 2.5–5 µs   | 6–33 µs       |
+//! | scan-like (`scan_like_sphere(1, 126, 200, 0.002, 0.3, 42)`) | 15–34 ms | 6–15 µs | 12–70 µs |
+//!
+//! per check (6 sweeps). On the scan-like sphere sphere fingers are blocked by its slightly
+//! concave edges, so those checks stop at the first blocked sweep.
 //!
 //! ```
 //! use fcgrasp::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
