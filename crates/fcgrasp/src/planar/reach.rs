@@ -79,7 +79,9 @@ pub fn finger_sweep(
     let end = c - gripper.finger_radius * e.normal();
     let mid = (c + partner) * 0.5;
     let (from, dir) = match kind {
-        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(-e.normal())),
+        // With E = m (the contacts exactly 2r apart) the path is empty: it still points the way
+        // the finger moves, towards its edge (+n, inward), so that the δ stop stays off the edge.
+        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(e.normal())),
         GraspKind::Squeeze => {
             let axis = partner - c;
             let a = axis.try_normalize().unwrap_or(e.normal());
@@ -229,5 +231,45 @@ mod tests {
             ..Gripper::default()
         };
         assert!(!check_reach(&plate, &disk, corner).is_reachable());
+    }
+
+    #[test]
+    fn fingers_exactly_as_wide_as_a_slot_touch_the_far_wall_not_their_own() {
+        // A hole 2 high: expand grasps across it have contacts 2 apart; with r = 1 both finger
+        // centres sit at the midpoint (an empty sweep). They overlap each other's walls by δ,
+        // never their own.
+        let plate = Polygon::try_from_arrays(
+            &[[0.0, 0.0], [10.0, 0.0], [10.0, 4.0], [0.0, 4.0]],
+            &[vec![[2.0, 1.0], [8.0, 1.0], [8.0, 3.0], [2.0, 3.0]]],
+            0.3,
+        )
+        .unwrap();
+        let opts = PlanOptions {
+            kinds: crate::planar::KindFilter::Expand,
+            ..PlanOptions::default()
+        };
+        let disk = Gripper {
+            finger_radius: 1.0,
+            ..Gripper::default()
+        };
+        let across = plan(&plate, &opts)
+            .grasps
+            .into_iter()
+            .find(|g| (g.points()[0] - g.points()[1]).length() == 2.0)
+            .expect("an expand grasp across the hole");
+        let Reach::Blocked(o) = check_reach(&plate, &disk, &across) else {
+            panic!("a slot exactly 2r wide blocks");
+        };
+        let own = across.contacts[o.finger].input_edge;
+        assert_ne!(
+            (o.ring, o.edge),
+            (across.contacts[o.finger].ring, own),
+            "{o:?}"
+        );
+        let thinner = Gripper {
+            finger_radius: 0.99,
+            ..Gripper::default()
+        };
+        assert_eq!(check_reach(&plate, &thinner, &across), Reach::Reachable);
     }
 }
