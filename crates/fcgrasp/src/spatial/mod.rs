@@ -21,7 +21,12 @@
 //!    planar solve is *exact* for them; see [`face_pair`] for what is exact and what is not.
 //! 4. [`plan_faces`]: exhaustive or pruned search (normal-sphere index, diameter bound against
 //!    the K-th best), deterministic ranking, every grasp re-checked by [`verify_spatial_grasp`].
-//! 5. Pictures: [`view_mesh`] / [`view_grasp`] (orthographic 2-D data for an SVG writer) and
+//! 5. The gripper ([`SpatialPlanOptions::gripper`]): regions trimmed to the aperture range
+//!    ([`crate::aperture`]), sphere fingers swept against the mesh's triangles ([`reach`]), the
+//!    quality measures of soft fingers ([`quality`]: μ required, Ferrari–Canny ε in six
+//!    dimensions, axis offset from the shell's volume centroid, [`mass`]), and exact top-K under
+//!    every [`Ranking`](crate::Ranking).
+//! 6. Pictures: [`view_mesh`] / [`view_grasp`] (orthographic 2-D data for an SVG writer) and
 //!    [`scene()`] (coloured triangles for a PLY writer).
 //!
 //! ```

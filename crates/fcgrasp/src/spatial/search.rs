@@ -43,8 +43,22 @@
 //! pieces are alike), so a diameter bound cannot tell them apart.
 //!
 //! Ranking (a total order, so the result does not depend on visiting order or thread count):
-//! larger smaller width, larger larger width, lower first piece, lower second piece, squeeze
-//! before expand. Every grasp is re-checked by [`verify_spatial_grasp`] before it is returned.
+//! the [`Ranking`] key first (nothing under `Width`; larger ε, smaller μ required or smaller axis
+//! offset otherwise), then larger smaller width, larger larger width, lower first piece, lower
+//! second piece, squeeze before expand. Every grasp is re-checked by [`verify_spatial_grasp`]
+//! before it is returned.
+//!
+//! # Gripper and other orders
+//!
+//! * Aperture limits: each solved pair's regions are scaled about their centres by
+//!   [`trim_factor`] (conservative, see [`crate::aperture`]). The trimmed widths are at most the
+//!   untrimmed ones, so the diameter bound and the width floor stay valid.
+//! * Non-width orders: the diameter bound says nothing about ε, μ or the offset, so every pair
+//!   the normal index admits is solved (Criterion 1 still prunes exactly). Under `Epsilon` the
+//!   exact ε (≈ 1 ms) is computed only when [`epsilon_upper_bound`] could still enter the top K;
+//!   a candidate whose bound ranks after the K-th best cannot (its ε is at most the bound).
+//! * `reachable_only`: the sphere sweeps ([`check_spatial_reach`]) run only for a candidate that
+//!   would enter the top K, so they cost ≈ K checks plus those displaced later.
 
 use std::cmp::Ordering;
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
@@ -61,7 +75,9 @@ use crate::spatial::face_pair::{solve_piece_pair, PairCounters, PieceGrasp};
 use crate::spatial::grasp::{SpatialContact, SpatialGrasp};
 use crate::spatial::mesh::TriangleMesh;
 use crate::spatial::normal_index::NormalIndex;
-use crate::spatial::quality::{epsilon_upper_bound, spatial_quality, SoftContact};
+use crate::spatial::quality::{
+    axis_offset, epsilon_soft, epsilon_upper_bound, mu_required, spatial_quality, SoftContact,
+};
 use crate::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
 use crate::spatial::verify::verify_spatial_grasp;
 
@@ -325,23 +341,27 @@ fn evaluate(
             grasp,
             score: 0.0,
         };
-        if options.rank == Ranking::Epsilon {
-            // Exact ε only for candidates whose cheap upper bound could still enter.
-            let shell = &faces.shells[pa.shell];
-            let [p, q] = ctx.soft_contacts(a, b, &grasp);
-            candidate.score = epsilon_upper_bound(&p, &q, shell.centroid, shell.max_radius);
-            if !top.accepts(&candidate) {
-                continue;
+        // Each order computes only its own key (ε is ≈ 1 ms, the others a few operations).
+        let shell = &faces.shells[pa.shell];
+        match options.rank {
+            Ranking::Width => {}
+            Ranking::Epsilon => {
+                // Exact ε only for candidates whose cheap upper bound could still enter.
+                let [p, q] = ctx.soft_contacts(a, b, &grasp);
+                candidate.score = epsilon_upper_bound(&p, &q, shell.centroid, shell.max_radius);
+                if !top.accepts(&candidate) {
+                    continue;
+                }
+                candidate.score = epsilon_soft(&p, &q, shell.centroid, shell.max_radius);
             }
-        }
-        if options.rank != Ranking::Width {
-            let q = ctx.quality(a, b, &grasp);
-            candidate.score = match options.rank {
-                Ranking::Width => 0.0,
-                Ranking::Epsilon => q.epsilon,
-                Ranking::MuRequired => -q.mu_required,
-                Ranking::AxisOffset => -q.axis_offset,
-            };
+            Ranking::MuRequired => {
+                let [p, q] = ctx.soft_contacts(a, b, &grasp);
+                candidate.score = -mu_required(grasp.kind, p.point, p.normal, q.point, q.normal);
+            }
+            Ranking::AxisOffset => {
+                let [p, q] = ctx.soft_contacts(a, b, &grasp);
+                candidate.score = -axis_offset(p.point, q.point, shell.centroid);
+            }
         }
         if !top.accepts(&candidate) {
             continue;

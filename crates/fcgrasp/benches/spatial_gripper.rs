@@ -1,0 +1,110 @@
+//! The gripper options on meshes: what aperture limits, sphere-finger reachability and the
+//! non-width rankings cost on scan-like spheres, pruned next to exhaustive in the same run (same
+//! grasps asserted), top 10, μ = 0.5.
+//!
+//! ```text
+//! cargo bench -p fcgrasp --bench spatial_gripper             # 2k and 5k triangles
+//! cargo bench -p fcgrasp --bench spatial_gripper -- --large  # also 50k (pruned only)
+//! ```
+//!
+//! The numbers are in `docs/BENCHMARKS.md`.
+
+use std::time::Instant;
+
+use fcgrasp::spatial::shapes::scan_like_sphere;
+use fcgrasp::spatial::{
+    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialPlanOptions, TriangleMesh,
+};
+use fcgrasp::{Gripper, Ranking, SearchMethod};
+
+fn faces(rings: usize, segments: usize) -> FaceSet {
+    let raw = scan_like_sphere(1.0, rings, segments, 0.002, 0.45, 42);
+    let mesh = TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).expect("closed mesh");
+    FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(0.5),
+            ..FaceOptions::default()
+        },
+    )
+    .expect("faces")
+}
+
+fn main() {
+    let large = std::env::args().any(|a| a == "--large");
+    let mut meshes = vec![
+        ("scan sphere 2k", 30, 35, true),
+        ("scan sphere 5k", 50, 51, true),
+    ];
+    if large {
+        meshes.push(("scan sphere 50k", 159, 158, false));
+    }
+    let grip = |max, r| Gripper::try_new(max, None, Some(r)).expect("valid");
+    let cases: [(&str, Ranking, Gripper, bool); 7] = [
+        ("width (default)", Ranking::Width, Gripper::default(), false),
+        (
+            "--max-aperture 1.9",
+            Ranking::Width,
+            grip(Some(1.9), 0.0),
+            false,
+        ),
+        (
+            "--finger-radius 0.02 --reachable-only",
+            Ranking::Width,
+            grip(None, 0.02),
+            true,
+        ),
+        ("--rank mu", Ranking::MuRequired, Gripper::default(), false),
+        (
+            "--rank offset",
+            Ranking::AxisOffset,
+            Gripper::default(),
+            false,
+        ),
+        (
+            "--rank epsilon",
+            Ranking::Epsilon,
+            Gripper::default(),
+            false,
+        ),
+        (
+            "--rank epsilon --max-aperture 1.9",
+            Ranking::Epsilon,
+            grip(Some(1.9), 0.0),
+            false,
+        ),
+    ];
+    for (label, rings, segments, exhaustive) in meshes {
+        let faces = faces(rings, segments);
+        println!(
+            "{label}: {} triangles, {} pieces",
+            faces.corners.len(),
+            faces.pieces.len()
+        );
+        for (name, rank, gripper, reachable_only) in cases {
+            let options = |method| SpatialPlanOptions {
+                method,
+                rank,
+                gripper,
+                reachable_only,
+                ..SpatialPlanOptions::default()
+            };
+            let t = Instant::now();
+            let pruned = plan_faces(&faces, &options(SearchMethod::Pruned));
+            let tp = t.elapsed().as_secs_f64();
+            let mut line = format!(
+                "  {name:<38} pruned {tp:8.3} s ({:>9} pairs, {} grasps)",
+                pruned.stats.pairs_evaluated,
+                pruned.grasps.len()
+            );
+            if exhaustive {
+                let t = Instant::now();
+                let full = plan_faces(&faces, &options(SearchMethod::Exhaustive));
+                let te = t.elapsed().as_secs_f64();
+                assert_eq!(full.grasps, pruned.grasps, "{label}, {name}");
+                line += &format!("   exhaustive {te:8.3} s   {:7.1}×", te / tp);
+            }
+            println!("{line}");
+        }
+    }
+}
