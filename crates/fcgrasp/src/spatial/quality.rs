@@ -70,16 +70,19 @@
 //!
 //! ## Computation
 //!
-//! [`epsilon_soft`] is exact up to rounding: it enumerates all C(16, 6) = 8008 six-subsets of
-//! the primitive wrenches depth-first, eliminating one row per level (a prefix whose differences
-//! are rank-deficient, relative tolerance 10⁻¹⁰, prunes its whole subtree), takes the hyperplane
-//! through each affinely independent subset, keeps it if all 16 wrenches lie on one side of it
-//! (tolerance 10⁻⁹ × the largest wrench norm), orients it, and returns the smallest offset of
-//! the origin — or 0 as soon as a supporting hyperplane has the origin on or outside it, or
-//! when all wrenches lie on one hyperplane. Measured: about 1.1 ms per call in release (best of
-//! 5 rounds over 200 random force-closure pairs, on the shared 2-core development machine at
-//! load ≈ 3.7): `cargo test --release -p fcgrasp --lib spatial::quality::tests::timing --
-//! --nocapture` (the test prints, it does not assert on time).
+//! [`epsilon_soft`] is exact up to rounding. Every facet of W is spanned by its active
+//! wrenches, so it is the hyperplane through six affinely independent ones; the torsion pairs
+//! **b** ± **t** of each pyramid edge cut the candidates from all C(16, 6) = 8,008 six-subsets to
+//! 406 (see `nearest_facet`: per contact the facet takes the +γ points, the −γ points, or both
+//! with **t** in the facet). Each candidate hyperplane is kept if all 16 wrenches lie on one side
+//! of it (tolerance 10⁻⁹ × the largest wrench norm) and oriented, and ε is the smallest offset
+//! of the origin — or 0 as soon as a supporting hyperplane has the origin on or outside it, or
+//! when all wrenches lie on one hyperplane. The enumeration of all 8,008 subsets (depth-first,
+//! one row eliminated per level) is kept in the tests as the reference, and agrees on 600
+//! random and symmetric pairs. Measured: about 0.08 ms per call in release (1.1 ms for all
+//! subsets; best of 5 rounds over 200 random force-closure pairs, on the shared 2-core
+//! development machine): `cargo test --release -p fcgrasp --lib spatial::quality::tests::timing
+//! -- --nocapture` (the test prints, it does not assert on time).
 //!
 //! [`epsilon_upper_bound`] is the minimum of h(**u**) over 32 fixed directions adapted to the
 //! grasp axis and to the coordinate axes (plus a relative rounding margin): cheap, and never
@@ -249,6 +252,7 @@ struct Facet {
 }
 
 /// State of the depth-first facet enumeration.
+#[cfg(test)]
 struct FacetSearch<'a> {
     points: &'a [Wrench; PRIMITIVE_WRENCHES],
     rank_tol: f64,
@@ -263,6 +267,7 @@ struct FacetSearch<'a> {
     outside: bool,
 }
 
+#[cfg(test)]
 impl FacetSearch<'_> {
     /// Extends the subset (first point `first`, `depth` rows so far, their pivot columns the
     /// bit set `used`) by points after `from`.
@@ -346,8 +351,10 @@ impl FacetSearch<'_> {
 }
 
 /// The facet of conv(`points`) nearest to the origin, if the origin is strictly inside the
-/// (full-dimensional) hull.
-fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<Facet> {
+/// (full-dimensional) hull: every one of the C(16, 6) = 8,008 six-point subsets (the reference
+/// of [`nearest_facet`] in the tests).
+#[cfg(test)]
+fn nearest_facet_brute_force(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<Facet> {
     let scale = points.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
     if !(scale.is_finite() && scale > 0.0) || points.iter().flatten().any(|x| !x.is_finite()) {
         return None;
@@ -375,13 +382,179 @@ fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<Facet> {
     }
 }
 
+/// The unit normal of the hyperplane spanned by five direction vectors, if they are
+/// independent (pivot above `rank_tol`): Gaussian elimination with the largest pivot of each row,
+/// then back-substitution with the free column set to 1.
+fn hyperplane_normal(mut rows: [Wrench; 5], rank_tol: f64) -> Option<Wrench> {
+    let mut pivots = [usize::MAX; 5];
+    let mut used = 0u32;
+    for k in 0..5 {
+        for i in 0..k {
+            let c = pivots[i];
+            let f = rows[k][c] / rows[i][c];
+            if f != 0.0 {
+                for j in 0..6 {
+                    rows[k][j] -= f * rows[i][j];
+                }
+            }
+            rows[k][c] = 0.0;
+        }
+        let (mut pivot, mut size) = (usize::MAX, 0.0);
+        for (c, x) in rows[k].iter().enumerate() {
+            if used & (1 << c) == 0 && x.abs() > size {
+                (pivot, size) = (c, x.abs());
+            }
+        }
+        if size <= rank_tol {
+            return None;
+        }
+        pivots[k] = pivot;
+        used |= 1 << pivot;
+    }
+    let free = (0..6).find(|c| used & (1 << c) == 0)?;
+    let mut u = [0.0; 6];
+    u[free] = 1.0;
+    for k in (0..5).rev() {
+        let (row, c) = (&rows[k], pivots[k]);
+        let s: f64 = (0..6).filter(|&j| j != c).map(|j| row[j] * u[j]).sum();
+        u[c] = -s / row[c];
+    }
+    let norm = dot6(&u, &u).sqrt();
+    (norm.is_finite() && norm > 0.0).then(|| u.map(|x| x / norm))
+}
+
+/// How a candidate facet meets the torsion pair **w** ± **t** of one contact's pyramid edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum TorsionSide {
+    /// **u**·**t** > 0: only the +γ points can lie on the facet.
+    Plus,
+    /// **u**·**t** < 0: only the −γ points.
+    Minus,
+    /// **u**·**t** = 0: the pairs lie on it together, and the facet contains the direction **t**.
+    Both,
+}
+
+/// The facet of conv(`points`) nearest to the origin, if the origin is strictly inside the
+/// (full-dimensional) hull, for the 16 primitive wrenches of [`soft_wrenches`].
+///
+/// **Structure used.** Contact c's eight wrenches are four base points **b**_{c,k} ± **t**_c, with
+/// **t**_c = (0, γ_c**n**_in,c / L) the torsion direction. On a facet with normal **u**:
+/// if **u**·**t**_c > 0 only the +γ points of c can be active, if < 0 only the −γ ones, and if
+/// = 0 they are active in pairs and the facet contains the direction **t**_c. A facet is
+/// spanned by its active points, so it is the hyperplane through 6 − |D| of the eight candidate
+/// points (each contact's four points on its side; the +γ ones for `Both`) that contains the
+/// directions D = {**t**_c : side `Both`}. Enumerating the sides (Plus, Minus, Both)² and the
+/// subsets gives 4·C(8, 6) + 4·C(8, 5) + C(8, 4) = 406 candidate hyperplanes instead of
+/// C(16, 6) = 8,008, each kept if every point lies on one side (tolerance 10⁻⁹ × the largest
+/// wrench norm), and the same nearest facet as the enumeration of all six-point subsets (tested
+/// against it).
+fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES], torsion: [Wrench; 2]) -> Option<Facet> {
+    let scale = points.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
+    if !(scale.is_finite() && scale > 0.0) || points.iter().flatten().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let rank_tol = RANK_REL_TOL * scale;
+    let side_tol = SIDE_REL_TOL * scale;
+    const ALL: [TorsionSide; 3] = [TorsionSide::Plus, TorsionSide::Minus, TorsionSide::Both];
+    let sides = |t: &Wrench| {
+        if dot6(t, t) > 0.0 {
+            &ALL[..]
+        } else {
+            &ALL[..1]
+        }
+    };
+    let mut nearest: Option<Facet> = None;
+    for &side_a in sides(&torsion[0]) {
+        for &side_b in sides(&torsion[1]) {
+            let mut candidates = [[0.0; 6]; 8];
+            let mut directions = [[0.0; 6]; 2];
+            let mut n_directions = 0;
+            for (c, side) in [side_a, side_b].into_iter().enumerate() {
+                let s = usize::from(side == TorsionSide::Minus);
+                for k in 0..4 {
+                    candidates[4 * c + k] = points[8 * c + 2 * k + s];
+                }
+                if side == TorsionSide::Both {
+                    directions[n_directions] = torsion[c];
+                    n_directions += 1;
+                }
+            }
+            let m = 6 - n_directions;
+            // Every m-subset of the eight candidates, as a bit mask.
+            for mask in 0u32..256 {
+                if mask.count_ones() as usize != m {
+                    continue;
+                }
+                let mut chosen = [0usize; 6];
+                let mut count = 0;
+                for i in 0..8 {
+                    if mask & (1 << i) != 0 {
+                        chosen[count] = i;
+                        count += 1;
+                    }
+                }
+                let first = &candidates[chosen[0]];
+                let mut rows = [[0.0; 6]; 5];
+                for (r, &i) in rows.iter_mut().zip(&chosen[1..m]) {
+                    let p = &candidates[i];
+                    *r = std::array::from_fn(|j| p[j] - first[j]);
+                }
+                for (r, d) in rows[m - 1..].iter_mut().zip(&directions[..n_directions]) {
+                    *r = *d;
+                }
+                let Some(u) = hyperplane_normal(rows, rank_tol) else {
+                    continue;
+                };
+                let b = dot6(&u, first);
+                let (mut above, mut below) = (false, false);
+                for x in points {
+                    let d = dot6(&u, x) - b;
+                    above |= d > side_tol;
+                    below |= d < -side_tol;
+                    if above && below {
+                        break;
+                    }
+                }
+                let (u, b) = match (above, below) {
+                    (true, true) => continue,
+                    (false, false) => return None, // every point on one hyperplane: W is flat
+                    (true, false) => (u.map(|x| -x), -b),
+                    (false, true) => (u, b),
+                };
+                if b <= side_tol {
+                    return None; // the origin is on or outside a facet
+                }
+                if nearest.is_none_or(|f| b < f.offset) {
+                    nearest = Some(Facet {
+                        normal: u,
+                        offset: b,
+                    });
+                }
+            }
+        }
+    }
+    nearest
+}
+
+/// The torsion directions **t**_c = (0, γ_c·**n**_in,c / L) of the two contacts.
+fn torsion_directions(a: &SoftContact, b: &SoftContact, length: f64) -> [Wrench; 2] {
+    [a, b].map(|c| {
+        let t = -c.normal * (c.torsion / length);
+        [0.0, 0.0, 0.0, t.x, t.y, t.z]
+    })
+}
+
 /// Ferrari–Canny L1 ε of the two soft contacts (see the module docs); 0 when the origin is not
 /// strictly inside the grasp wrench space, and for a non-positive or non-finite `length`.
 pub fn epsilon_soft(a: &SoftContact, b: &SoftContact, centroid: DVec3, length: f64) -> f64 {
     if !(length.is_finite() && length > 0.0) {
         return 0.0;
     }
-    nearest_facet(&soft_wrenches(a, b, centroid, length)).map_or(0.0, |f| f.offset)
+    nearest_facet(
+        &soft_wrenches(a, b, centroid, length),
+        torsion_directions(a, b, length),
+    )
+    .map_or(0.0, |f| f.offset)
 }
 
 /// A cheap upper bound of [`epsilon_soft`]: the minimum of the support value
@@ -408,20 +581,21 @@ pub fn epsilon_upper_bound(a: &SoftContact, b: &SoftContact, centroid: DVec3, le
             .fold(f64::NEG_INFINITY, f64::max)
     };
     let mut best = f64::INFINITY;
+    let mut consider = |u: Wrench| best = best.min(h(u));
     for s in [1.0, -1.0] {
         for v in [d, e1, e2] {
-            best = best.min(h(block(s * v, DVec3::ZERO)));
-            best = best.min(h(block(DVec3::ZERO, s * v)));
+            consider(block(s * v, DVec3::ZERO));
+            consider(block(DVec3::ZERO, s * v));
         }
         for s2 in [1.0, -1.0] {
             let r = std::f64::consts::FRAC_1_SQRT_2;
-            best = best.min(h(block(s * r * e1, s2 * r * e2)));
-            best = best.min(h(block(s * r * e2, s2 * r * e1)));
+            consider(block(s * r * e1, s2 * r * e2));
+            consider(block(s * r * e2, s2 * r * e1));
         }
         for j in 0..6 {
             let mut u = [0.0; 6];
             u[j] = s;
-            best = best.min(h(u));
+            consider(u);
         }
     }
     best.max(0.0) + SIDE_REL_TOL * scale
@@ -546,6 +720,10 @@ mod tests {
         u.map(|x| x * t)
     }
 
+    fn scale_of(w: &[Wrench]) -> f64 {
+        w.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max)
+    }
+
     fn contact(point: DVec3, normal: DVec3, friction: f64, torsion: f64) -> SoftContact {
         SoftContact {
             point,
@@ -560,8 +738,19 @@ mod tests {
     fn check_against_lp(a: &SoftContact, b: &SoftContact, o: DVec3, l: f64, rng: &mut Rng) {
         let w = soft_wrenches(a, b, o, l);
         let eps = epsilon_soft(a, b, o, l);
-        let facet = nearest_facet(&w);
+        let facet = nearest_facet(&w, torsion_directions(a, b, l));
         assert_eq!(eps, facet.map_or(0.0, |f| f.offset));
+        // The structured enumeration finds the facet of the one over all 8,008 subsets.
+        let reference = nearest_facet_brute_force(&w);
+        match (facet, reference) {
+            (Some(f), Some(r)) => assert!(
+                (f.offset - r.offset).abs() <= 1e-9 * scale_of(&w),
+                "structured {} vs all subsets {}",
+                f.offset,
+                r.offset
+            ),
+            (f, r) => assert_eq!(f.is_some(), r.is_some(), "{f:?} vs {r:?}"),
+        }
         let scale = w.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
         let delta = 1e-6 * scale;
         if let Some(f) = facet {
@@ -828,5 +1017,45 @@ mod tests {
             pairs.len()
         );
         assert!(total > 0.0);
+    }
+
+    #[test]
+    fn structured_enumeration_matches_all_subsets() {
+        // Generic pairs (closing or not), and the symmetric configurations where facets contain
+        // the torsion directions: normals along the axis, the centroid on it, and one contact
+        // without torsion.
+        let mut rng = Rng(0x0dd0_5eed_1234_5678);
+        let mut checked = 0;
+        for case in 0..600 {
+            let (mut a, mut b, mut o, l) = random_pair(&mut rng, (0.0, 1.3));
+            match case % 4 {
+                1 => {
+                    let axis = (b.point - a.point).normalize();
+                    a.normal = axis;
+                    b.normal = -axis;
+                    o = a.point.lerp(b.point, rng.range(0.2, 0.8));
+                }
+                2 => a.torsion = 0.0,
+                3 => {
+                    a.torsion = 0.0;
+                    b.torsion = 0.0;
+                }
+                _ => {}
+            }
+            let w = soft_wrenches(&a, &b, o, l);
+            let fast = nearest_facet(&w, torsion_directions(&a, &b, l));
+            let all = nearest_facet_brute_force(&w);
+            match (fast, all) {
+                (Some(f), Some(r)) => assert!(
+                    (f.offset - r.offset).abs() <= 1e-9 * scale_of(&w),
+                    "case {case}: {} vs {}",
+                    f.offset,
+                    r.offset
+                ),
+                (f, r) => assert_eq!(f.is_some(), r.is_some(), "case {case}: {f:?} vs {r:?}"),
+            }
+            checked += usize::from(fast.is_some());
+        }
+        assert!(checked > 200, "{checked}");
     }
 }

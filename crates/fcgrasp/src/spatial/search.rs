@@ -55,7 +55,7 @@
 //!   untrimmed ones, so the diameter bound and the width floor stay valid.
 //! * Non-width orders: the diameter bound says nothing about ε, μ or the offset, so every pair
 //!   the normal index admits is solved (Criterion 1 still prunes exactly). Under `Epsilon` the
-//!   exact ε (≈ 1 ms) is computed only when [`epsilon_upper_bound`] could still enter the top K;
+//!   exact ε (≈ 0.08 ms) is computed only when [`epsilon_upper_bound`] could still enter the top K;
 //!   a candidate whose bound ranks after the K-th best cannot (its ε is at most the bound).
 //! * `reachable_only`: the sphere sweeps ([`check_spatial_reach`]) run only for a candidate that
 //!   would enter the top K, so they cost ≈ K checks plus those displaced later.
@@ -341,7 +341,7 @@ fn evaluate(
             grasp,
             score: 0.0,
         };
-        // Each order computes only its own key (ε is ≈ 1 ms, the others a few operations).
+        // Each order computes only its own key (ε is ≈ 0.08 ms, the others a few operations).
         let shell = &faces.shells[pa.shell];
         match options.rank {
             Ranking::Width => {}
@@ -505,12 +505,26 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
             shared.fetch_max(t.to_bits(), AtomicOrdering::Relaxed);
         }
     };
+    // Under the μ order: the centre grasp's μ required is max(tan α, tan β) for the angles α, β
+    // of the axis from −n_a and from n_b (either kind), and α + β ≥ θ = ∠(−n_a, n_b), so
+    // μ ≥ tan(θ/2). Once K candidates are held, pairs with θ > 2·atan(μ_K) (plus slack) cannot
+    // enter; a pair with equal bound is still solved (ties are broken by the widths).
+    let mu_bound = |top: &TopK| {
+        if options.rank != Ranking::MuRequired {
+            return None;
+        }
+        top.kth().map(|c| -c.score).filter(|m| m.is_finite())
+    };
     let visit = |(mut top, mut tally): (TopK, Tally), &a: &usize| {
         let pa = &faces.pieces[a];
         if pa.diameter < threshold(&top) {
             return (top, tally);
         }
-        let radius = phi[a] + phi_max + 1e-9;
+        let mut radius = phi[a] + phi_max;
+        if let Some(mu_k) = mu_bound(&top) {
+            radius = radius.min(2.0 * mu_k.atan());
+        }
+        let radius = radius + 1e-9;
         let cos_r = radius.min(std::f64::consts::PI).cos();
         for bucket in index.buckets_near_sorted(-normals[a], radius) {
             // Entries are in visiting order; start after a.
@@ -521,6 +535,9 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
                 if pb.diameter < floor {
                     break;
                 }
+                // Under the μ order the window narrows as the K-th best μ falls (re-read here).
+                let cos_r = mu_bound(&top)
+                    .map_or(cos_r, |mu_k| cos_r.max((2.0 * mu_k.atan() + 1e-9).cos()));
                 if pb.shell != pa.shell || pb.face == pa.face || -normals[a].dot(normals[b]) < cos_r
                 {
                     continue;
