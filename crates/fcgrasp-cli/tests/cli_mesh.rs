@@ -1092,11 +1092,6 @@ fn bad_gripper_and_torsion_options_are_usage_errors() {
         assert!(err.contains(&message), "{args:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");
     }
-    let square = write(
-        &dir,
-        "square.json",
-        b"{\"outer\": [[0,0],[1,0],[1,1],[0,1]]}",
-    );
     // Mesh-only options on a polygon file.
     let square = write(
         &dir,

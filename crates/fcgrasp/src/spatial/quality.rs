@@ -391,10 +391,11 @@ fn hyperplane_normal(mut rows: [Wrench; 5], rank_tol: f64) -> Option<Wrench> {
     for k in 0..5 {
         for i in 0..k {
             let c = pivots[i];
-            let f = rows[k][c] / rows[i][c];
+            let row = rows[i];
+            let f = rows[k][c] / row[c];
             if f != 0.0 {
-                for j in 0..6 {
-                    rows[k][j] -= f * rows[i][j];
+                for (x, y) in rows[k].iter_mut().zip(row) {
+                    *x -= f * y;
                 }
             }
             rows[k][c] = 0.0;
