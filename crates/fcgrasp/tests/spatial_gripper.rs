@@ -291,3 +291,35 @@ fn top_k_under_every_order_is_exact_not_a_resort_of_the_width_top_k() {
     // The orders really differ from the width order on these shapes.
     assert!(differs > 20, "{differs}");
 }
+
+#[test]
+fn no_grasp_is_reported_twice() {
+    // Convex pieces of one face may yield the same regions (the C-prism's caps): one is kept.
+    for (name, faces) in meshes() {
+        for method in [SearchMethod::Pruned, SearchMethod::Exhaustive] {
+            let grasps = plan(
+                &faces,
+                SpatialPlanOptions {
+                    top_k: usize::MAX,
+                    method,
+                    ..SpatialPlanOptions::default()
+                },
+            )
+            .grasps;
+            for (i, g) in grasps.iter().enumerate() {
+                for h in &grasps[i + 1..] {
+                    let same_faces = (0..2).all(|k| g.contacts[k].face == h.contacts[k].face);
+                    let same_regions = (0..2).all(|k| {
+                        (0..2).all(|e| {
+                            g.contacts[k].region[e].distance(h.contacts[k].region[e]) < 1e-9
+                        })
+                    });
+                    assert!(
+                        !(same_faces && same_regions && g.kind == h.kind),
+                        "{name}: {g:?} twice"
+                    );
+                }
+            }
+        }
+    }
+}

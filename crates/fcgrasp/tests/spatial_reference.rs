@@ -105,7 +105,20 @@ fn check_no_feasible_pair_is_missed(name: &str, faces: &FaceSet, margin: f64) ->
                 });
                 if let Some((p, q)) = witness {
                     feasible += 1;
-                    if !found.contains(&(a, b, kind)) {
+                    // Identical regions from another piece pair of the same faces are reported
+                    // once: such a grasp, with its regions on these pieces, covers the pair.
+                    let in_ball = |piece: usize, x: DVec3| {
+                        let pc = &faces.pieces[piece];
+                        x.distance(pc.center) <= pc.radius + 1e-9 * faces.scale
+                    };
+                    let covered = plan.grasps.iter().any(|g| {
+                        g.kind == kind
+                            && g.contacts[0].face == pa.face
+                            && g.contacts[1].face == pb.face
+                            && in_ball(a, g.contacts[0].point())
+                            && in_ball(b, g.contacts[1].point())
+                    });
+                    if !found.contains(&(a, b, kind)) && !covered {
                         missed += 1;
                         eprintln!("{name}: pieces {a}, {b} {kind}: reference contact pair {p} {q} not found");
                     }

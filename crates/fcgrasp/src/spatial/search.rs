@@ -152,12 +152,29 @@ pub struct SpatialPlan {
 struct Candidate {
     a: usize,
     b: usize,
+    /// The planar faces of pieces a and b.
+    faces: [usize; 2],
     grasp: PieceGrasp,
     /// Primary key of a non-width [`Ranking`], larger is better; 0 under [`Ranking::Width`].
     score: f64,
 }
 
 impl Candidate {
+    /// Whether `other` reports the same grasp: the same faces and kind, and regions equal up to
+    /// 10⁻⁹ of their width (different convex pieces of one face can yield the same regions).
+    fn same_grasp(&self, other: &Candidate) -> bool {
+        if self.faces != other.faces || self.grasp.kind != other.grasp.kind {
+            return false;
+        }
+        let tol = 1e-9 * self.grasp.max_width().max(other.grasp.max_width());
+        self.grasp
+            .regions
+            .iter()
+            .flatten()
+            .zip(other.grasp.regions.iter().flatten())
+            .all(|(p, q)| p.distance(*q) <= tol)
+    }
+
     fn rank_cmp(&self, other: &Candidate) -> Ordering {
         other
             .score
@@ -212,9 +229,17 @@ impl TopK {
                 .is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
     }
 
+    /// Inserts `c` if it ranks among the best K, keeping one candidate (the best ranked) of
+    /// each set of duplicates ([`Candidate::same_grasp`]).
     fn push(&mut self, c: Candidate) {
         if !self.accepts(&c) {
             return;
+        }
+        if let Some(at) = self.items.iter().position(|x| x.same_grasp(&c)) {
+            if self.items[at].rank_cmp(&c) != Ordering::Greater {
+                return;
+            }
+            self.items.remove(at);
         }
         if self.items.len() == self.k {
             self.items.pop();
@@ -338,6 +363,7 @@ fn evaluate(
         let mut candidate = Candidate {
             a,
             b,
+            faces: [pa.face, pb.face],
             grasp,
             score: 0.0,
         };
