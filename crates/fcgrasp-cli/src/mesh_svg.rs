@@ -49,6 +49,8 @@ pub struct MeshSvgOptions<'a> {
 
 /// The colour of an unreachable grasp.
 const UNREACHABLE: &str = "#8a8a8a";
+/// The colour of the ✗ at an obstacle.
+const OBSTACLE: &str = "#c62828";
 
 const DRAW_MAX: f64 = 680.0;
 const MARGIN_PX: f64 = 56.0;
@@ -516,8 +518,7 @@ fn write_obstacle(s: &mut String, frame: &Frame, view: &OrthoView, g: &SpatialGr
     );
     let _ = writeln!(
         s,
-        r##"<path class="obstacle" d="{d}" stroke="{}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits triangle {}</title></path>"##,
-        color(rank),
+        r##"<path class="obstacle" d="{d}" stroke="{OBSTACLE}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits triangle {}</title></path>"##,
         rank + 1,
         finger_name(o.finger),
         o.triangle
@@ -743,7 +744,7 @@ fn write_legend(
         );
         y += line;
         for (rank, g) in grasps.iter().enumerate() {
-            let col = color(rank);
+            let col = grasp_color(g, rank);
             let _ = writeln!(
                 s,
                 r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}"/>"##,
@@ -771,19 +772,23 @@ fn write_legend(
             );
             y += line * 0.8;
             let detail = format!(
-                "faces {} and {}, aperture {}{}, ε {}{}",
+                "faces {} and {}, aperture {}, ε {}{}",
                 g.contacts[0].face,
                 g.contacts[1].face,
                 fmt_num(aperture(g)),
-                if g.unique { "" } else { ", not unique" },
                 fmt_num(g.quality.epsilon),
-                if g.reach.is_reachable() {
-                    ""
-                } else {
-                    ", ✗ unreachable"
-                }
+                if g.unique { "" } else { ", not unique" },
             );
             text(s, x0 + 30.0, y, 11, "normal", "#555", &detail);
+            if let SpatialReach::Blocked(o) = &g.reach {
+                y += line * 0.7;
+                let why = format!(
+                    "✗ unreachable: {} finger hits triangle {}",
+                    finger_name(o.finger),
+                    o.triangle
+                );
+                text(s, x0 + 30.0, y, 11, "normal", "#555", &why);
+            }
             y += line;
         }
         y += line * 0.4;
@@ -866,6 +871,44 @@ fn write_legend(
             y += line * 0.8;
         }
         y += line * 0.2;
+        let radius = options.search.gripper.finger_radius;
+        let _ = writeln!(
+            s,
+            r##"<circle cx="{}" cy="{}" r="7" fill="{key_col}" fill-opacity="0.22" stroke="{key_col}" stroke-width="1.5"/>"##,
+            f(x0 + 11.0),
+            f(y - 5.0)
+        );
+        let finger = if radius > 0.0 {
+            format!(
+                "finger sphere (radius {}) at each contact, its approach as a band",
+                fmt_num(radius)
+            )
+        } else {
+            "point fingers: their approach as a dotted line".to_string()
+        };
+        for part in wrap_words(&finger, 46) {
+            text(s, x0 + 30.0, y, 12, "normal", "#333", &part);
+            y += line * 0.8;
+        }
+        y += line * 0.2;
+        if grasps.iter().any(|g| !g.reach.is_reachable()) {
+            let _ = writeln!(
+                s,
+                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{UNREACHABLE}" stroke-width="5" stroke-dasharray="5 4"/>"##,
+                f(x0),
+                f(y - 5.0),
+                f(x0 + 22.0),
+                f(y - 5.0)
+            );
+            for part in wrap_words(
+                "grey, dashed: the fingers cannot reach it (a red ✗ where they hit the mesh)",
+                46,
+            ) {
+                text(s, x0 + 30.0, y, 12, "normal", "#333", &part);
+                y += line * 0.8;
+            }
+            y += line * 0.2;
+        }
     }
     let _ = writeln!(s, "</g>");
     y + line
