@@ -950,7 +950,7 @@ mod tests {
         );
         assert!(svg.contains("1  squeeze  0.5 / 0.5"), "{svg}");
         assert!(
-            svg.contains("faces 0 and 1, aperture 1, not unique"),
+            svg.contains("faces 0 and 1, aperture 1, ε 0.05, not unique"),
             "{svg}"
         );
     }
