@@ -3,6 +3,7 @@
 use glam::{DVec2, DVec3};
 
 use crate::orientation::Orientation;
+use crate::spatial::distance::segment_segment_closest;
 
 /// Whether the closed segments [**p**, **q**] and [**r**, **s**] share a point, decided exactly
 /// (bounding boxes first, then the exact orientation predicate).
@@ -82,44 +83,10 @@ pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     segment_closest(a, b, c, d).0
 }
 
-/// Closest points of the segments [**a**, **b**] and [**c**, **d**] in space, as parameters
-/// (s, t) ∈ [0, 1]² of **a** + s(**b** − **a**) and **c** + t(**d** − **c**) (Ericson, *Real-Time
-/// Collision Detection*, 5.1.9). Zero-length segments are points; parallel segments give one of
-/// the closest pairs.
-pub fn segment_closest_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> (f64, f64) {
-    let (d1, d2, r) = (b - a, d - c, a - c);
-    let (aa, ee, f) = (d1.length_squared(), d2.length_squared(), d2.dot(r));
-    if aa == 0.0 && ee == 0.0 {
-        return (0.0, 0.0);
-    }
-    if aa == 0.0 {
-        return (0.0, (f / ee).clamp(0.0, 1.0));
-    }
-    let cc = d1.dot(r);
-    if ee == 0.0 {
-        return ((-cc / aa).clamp(0.0, 1.0), 0.0);
-    }
-    let bb = d1.dot(d2);
-    let denom = aa * ee - bb * bb;
-    let mut s = if denom > 0.0 {
-        ((bb * f - cc * ee) / denom).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let mut t = (bb * s + f) / ee;
-    if t < 0.0 {
-        t = 0.0;
-        s = (-cc / aa).clamp(0.0, 1.0);
-    } else if t > 1.0 {
-        t = 1.0;
-        s = ((bb - cc) / aa).clamp(0.0, 1.0);
-    }
-    (s, t)
-}
-
 /// Distance between the segments [**a**, **b**] and [**c**, **d**] in space.
+/// (closest points by [`segment_segment_closest`]).
 pub fn segment_distance_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
-    let (s, t) = segment_closest_3d(a, b, c, d);
+    let (s, t) = segment_segment_closest(a, b, c, d);
     (a + s * (b - a)).distance(c + t * (d - c))
 }
 

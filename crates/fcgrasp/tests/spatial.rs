@@ -1,6 +1,10 @@
 //! Spatial planner: known answers, invariance under rigid motions, pruned = exhaustive, every
 //! grasp re-checked densely by code independent of the planner.
 
+mod support;
+
+use support::mesh::{faces_of, random_hull};
+
 use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, extrude_frame, transform, RawMesh};
 use fcgrasp::spatial::{
     plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialGrasp, SpatialPlan,
@@ -8,18 +12,6 @@ use fcgrasp::spatial::{
 };
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DMat3, DVec2, DVec3};
-
-fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
-    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
-    FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction,
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap()
-}
 
 fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> SpatialPlan {
     plan_faces(
@@ -268,23 +260,6 @@ fn separate_shells_are_planned_separately_and_named() {
                 .all(|&t| (shell * 12..shell * 12 + 12).contains(&t)));
         }
     }
-}
-
-/// Random points → convex hull with mixed per-triangle friction.
-fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
-    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
-    let mut rnd = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pts: Vec<DVec3> = (0..n)
-        .map(|_| DVec3::new(rnd() * 4.0 - 2.0, rnd() * 2.0 - 1.0, rnd() * 3.0 - 1.5))
-        .collect();
-    let raw = convex_hull(&pts).unwrap();
-    let friction = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rnd()).collect();
-    (raw, friction)
 }
 
 #[test]

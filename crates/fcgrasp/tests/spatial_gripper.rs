@@ -1,26 +1,17 @@
 //! The gripper on meshes: aperture limits checked pair by pair by brute force, exact top-K under
 //! every ranking (against a sort of every candidate), pruned = exhaustive under every option.
 
-use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, RawMesh};
+mod support;
+
+use support::mesh::{faces_of, random_hull};
+
+use fcgrasp::spatial::shapes::{cuboid, extrude, RawMesh};
 use fcgrasp::spatial::verify::is_force_closure;
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialGrasp, SpatialPlan,
-    SpatialPlanOptions, TriangleMesh,
+    plan_faces, FaceSet, MeshFriction, SpatialGrasp, SpatialPlan, SpatialPlanOptions,
 };
 use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
 use glam::{DVec2, DVec3};
-
-fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
-    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
-    FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction,
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap()
-}
 
 fn plan(faces: &FaceSet, options: SpatialPlanOptions) -> SpatialPlan {
     let p = plan_faces(faces, &options);
@@ -132,23 +123,6 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
         },
     );
     assert!(none.grasps.is_empty());
-}
-
-/// Random points → convex hull with mixed per-triangle friction.
-fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
-    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
-    let mut rnd = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let pts: Vec<DVec3> = (0..n)
-        .map(|_| DVec3::new(rnd() * 4.0 - 2.0, rnd() * 2.0 - 1.0, rnd() * 3.0 - 1.5))
-        .collect();
-    let raw = convex_hull(&pts).unwrap();
-    let friction = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rnd()).collect();
-    (raw, friction)
 }
 
 /// A C-shaped prism (slot of width 1 between two arms), for expand grasps and blocked fingers.

@@ -4,4 +4,5 @@
 
 pub mod closure;
 pub mod lp;
+pub mod mesh;
 pub mod shapes;
