@@ -426,7 +426,7 @@ fn hyperplane_normal(mut rows: [Wrench; 5], rank_tol: f64) -> Option<Wrench> {
 
 /// How a candidate facet meets the torsion pair **w** ± **t** of one contact's pyramid edge.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum TorsionSide {
+pub enum TorsionSide {
     /// **u**·**t** > 0: only the +γ points can lie on the facet.
     Plus,
     /// **u**·**t** < 0: only the −γ points.
@@ -450,12 +450,112 @@ enum TorsionSide {
 /// wrench norm), and the same nearest facet as the enumeration of all six-point subsets (tested
 /// against it).
 fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES], torsion: [Wrench; 2]) -> Option<Facet> {
+    nearest_facet_and_type(points, torsion).map(|(f, _)| f)
+}
+
+/// Which of the 406 candidate hyperplanes of [`nearest_facet`] a facet is: the torsion side of
+/// each contact and the subset of the eight candidate points (a bit mask).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FacetType {
+    sides: [TorsionSide; 2],
+    mask: u8,
+}
+
+/// What one candidate hyperplane of [`nearest_facet`] is.
+enum CandidateFacet {
+    /// Its points are dependent, or points lie on both sides.
+    NotAFacet,
+    /// Every point lies on it: W is flat.
+    Flat,
+    /// A supporting hyperplane with the origin on or outside it.
+    OriginOutside,
+    Facet(Facet),
+}
+
+/// Tolerances of the facet enumeration for `points`, or `None` for non-finite or zero input.
+fn facet_tolerances(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<(f64, f64)> {
     let scale = points.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
     if !(scale.is_finite() && scale > 0.0) || points.iter().flatten().any(|x| !x.is_finite()) {
         return None;
     }
-    let rank_tol = RANK_REL_TOL * scale;
-    let side_tol = SIDE_REL_TOL * scale;
+    Some((RANK_REL_TOL * scale, SIDE_REL_TOL * scale))
+}
+
+/// The candidate hyperplane of type `ty`.
+fn candidate_facet(
+    points: &[Wrench; PRIMITIVE_WRENCHES],
+    torsion: [Wrench; 2],
+    ty: FacetType,
+    (rank_tol, side_tol): (f64, f64),
+) -> CandidateFacet {
+    let mut candidates = [[0.0; 6]; 8];
+    let mut directions = [[0.0; 6]; 2];
+    let mut n_directions = 0;
+    for (c, side) in ty.sides.into_iter().enumerate() {
+        let s = usize::from(side == TorsionSide::Minus);
+        for k in 0..4 {
+            candidates[4 * c + k] = points[8 * c + 2 * k + s];
+        }
+        if side == TorsionSide::Both {
+            directions[n_directions] = torsion[c];
+            n_directions += 1;
+        }
+    }
+    let m = 6 - n_directions;
+    if ty.mask.count_ones() as usize != m {
+        return CandidateFacet::NotAFacet;
+    }
+    let mut chosen = [0usize; 6];
+    let mut count = 0;
+    for i in 0..8 {
+        if ty.mask & (1 << i) != 0 {
+            chosen[count] = i;
+            count += 1;
+        }
+    }
+    let first = &candidates[chosen[0]];
+    let mut rows = [[0.0; 6]; 5];
+    for (r, &i) in rows.iter_mut().zip(&chosen[1..m]) {
+        let p = &candidates[i];
+        *r = std::array::from_fn(|j| p[j] - first[j]);
+    }
+    for (r, d) in rows[m - 1..].iter_mut().zip(&directions[..n_directions]) {
+        *r = *d;
+    }
+    let Some(u) = hyperplane_normal(rows, rank_tol) else {
+        return CandidateFacet::NotAFacet;
+    };
+    let b = dot6(&u, first);
+    let (mut above, mut below) = (false, false);
+    for x in points {
+        let d = dot6(&u, x) - b;
+        above |= d > side_tol;
+        below |= d < -side_tol;
+        if above && below {
+            return CandidateFacet::NotAFacet;
+        }
+    }
+    let (u, b) = match (above, below) {
+        (false, false) => return CandidateFacet::Flat,
+        (true, false) => (u.map(|x| -x), -b),
+        _ => (u, b),
+    };
+    if b <= side_tol {
+        CandidateFacet::OriginOutside
+    } else {
+        CandidateFacet::Facet(Facet {
+            normal: u,
+            offset: b,
+        })
+    }
+}
+
+/// [`nearest_facet`] with the type of the facet found.
+fn nearest_facet_and_type(
+    points: &[Wrench; PRIMITIVE_WRENCHES],
+    torsion: [Wrench; 2],
+) -> Option<(Facet, FacetType)> {
+    let tolerances = facet_tolerances(points)?;
     const ALL: [TorsionSide; 3] = [TorsionSide::Plus, TorsionSide::Minus, TorsionSide::Both];
     let sides = |t: &Wrench| {
         if dot6(t, t) > 0.0 {
@@ -464,77 +564,86 @@ fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES], torsion: [Wrench; 2]) ->
             &ALL[..1]
         }
     };
-    let mut nearest: Option<Facet> = None;
+    let mut nearest: Option<(Facet, FacetType)> = None;
     for &side_a in sides(&torsion[0]) {
         for &side_b in sides(&torsion[1]) {
-            let mut candidates = [[0.0; 6]; 8];
-            let mut directions = [[0.0; 6]; 2];
-            let mut n_directions = 0;
-            for (c, side) in [side_a, side_b].into_iter().enumerate() {
-                let s = usize::from(side == TorsionSide::Minus);
-                for k in 0..4 {
-                    candidates[4 * c + k] = points[8 * c + 2 * k + s];
-                }
-                if side == TorsionSide::Both {
-                    directions[n_directions] = torsion[c];
-                    n_directions += 1;
-                }
-            }
-            let m = 6 - n_directions;
-            // Every m-subset of the eight candidates, as a bit mask.
-            for mask in 0u32..256 {
-                if mask.count_ones() as usize != m {
-                    continue;
-                }
-                let mut chosen = [0usize; 6];
-                let mut count = 0;
-                for i in 0..8 {
-                    if mask & (1 << i) != 0 {
-                        chosen[count] = i;
-                        count += 1;
-                    }
-                }
-                let first = &candidates[chosen[0]];
-                let mut rows = [[0.0; 6]; 5];
-                for (r, &i) in rows.iter_mut().zip(&chosen[1..m]) {
-                    let p = &candidates[i];
-                    *r = std::array::from_fn(|j| p[j] - first[j]);
-                }
-                for (r, d) in rows[m - 1..].iter_mut().zip(&directions[..n_directions]) {
-                    *r = *d;
-                }
-                let Some(u) = hyperplane_normal(rows, rank_tol) else {
-                    continue;
+            for mask in 0..=255u8 {
+                let ty = FacetType {
+                    sides: [side_a, side_b],
+                    mask,
                 };
-                let b = dot6(&u, first);
-                let (mut above, mut below) = (false, false);
-                for x in points {
-                    let d = dot6(&u, x) - b;
-                    above |= d > side_tol;
-                    below |= d < -side_tol;
-                    if above && below {
-                        break;
+                match candidate_facet(points, torsion, ty, tolerances) {
+                    CandidateFacet::NotAFacet => {}
+                    CandidateFacet::Flat | CandidateFacet::OriginOutside => return None,
+                    CandidateFacet::Facet(f) => {
+                        if nearest.is_none_or(|(n, _)| f.offset < n.offset) {
+                            nearest = Some((f, ty));
+                        }
                     }
-                }
-                let (u, b) = match (above, below) {
-                    (true, true) => continue,
-                    (false, false) => return None, // every point on one hyperplane: W is flat
-                    (true, false) => (u.map(|x| -x), -b),
-                    (false, true) => (u, b),
-                };
-                if b <= side_tol {
-                    return None; // the origin is on or outside a facet
-                }
-                if nearest.is_none_or(|f| b < f.offset) {
-                    nearest = Some(Facet {
-                        normal: u,
-                        offset: b,
-                    });
                 }
             }
         }
     }
     nearest
+}
+
+/// [`epsilon_soft`] with the type of the nearest facet (`None` when ε = 0), for
+/// [`epsilon_hint_bound`].
+pub fn epsilon_soft_with_type(
+    a: &SoftContact,
+    b: &SoftContact,
+    centroid: DVec3,
+    length: f64,
+) -> (f64, Option<FacetType>) {
+    if !(length.is_finite() && length > 0.0) {
+        return (0.0, None);
+    }
+    match nearest_facet_and_type(
+        &soft_wrenches(a, b, centroid, length),
+        torsion_directions(a, b, length),
+    ) {
+        Some((f, ty)) => (f.offset, Some(ty)),
+        None => (0.0, None),
+    }
+}
+
+/// An upper bound of [`epsilon_soft`] from facet types seen before (the nearest facets of
+/// similar grasps): the smallest offset among the hint hyperplanes that support this pair's
+/// wrench set. Each is one of the candidates [`epsilon_soft`] minimises over, computed the same
+/// way, so the bound is never below it (exactly, not up to rounding); +∞ when no hint supports.
+/// Nearby grasps tend to share the combinatorial type of their nearest facet, so this bound is
+/// often tight where the fixed directions of [`epsilon_upper_bound`] are not.
+pub fn epsilon_hint_bound(
+    a: &SoftContact,
+    b: &SoftContact,
+    centroid: DVec3,
+    length: f64,
+    hints: &[FacetType],
+) -> f64 {
+    if !(length.is_finite() && length > 0.0) {
+        return 0.0;
+    }
+    let points = soft_wrenches(a, b, centroid, length);
+    let torsion = torsion_directions(a, b, length);
+    let Some(tolerances) = facet_tolerances(&points) else {
+        return 0.0;
+    };
+    let mut best = f64::INFINITY;
+    for &ty in hints {
+        // A hint with a side `Both` or `Minus` where this pair has no torsion is not one of its
+        // candidates.
+        let usable = (0..2)
+            .all(|c| ty.sides[c] == TorsionSide::Plus || dot6(&torsion[c], &torsion[c]) > 0.0);
+        if !usable {
+            continue;
+        }
+        match candidate_facet(&points, torsion, ty, tolerances) {
+            CandidateFacet::Facet(f) => best = best.min(f.offset),
+            CandidateFacet::Flat | CandidateFacet::OriginOutside => return 0.0,
+            CandidateFacet::NotAFacet => {}
+        }
+    }
+    best
 }
 
 /// The torsion directions **t**_c = (0, γ_c·**n**_in,c / L) of the two contacts.
@@ -1058,5 +1167,35 @@ mod tests {
             checked += usize::from(fast.is_some());
         }
         assert!(checked > 200, "{checked}");
+    }
+
+    #[test]
+    fn facet_type_hints_bound_epsilon_from_above() {
+        // Hints from earlier pairs never undercut ε (exactly), and a pair's own type gives ε.
+        let mut rng = Rng(0x5eed_0f_f4ce7);
+        let mut hints: Vec<FacetType> = Vec::new();
+        let mut tight = 0;
+        for case in 0..300 {
+            let (a, b, o, l) = random_pair(&mut rng, (0.0, 0.9));
+            let eps = epsilon_soft(&a, &b, o, l);
+            let bound = epsilon_hint_bound(&a, &b, o, l, &hints);
+            assert!(
+                bound >= eps,
+                "case {case}: hint bound {bound} below ε {eps}"
+            );
+            tight += usize::from(bound == eps && eps > 0.0);
+            let (again, ty) = epsilon_soft_with_type(&a, &b, o, l);
+            assert_eq!(again, eps);
+            if let Some(ty) = ty {
+                assert_eq!(epsilon_hint_bound(&a, &b, o, l, &[ty]), eps, "case {case}");
+                hints.push(ty);
+                if hints.len() > 8 {
+                    hints.remove(0);
+                }
+            } else {
+                assert_eq!(eps, 0.0);
+            }
+        }
+        assert!(tight > 10, "{tight}");
     }
 }

@@ -76,7 +76,8 @@ use crate::spatial::grasp::{SpatialContact, SpatialGrasp};
 use crate::spatial::mesh::TriangleMesh;
 use crate::spatial::normal_index::NormalIndex;
 use crate::spatial::quality::{
-    axis_offset, epsilon_soft, epsilon_upper_bound, mu_required, spatial_quality, SoftContact,
+    axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, mu_required,
+    spatial_quality, FacetType, SoftContact,
 };
 use crate::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
 use crate::spatial::verify::verify_spatial_grasp;
@@ -263,6 +264,9 @@ struct Tally {
     evaluated: u64,
     segment_pairs: u64,
     shrunk: u64,
+    /// The types of the nearest facets of the last few exact ε (per worker): bounds for the next
+    /// candidates ([`epsilon_hint_bound`]). They only prune, so results do not depend on them.
+    facet_hints: [Option<FacetType>; 4],
 }
 
 impl Tally {
@@ -372,13 +376,31 @@ fn evaluate(
         match options.rank {
             Ranking::Width => {}
             Ranking::Epsilon => {
-                // Exact ε only for candidates whose cheap upper bound could still enter.
+                // Exact ε only for candidates whose upper bounds could still enter: first the
+                // fixed directions, then the nearest-facet types of recent grasps.
                 let [p, q] = ctx.soft_contacts(a, b, &grasp);
-                candidate.score = epsilon_upper_bound(&p, &q, shell.centroid, shell.max_radius);
+                let (o, l) = (shell.centroid, shell.max_radius);
+                candidate.score = epsilon_upper_bound(&p, &q, o, l);
                 if !top.accepts(&candidate) {
                     continue;
                 }
-                candidate.score = epsilon_soft(&p, &q, shell.centroid, shell.max_radius);
+                let hints: Vec<FacetType> = tally.facet_hints.iter().flatten().copied().collect();
+                if !hints.is_empty() {
+                    candidate.score = candidate
+                        .score
+                        .min(epsilon_hint_bound(&p, &q, o, l, &hints));
+                    if !top.accepts(&candidate) {
+                        continue;
+                    }
+                }
+                let (epsilon, facet) = epsilon_soft_with_type(&p, &q, o, l);
+                candidate.score = epsilon;
+                if let Some(ty) = facet {
+                    if !tally.facet_hints.contains(&Some(ty)) {
+                        tally.facet_hints.rotate_right(1);
+                        tally.facet_hints[0] = Some(ty);
+                    }
+                }
             }
             Ranking::MuRequired => {
                 let [p, q] = ctx.soft_contacts(a, b, &grasp);
