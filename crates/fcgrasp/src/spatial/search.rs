@@ -54,9 +54,12 @@
 //!   [`trim_factor`] (conservative, see [`crate::aperture`]). The trimmed widths are at most the
 //!   untrimmed ones, so the diameter bound and the width floor stay valid.
 //! * Non-width orders: the diameter bound says nothing about ε, μ or the offset, so every pair
-//!   the normal index admits is solved (Criterion 1 still prunes exactly). Under `Epsilon` the
-//!   exact ε (≈ 0.08 ms) is computed only when [`epsilon_upper_bound`] could still enter the top K;
-//!   a candidate whose bound ranks after the K-th best cannot (its ε is at most the bound).
+//!   the normal index admits is solved (Criterion 1 still prunes exactly), except under
+//!   `MuRequired`, where μ ≥ tan(θ/2) for θ = ∠(−**n**_a, **n**_b) narrows the normal window to
+//!   2·atan(μ_K) once K grasps are held. Under `Epsilon` the exact ε (≈ 0.08 ms) is computed only
+//!   when [`epsilon_upper_bound`] and then [`epsilon_hint_bound`] (the nearest-facet types of
+//!   the worker's last few exact ε) could still enter the top K; a candidate whose bound ranks
+//!   after the K-th best cannot (its ε is at most the bound).
 //! * `reachable_only`: the sphere sweeps ([`check_spatial_reach`]) run only for a candidate that
 //!   would enter the top K, so they cost ≈ K checks plus those displaced later.
 
