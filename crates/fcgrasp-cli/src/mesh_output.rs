@@ -5,7 +5,7 @@
 //!
 //! ```json
 //! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5, "aperture": 1,
-//!              "mu_required": 0, "epsilon": 0.0962, "axis_offset": 0,
+//!              "mu_required": 0, "epsilon": 0.05, "axis_offset": 0,
 //!              "unique": false, "reachable": true, "obstacle": null,
 //!              "contacts": [{"shell": 0, "face": 0, "triangles": [0, 1],
 //!                            "region": [[0, 0.25, 0.5], [0, 0.75, 0.5]], "point": [0, 0.5, 0.5],
