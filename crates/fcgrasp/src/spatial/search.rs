@@ -56,7 +56,9 @@
 //! * Non-width orders: the diameter bound says nothing about ε, μ or the offset, so every pair
 //!   the normal index admits is solved (Criterion 1 still prunes exactly), except under
 //!   `MuRequired`, where μ ≥ tan(θ/2) for θ = ∠(−**n**_a, **n**_b) narrows the normal window to
-//!   2·atan(μ_K) once K grasps are held. Under `Epsilon` the exact ε (≈ 0.08 ms) is computed only
+//!   2·atan(μ_K) once K grasps are held, and `AxisOffset`, where a piece whose axes all pass at
+//!   least a bound from the centroid (its ball and friction cone against the centroid's
+//!   direction) is skipped once that bound exceeds the K-th offset. Under `Epsilon` the exact ε (≈ 0.08 ms) is computed only
 //!   when [`epsilon_upper_bound`] and then [`epsilon_hint_bound`] (the nearest-facet types of
 //!   the worker's last few exact ε) could still enter the top K; a candidate whose bound ranks
 //!   after the K-th best cannot (its ε is at most the bound).
@@ -566,9 +568,37 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
         }
         top.kth().map(|c| -c.score).filter(|m| m.is_finite())
     };
+    // Under the offset order: the axis of any force-closure grasp on piece p passes through
+    // the piece's ball (centre c, radius r) along a direction within φ = atan μ of ±n, so its
+    // distance from the centroid o is at least |o − c|·sin(max(0, β − φ)) − r, with β the angle
+    // between o − c and the line of n (slack 10⁻⁹·scale for rounding). A piece whose bound
+    // exceeds the K-th best offset pairs with nothing that can enter.
+    let offset_floor: Vec<f64> = if options.rank == Ranking::AxisOffset {
+        faces
+            .pieces
+            .iter()
+            .map(|p| {
+                let face = &faces.faces[p.face];
+                let v = faces.shells[p.shell].centroid - p.center;
+                let d = v.length();
+                if d == 0.0 {
+                    return f64::NEG_INFINITY;
+                }
+                let beta = (v.dot(face.frame.normal).abs() / d).clamp(0.0, 1.0).acos();
+                let gap = (beta - face.friction.atan()).clamp(0.0, std::f64::consts::FRAC_PI_2);
+                d * gap.sin() - p.radius - 1e-9 * faces.scale
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let offset_cut = |top: &TopK, piece: usize| {
+        options.rank == Ranking::AxisOffset
+            && top.kth().is_some_and(|c| offset_floor[piece] > -c.score)
+    };
     let visit = |(mut top, mut tally): (TopK, Tally), &a: &usize| {
         let pa = &faces.pieces[a];
-        if pa.diameter < threshold(&top) {
+        if pa.diameter < threshold(&top) || offset_cut(&top, a) {
             return (top, tally);
         }
         let mut radius = phi[a] + phi_max;
@@ -589,7 +619,10 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
                 // Under the μ order the window narrows as the K-th best μ falls (re-read here).
                 let cos_r = mu_bound(&top)
                     .map_or(cos_r, |mu_k| cos_r.max((2.0 * mu_k.atan() + 1e-9).cos()));
-                if pb.shell != pa.shell || pb.face == pa.face || -normals[a].dot(normals[b]) < cos_r
+                if pb.shell != pa.shell
+                    || pb.face == pa.face
+                    || -normals[a].dot(normals[b]) < cos_r
+                    || offset_cut(&top, b)
                 {
                     continue;
                 }
