@@ -78,7 +78,7 @@ fn main() {
         let faces = faces(rings, segments);
         println!(
             "{label}: {} triangles, {} pieces",
-            faces.corners.len(),
+            faces.obstacles.len(),
             faces.pieces.len()
         );
         for (name, rank, gripper, reachable_only) in cases {

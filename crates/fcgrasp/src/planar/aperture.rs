@@ -28,12 +28,9 @@ pub fn trim_to_aperture(
     min_aperture: Option<f64>,
     max_aperture: Option<f64>,
 ) -> Option<(Segment, Segment)> {
-    let l = trim_factor(i, j, min_aperture, max_aperture)?;
-    let scale = |(a, b): Segment| {
-        let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
-        (c - l * h, c + l * h)
-    };
-    Some((scale(i), scale(j)))
+    let (a, b) = crate::aperture::trim_to_aperture(lift(i), lift(j), min_aperture, max_aperture)?;
+    let drop = |[p, q]: Segment3| (p.truncate(), q.truncate());
+    Some((drop(a), drop(b)))
 }
 
 #[cfg(test)]

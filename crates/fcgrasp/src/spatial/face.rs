@@ -28,6 +28,7 @@ use glam::{DVec2, DVec3};
 use crate::spatial::convex::{diameter, signed_area2};
 use crate::spatial::mass::ShellMass;
 use crate::spatial::mesh::TriangleMesh;
+use crate::spatial::reach::Obstacles;
 
 /// Friction of the triangles of a mesh.
 #[derive(Clone, Debug, PartialEq)]
@@ -153,8 +154,8 @@ pub struct FaceSet {
     pub scale: f64,
     /// Centroid and maximum radius of each shell (for the quality measures).
     pub shells: Vec<ShellMass>,
-    /// Corners of every input triangle (the obstacles of the fingers' approach).
-    pub corners: Vec<[DVec3; 3]>,
+    /// Every input triangle, as the obstacles of the fingers' approach (built once per mesh).
+    pub obstacles: Obstacles,
 }
 
 impl FaceSet {
@@ -267,7 +268,7 @@ impl FaceSet {
             triangle_face,
             scale: mesh.scale(),
             shells: ShellMass::of_mesh(mesh),
-            corners: (0..n).map(|t| mesh.corners(t)).collect(),
+            obstacles: Obstacles::from_mesh(mesh),
         })
     }
 }

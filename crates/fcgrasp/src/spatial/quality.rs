@@ -618,7 +618,7 @@ pub fn epsilon_hint_bound(
     b: &SoftContact,
     centroid: DVec3,
     length: f64,
-    hints: &[FacetType],
+    hints: impl IntoIterator<Item = FacetType>,
 ) -> f64 {
     if !(length.is_finite() && length > 0.0) {
         return 0.0;
@@ -629,7 +629,7 @@ pub fn epsilon_hint_bound(
         return 0.0;
     };
     let mut best = f64::INFINITY;
-    for &ty in hints {
+    for ty in hints {
         // A hint with a side `Both` or `Minus` where this pair has no torsion is not one of its
         // candidates.
         let usable = (0..2)
@@ -1178,7 +1178,7 @@ mod tests {
         for case in 0..300 {
             let (a, b, o, l) = random_pair(&mut rng, (0.0, 0.9));
             let eps = epsilon_soft(&a, &b, o, l);
-            let bound = epsilon_hint_bound(&a, &b, o, l, &hints);
+            let bound = epsilon_hint_bound(&a, &b, o, l, hints.iter().copied());
             assert!(
                 bound >= eps,
                 "case {case}: hint bound {bound} below ε {eps}"
@@ -1187,7 +1187,7 @@ mod tests {
             let (again, ty) = epsilon_soft_with_type(&a, &b, o, l);
             assert_eq!(again, eps);
             if let Some(ty) = ty {
-                assert_eq!(epsilon_hint_bound(&a, &b, o, l, &[ty]), eps, "case {case}");
+                assert_eq!(epsilon_hint_bound(&a, &b, o, l, [ty]), eps, "case {case}");
                 hints.push(ty);
                 if hints.len() > 8 {
                     hints.remove(0);

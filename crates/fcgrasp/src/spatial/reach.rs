@@ -110,7 +110,7 @@ const LEAF_SIZE: usize = 4;
 /// A node of the bounding-volume hierarchy: a box and either a range of `order` (leaf,
 /// `count > 0`) or two children (`count == 0`: the left child follows the node, the right one
 /// is at `first`).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Node {
     lo: DVec3,
     hi: DVec3,
@@ -120,7 +120,7 @@ struct Node {
 
 /// The triangles the fingers may hit, with a bounding-volume hierarchy over their bounding
 /// boxes built once.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Obstacles {
     triangles: Vec<[DVec3; 3]>,
     scale: f64,

@@ -84,7 +84,7 @@ use crate::spatial::quality::{
     axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, mu_required,
     spatial_quality, FacetType, SoftContact,
 };
-use crate::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
+use crate::spatial::reach::{check_spatial_reach, SpatialReach};
 use crate::spatial::verify::verify_spatial_grasp;
 
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
@@ -287,7 +287,6 @@ impl Tally {
 struct SearchContext<'a> {
     faces: &'a FaceSet,
     options: &'a SpatialPlanOptions,
-    obstacles: &'a Obstacles,
 }
 
 impl SearchContext<'_> {
@@ -314,7 +313,7 @@ impl SearchContext<'_> {
 
     fn reach(&self, c: &Candidate) -> SpatialReach {
         check_spatial_reach(
-            self.obstacles,
+            &self.faces.obstacles,
             &self.options.gripper,
             c.grasp.kind,
             &contacts(self.faces, c),
@@ -389,11 +388,10 @@ fn evaluate(
                 if !top.accepts(&candidate) {
                     continue;
                 }
-                let hints: Vec<FacetType> = tally.facet_hints.iter().flatten().copied().collect();
-                if !hints.is_empty() {
-                    candidate.score = candidate
-                        .score
-                        .min(epsilon_hint_bound(&p, &q, o, l, &hints));
+                // Hints are filled from the front.
+                if tally.facet_hints[0].is_some() {
+                    let hints = tally.facet_hints.iter().flatten().copied();
+                    candidate.score = candidate.score.min(epsilon_hint_bound(&p, &q, o, l, hints));
                     if !top.accepts(&candidate) {
                         continue;
                     }
@@ -441,12 +439,7 @@ pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan 
         .iter()
         .map(|s| (s.len() as u64) * (s.len() as u64).saturating_sub(1) / 2)
         .sum();
-    let obstacles = Obstacles::new(faces.corners.clone(), faces.scale);
-    let ctx = SearchContext {
-        faces,
-        options,
-        obstacles: &obstacles,
-    };
+    let ctx = SearchContext { faces, options };
     let (top, tally) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx),
         SearchMethod::Pruned => pruned(&ctx),
