@@ -56,6 +56,7 @@ use serde::Serialize;
 
 use crate::output::{
     finger_name, fmt_num, gripper_summary, no_grasp_within, quality_lines, ranking_name,
+    QualityJson,
 };
 
 #[derive(Debug, Serialize)]
@@ -70,11 +71,8 @@ pub struct MeshGraspJson {
     pub kind: &'static str,
     pub min_width: f64,
     pub max_width: f64,
-    pub aperture: f64,
-    /// `None` (JSON `null`) for +∞.
-    pub mu_required: Option<f64>,
-    pub epsilon: f64,
-    pub axis_offset: f64,
+    #[serde(flatten)]
+    pub quality: QualityJson,
     pub unique: bool,
     pub reachable: bool,
     /// `None` (JSON `null`) when reachable.
@@ -142,10 +140,7 @@ impl From<&SpatialGrasp> for MeshGraspJson {
             kind: g.kind.as_str(),
             min_width: g.min_width(),
             max_width: g.max_width(),
-            aperture: aperture(g),
-            mu_required: Some(g.quality.mu_required).filter(|m| m.is_finite()),
-            epsilon: g.quality.epsilon,
-            axis_offset: g.quality.axis_offset,
+            quality: QualityJson::from(&g.quality),
             unique: g.unique,
             reachable: g.reach.is_reachable(),
             obstacle: match &g.reach {

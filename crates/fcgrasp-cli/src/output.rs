@@ -70,16 +70,34 @@ pub struct GraspJson {
     pub kind: &'static str,
     pub min_width: f64,
     pub max_width: f64,
-    pub aperture: f64,
-    /// `None` (JSON `null`) for +∞.
-    pub mu_required: Option<f64>,
-    pub epsilon: f64,
-    pub axis_offset: f64,
+    #[serde(flatten)]
+    pub quality: QualityJson,
     pub unique: bool,
     pub reachable: bool,
     /// `None` (JSON `null`) when reachable.
     pub obstacle: Option<ObstacleJson>,
     pub contacts: [ContactJson; 2],
+}
+
+/// The quality measures of a grasp's centre contacts, polygon or mesh.
+#[derive(Debug, Serialize)]
+pub struct QualityJson {
+    pub aperture: f64,
+    /// `None` (JSON `null`) for +∞.
+    pub mu_required: Option<f64>,
+    pub epsilon: f64,
+    pub axis_offset: f64,
+}
+
+impl From<&GraspQuality> for QualityJson {
+    fn from(q: &GraspQuality) -> QualityJson {
+        QualityJson {
+            aperture: q.aperture,
+            mu_required: Some(q.mu_required).filter(|m| m.is_finite()),
+            epsilon: q.epsilon,
+            axis_offset: q.axis_offset,
+        }
+    }
 }
 
 #[derive(Debug, Serialize)]
@@ -142,10 +160,7 @@ impl From<&Grasp> for GraspJson {
             kind: g.kind.as_str(),
             min_width: g.min_width(),
             max_width: g.max_width(),
-            aperture: g.quality.aperture,
-            mu_required: Some(g.quality.mu_required).filter(|m| m.is_finite()),
-            epsilon: g.quality.epsilon,
-            axis_offset: g.quality.axis_offset,
+            quality: QualityJson::from(&g.quality),
             unique: g.unique,
             reachable: g.reach.is_reachable(),
             obstacle: match &g.reach {
