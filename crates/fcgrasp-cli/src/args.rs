@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fcgrasp::spatial::SpatialPlanOptions;
-use fcgrasp::{Gripper, KindFilter, PlanOptions, Ranking, SearchMethod};
+use fcgrasp::{planar, spatial};
+use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
 
 /// Two-finger force-closure grasps of polygons: for the best edge pairs, one region on each edge
 /// such that any fingertip placement within the two regions holds the object.
@@ -83,8 +83,13 @@ pub struct GripperArgs {
 impl SearchArgs {
     /// The spatial planner's options, reporting the best `top` grasps with the given gripper
     /// and torsional friction κ.
-    pub fn spatial_options(&self, top: u32, gripper: Gripper, torsion: f64) -> SpatialPlanOptions {
-        SpatialPlanOptions {
+    pub fn spatial_options(
+        &self,
+        top: u32,
+        gripper: Gripper,
+        torsion: f64,
+    ) -> spatial::PlanOptions {
+        spatial::PlanOptions {
             top_k: top as usize,
             kinds: self.kind.filter(),
             method: self.method(),
@@ -104,8 +109,8 @@ impl SearchArgs {
     }
 
     /// The library's options, reporting the best `top` grasps with the given gripper.
-    pub fn plan_options(&self, top: u32, gripper: Gripper) -> PlanOptions {
-        PlanOptions {
+    pub fn plan_options(&self, top: u32, gripper: Gripper) -> planar::PlanOptions {
+        planar::PlanOptions {
             top_k: top as usize,
             rank: self.rank.ranking(),
             gripper,

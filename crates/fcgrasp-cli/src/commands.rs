@@ -4,11 +4,11 @@ use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
+use fcgrasp::planar::{plan, Plan, PlanOptions, Polygon};
+use fcgrasp::spatial;
 use fcgrasp::spatial::{
-    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, SpatialPlan, SpatialPlanOptions,
-    TriangleMesh, DEFAULT_TORSION,
+    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh, DEFAULT_TORSION,
 };
-use fcgrasp::{plan, Plan, PlanOptions, Polygon};
 use serde::Serialize;
 
 use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
@@ -275,8 +275,8 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
 fn report_mesh(
     title: &str,
     mesh: &TriangleMesh,
-    result: &SpatialPlan,
-    options: &SpatialPlanOptions,
+    result: &spatial::Plan,
+    options: &spatial::PlanOptions,
     format: FormatArg,
 ) -> Result<(), CliError> {
     let triangles = mesh.triangles().len();

@@ -7,7 +7,8 @@
 //! of width μ·H/2 − (offset)/2 on each, the best grasp of the object. The hole adds expand
 //! grasps (fingers pressing apart against its walls).
 
-use fcgrasp::{DVec2, Edge, Friction, Grasp, GraspKind, Polygon};
+use fcgrasp::planar::{Edge, Friction, Grasp, Polygon};
+use fcgrasp::{DVec2, GraspKind};
 
 use crate::svg::{direction_cone, Label, Outline};
 
@@ -180,8 +181,8 @@ pub fn story(polygon: &Polygon, grasps: &[Grasp]) -> DemoStory {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::verify::verify_grasp;
-    use fcgrasp::{plan, PlanOptions};
+    use fcgrasp::planar::verify_grasp;
+    use fcgrasp::planar::{plan, PlanOptions};
 
     #[test]
     fn demo_is_non_convex_with_a_hole() {

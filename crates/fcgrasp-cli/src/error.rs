@@ -7,8 +7,8 @@
 use std::io;
 use std::path::PathBuf;
 
+use fcgrasp::planar::PolygonError;
 use fcgrasp::spatial::FaceError;
-use fcgrasp::PolygonError;
 use thiserror::Error;
 
 use crate::mesh_io::MeshReadError;

@@ -8,7 +8,7 @@
 use std::fs::File;
 use std::io::{BufWriter, Write};
 
-use fcgrasp::shapes::{comb, regular_polygon, star, NoisyBlob, Shape};
+use fcgrasp::planar::shapes::{comb, regular_polygon, star, NoisyBlob, Shape};
 use fcgrasp::DVec2;
 use serde::Serialize;
 
@@ -249,6 +249,6 @@ mod tests {
         let back = parse_polygon(&text).unwrap();
         assert_eq!(back.outer, s.outer, "bit-identical coordinates");
         assert_eq!(back.holes, s.holes);
-        assert_eq!(back.friction, Some(fcgrasp::Friction::Uniform(0.3)));
+        assert_eq!(back.friction, Some(fcgrasp::planar::Friction::Uniform(0.3)));
     }
 }

@@ -19,7 +19,8 @@
 //! Other top-level fields are ignored, so files may carry names or comments. `null` counts as
 //! absent for the optional fields. Wrong types are reported with the field, ring and vertex.
 
-use fcgrasp::{DVec2, Friction, Polygon};
+use fcgrasp::planar::{Friction, Polygon};
+use fcgrasp::DVec2;
 use serde_json::Value;
 
 use crate::error::InputError;

@@ -304,7 +304,7 @@ pub(crate) fn triangulate_polygon(
         .iter()
         .map(|&i| glam::DVec2::new(positions[i].dot(e1), positions[i].dot(e2)))
         .collect();
-    let tris = fcgrasp::spatial::shapes::ear_clip(&ring);
+    let tris = fcgrasp::geom::ear_clip(&ring);
     if tris.len() != poly.len() - 2 {
         return Err(
             "the polygon could not be triangulated (self-intersecting or not planar?)".to_string(),

@@ -49,8 +49,8 @@
 
 use std::fmt::Write as _;
 
-use fcgrasp::spatial::reach::{SpatialObstacle, SpatialReach};
-use fcgrasp::spatial::{MeshNote, SpatialContact, SpatialGrasp, SpatialPlan, SpatialPlanOptions};
+use fcgrasp::spatial::{ContactRegion, Grasp, MeshNote, Plan, PlanOptions};
+use fcgrasp::spatial::{Obstacle, Reach};
 use glam::DVec3;
 use serde::Serialize;
 
@@ -114,8 +114,8 @@ fn xyz(p: DVec3) -> [f64; 3] {
     [p.x, p.y, p.z]
 }
 
-impl From<&SpatialContact> for MeshContactJson {
-    fn from(c: &SpatialContact) -> MeshContactJson {
+impl From<&ContactRegion> for MeshContactJson {
+    fn from(c: &ContactRegion) -> MeshContactJson {
         MeshContactJson {
             shell: c.shell,
             face: c.face,
@@ -130,12 +130,12 @@ impl From<&SpatialContact> for MeshContactJson {
 }
 
 /// Distance between the two contact points.
-pub fn aperture(g: &SpatialGrasp) -> f64 {
+pub fn aperture(g: &Grasp) -> f64 {
     g.quality.aperture
 }
 
-impl From<&SpatialGrasp> for MeshGraspJson {
-    fn from(g: &SpatialGrasp) -> MeshGraspJson {
+impl From<&Grasp> for MeshGraspJson {
+    fn from(g: &Grasp) -> MeshGraspJson {
         MeshGraspJson {
             kind: g.kind.as_str(),
             min_width: g.min_width(),
@@ -144,8 +144,8 @@ impl From<&SpatialGrasp> for MeshGraspJson {
             unique: g.unique,
             reachable: g.reach.is_reachable(),
             obstacle: match &g.reach {
-                SpatialReach::Reachable => None,
-                SpatialReach::Blocked(o) => Some(MeshObstacleJson {
+                Reach::Reachable => None,
+                Reach::Blocked(o) => Some(MeshObstacleJson {
                     finger: o.finger,
                     triangle: o.triangle,
                     point: xyz(o.point),
@@ -160,7 +160,7 @@ impl From<&SpatialGrasp> for MeshGraspJson {
 }
 
 /// The JSON document of a mesh plan; `triangles` is the mesh's triangle count.
-pub fn mesh_plan_json(plan: &SpatialPlan, triangles: usize, notes: &[MeshNote]) -> MeshPlanJson {
+pub fn mesh_plan_json(plan: &Plan, triangles: usize, notes: &[MeshNote]) -> MeshPlanJson {
     let s = &plan.stats;
     MeshPlanJson {
         grasps: plan.grasps.iter().map(MeshGraspJson::from).collect(),
@@ -200,10 +200,10 @@ fn fmt_point(p: DVec3, scale: f64) -> String {
 /// coordinates; `triangles` its triangle count.
 pub fn mesh_plan_text(
     title: &str,
-    plan: &SpatialPlan,
+    plan: &Plan,
     scale: f64,
     triangles: usize,
-    options: &SpatialPlanOptions,
+    options: &PlanOptions,
 ) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
@@ -286,8 +286,8 @@ pub fn mesh_plan_text(
                 .iter()
                 .map(|g| {
                     let reach = match &g.reach {
-                        SpatialReach::Reachable => "yes".to_string(),
-                        SpatialReach::Blocked(o) => format!("no, {}", obstacle_text(o, scale)),
+                        Reach::Reachable => "yes".to_string(),
+                        Reach::Blocked(o) => format!("no, {}", obstacle_text(o, scale)),
                     };
                     (g.quality, reach)
                 })
@@ -302,7 +302,7 @@ pub fn mesh_plan_text(
             );
             if k % 2 == 1 {
                 let g = &plan.grasps[k / 2];
-                let tris = |c: &SpatialContact| triangle_list(&c.triangles);
+                let tris = |c: &ContactRegion| triangle_list(&c.triangles);
                 let _ = writeln!(out, "{}", quality[k / 2]);
                 let _ = writeln!(
                     out,
@@ -341,7 +341,7 @@ pub fn mesh_plan_text(
 }
 
 /// Why a grasp is not reachable, for people: `second finger hits triangle 7 near (1, 3, 0)`.
-pub fn obstacle_text(o: &SpatialObstacle, scale: f64) -> String {
+pub fn obstacle_text(o: &Obstacle, scale: f64) -> String {
     format!(
         "{} finger hits triangle {} near {}",
         finger_name(o.finger),
@@ -368,14 +368,14 @@ fn triangle_list(triangles: &[usize]) -> String {
 mod tests {
     use super::*;
     use fcgrasp::spatial::{
-        plan_faces, shapes, FaceOptions, FaceSet, MeshOptions, SpatialPlanOptions, TriangleMesh,
+        plan, shapes, FaceOptions, FaceSet, MeshOptions, PlanOptions, TriangleMesh,
     };
 
-    fn cube_plan() -> SpatialPlan {
+    fn cube_plan() -> Plan {
         let (p, t) = shapes::cuboid(DVec3::ONE);
         let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
         let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
-        plan_faces(&faces, &SpatialPlanOptions::default())
+        plan(&faces, &PlanOptions::default())
     }
 
     #[test]
@@ -425,13 +425,7 @@ mod tests {
     #[test]
     fn text_table_has_two_rows_and_a_line_per_grasp() {
         let plan = cube_plan();
-        let text = mesh_plan_text(
-            "cube.obj",
-            &plan,
-            3f64.sqrt(),
-            12,
-            &SpatialPlanOptions::default(),
-        );
+        let text = mesh_plan_text("cube.obj", &plan, 3f64.sqrt(), 12, &PlanOptions::default());
         assert!(
             text.starts_with("cube.obj: 3 force-closure grasps, best first by region widths\n"),
             "{text}"
@@ -456,12 +450,12 @@ mod tests {
             ),
             "{text}"
         );
-        let empty = SpatialPlan {
+        let empty = Plan {
             grasps: vec![],
             stats: plan.stats,
         };
         assert!(
-            mesh_plan_text("t.off", &empty, 1.0, 4, &SpatialPlanOptions::default())
+            mesh_plan_text("t.off", &empty, 1.0, 4, &PlanOptions::default())
                 .starts_with(&format!("t.off: {}\n", crate::output::NO_GRASP))
         );
     }

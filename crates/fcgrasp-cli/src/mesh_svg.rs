@@ -20,16 +20,15 @@
 //! The fingers: for every grasp, each finger as a sphere of the gripper's radius r at its
 //! contact point (its outline, a circle of radius r, centred at the projection of **c** + r**n**;
 //! a dot for point fingers), and its approach, the sweep of the sphere's centre to the contact
-//! ([`fcgrasp::spatial::reach::grasp_sweeps`] at the grasp's points) as a translucent band of
+//! ([`fcgrasp::spatial::grasp_sweeps`] at the grasp's points) as a translucent band of
 //! width 2r clipped to the drawing (a dotted line for r = 0). Unreachable grasps are drawn in
 //! grey with dashed regions and fingers, and a ✗ at the obstacle point.
 
 use std::fmt::Write as _;
 
-use fcgrasp::spatial::reach::{grasp_sweeps, SpatialReach};
+use fcgrasp::spatial::{grasp_sweeps, Reach};
 use fcgrasp::spatial::{
-    view_grasp, view_mesh, FaceSet, OrthoView, SpatialGrasp, SpatialPlanOptions, TriangleMesh,
-    ViewTriangle,
+    view_grasp, view_mesh, FaceSet, Grasp, OrthoView, PlanOptions, TriangleMesh, ViewTriangle,
 };
 use glam::{DVec2, DVec3};
 
@@ -44,7 +43,7 @@ pub struct MeshSvgOptions<'a> {
     /// The friction coefficient of every face.
     pub friction: f64,
     /// The search's options: the gripper (finger radius, aperture) and the ranking.
-    pub search: SpatialPlanOptions,
+    pub search: PlanOptions,
 }
 
 /// The colour of an unreachable grasp.
@@ -248,7 +247,7 @@ fn hull(mut pts: Vec<DVec2>) -> Vec<DVec2> {
 pub fn render_mesh(
     mesh: &TriangleMesh,
     faces: &FaceSet,
-    grasps: &[SpatialGrasp],
+    grasps: &[Grasp],
     options: &MeshSvgOptions,
 ) -> String {
     let view = OrthoView::isometric();
@@ -413,13 +412,13 @@ fn cone_outline(view: &OrthoView, c: DVec3, n: DVec3, mu: f64, h: f64) -> Vec<DV
 }
 
 /// The sphere centres **c** + r**n** at the grasp's contact points.
-fn finger_centres(g: &SpatialGrasp, radius: f64) -> [DVec3; 2] {
+fn finger_centres(g: &Grasp, radius: f64) -> [DVec3; 2] {
     let points = g.points();
     [0, 1].map(|k| points[k] + radius * g.contacts[k].normal)
 }
 
 /// The colour of grasp `rank`: its own, or grey when the fingers cannot reach it.
-fn grasp_color(g: &SpatialGrasp, rank: usize) -> &'static str {
+fn grasp_color(g: &Grasp, rank: usize) -> &'static str {
     if g.reach.is_reachable() {
         color(rank)
     } else {
@@ -432,9 +431,9 @@ fn write_fingers(
     s: &mut String,
     frame: &Frame,
     view: &OrthoView,
-    g: &SpatialGrasp,
+    g: &Grasp,
     rank: usize,
-    search: &SpatialPlanOptions,
+    search: &PlanOptions,
     scale3: f64,
 ) {
     let col = grasp_color(g, rank);
@@ -499,8 +498,8 @@ fn write_fingers(
 }
 
 /// A ✗ at the obstacle of an unreachable grasp.
-fn write_obstacle(s: &mut String, frame: &Frame, view: &OrthoView, g: &SpatialGrasp, rank: usize) {
-    let SpatialReach::Blocked(o) = g.reach else {
+fn write_obstacle(s: &mut String, frame: &Frame, view: &OrthoView, g: &Grasp, rank: usize) {
+    let Reach::Blocked(o) = g.reach else {
         return;
     };
     let c = frame.px(view.project(o.point));
@@ -530,7 +529,7 @@ fn write_grasp(
     frame: &Frame,
     view: &OrthoView,
     occluders: &Occluders,
-    g: &SpatialGrasp,
+    g: &Grasp,
     rank: usize,
     cones: Option<&[Vec<DVec2>; 2]>,
 ) {
@@ -689,7 +688,7 @@ fn write_legend(
     s: &mut String,
     mesh: &TriangleMesh,
     faces: &FaceSet,
-    grasps: &[SpatialGrasp],
+    grasps: &[Grasp],
     options: &MeshSvgOptions,
     x0: f64,
 ) -> f64 {
@@ -780,7 +779,7 @@ fn write_legend(
                 if g.unique { "" } else { ", not unique" },
             );
             text(s, x0 + 30.0, y, 11, "normal", "#555", &detail);
-            if let SpatialReach::Blocked(o) = &g.reach {
+            if let Reach::Blocked(o) = &g.reach {
                 y += line * 0.7;
                 let why = format!(
                     "✗ unreachable: {} finger hits triangle {}",
@@ -917,14 +916,14 @@ fn write_legend(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::spatial::{plan_faces, shapes, FaceOptions, MeshOptions, SpatialPlanOptions};
+    use fcgrasp::spatial::{plan, shapes, FaceOptions, MeshOptions, PlanOptions};
 
     #[test]
     fn cube_picture_has_the_mesh_and_the_grasps() {
         let (p, t) = shapes::cuboid(DVec3::ONE);
         let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
         let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
-        let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+        let plan = plan(&faces, &PlanOptions::default());
         let svg = render_mesh(
             &mesh,
             &faces,
@@ -932,7 +931,7 @@ mod tests {
             &MeshSvgOptions {
                 title: "cube",
                 friction: 0.5,
-                search: SpatialPlanOptions::default(),
+                search: PlanOptions::default(),
             },
         );
         // Three faces seen from a corner: six triangles, the nine visible cube edges.

@@ -48,11 +48,9 @@
 
 use std::fmt::Write as _;
 
-use fcgrasp::planar::reach::Obstacle;
-use fcgrasp::{
-    ContactRegion, DVec2, Grasp, GraspQuality, Gripper, Plan, PlanOptions, PolygonNote, Ranking,
-    Reach,
-};
+use fcgrasp::planar::Obstacle;
+use fcgrasp::planar::{ContactRegion, Grasp, Plan, PlanOptions, PolygonNote, Reach};
+use fcgrasp::{DVec2, GraspQuality, Gripper, Ranking};
 use serde::Serialize;
 
 /// The sentence printed when the search finds nothing.
@@ -386,7 +384,7 @@ pub fn obstacle_text(o: &Obstacle, scale: f64) -> String {
 
 /// The text report: a title line, the table (per grasp one row per contact and a line of
 /// quality measures) and the stats. `scale` is the object's size
-/// ([`fcgrasp::Polygon::scale`]), for showing coordinates.
+/// ([`fcgrasp::planar::Polygon::scale`]), for showing coordinates.
 pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) -> String {
     let mut out = String::new();
     if plan.grasps.is_empty() {
@@ -508,7 +506,7 @@ pub fn plan_text(title: &str, plan: &Plan, scale: f64, options: &PlanOptions) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::{plan, PlanOptions, Polygon};
+    use fcgrasp::planar::{plan, PlanOptions, Polygon};
 
     #[test]
     fn numbers_are_short_and_exact_enough() {

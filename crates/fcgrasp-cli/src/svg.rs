@@ -12,7 +12,7 @@
 //! * for every grasp, the fingers as disks of the gripper's radius r at its contact points,
 //!   centred at **c** − r**n** (outside the material; a dot for point fingers), and their
 //!   approach: the sweep of each finger centre to its contact
-//!   ([`fcgrasp::planar::reach::grasp_sweeps`] of the grasp at its points) as a translucent band
+//!   ([`fcgrasp::planar::grasp_sweeps`] of the grasp at its points) as a translucent band
 //!   of width 2r, the area the finger passes over (a thin dashed line for r = 0);
 //! * unreachable grasps with grey dashed regions and fingers and a ✗ at the obstacle point;
 //! * a legend with μ, the gripper, the kinds and widths of all grasps and a key to the symbols.
@@ -20,8 +20,9 @@
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
-use fcgrasp::planar::reach::grasp_sweeps;
-use fcgrasp::{DVec2, Edge, Grasp, GraspKind, PlanOptions, Polygon, Ranking, Reach};
+use fcgrasp::planar::grasp_sweeps;
+use fcgrasp::planar::{Edge, Grasp, PlanOptions, Polygon, Reach};
+use fcgrasp::{DVec2, GraspKind, Ranking};
 
 use crate::output::{finger_name, fmt_num, gripper_summary, no_grasp_sentence};
 
@@ -1073,8 +1074,8 @@ fn write_legend(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::verify::is_force_closure_closed;
-    use fcgrasp::{plan, PlanOptions};
+    use fcgrasp::planar::is_force_closure_closed;
+    use fcgrasp::planar::{plan, PlanOptions};
 
     fn square() -> Polygon {
         Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)

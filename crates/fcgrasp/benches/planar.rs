@@ -6,8 +6,9 @@
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use fcgrasp::shapes::NoisyBlob;
-use fcgrasp::{plan, PlanOptions, SearchMethod};
+use fcgrasp::planar::shapes::NoisyBlob;
+use fcgrasp::planar::{plan, PlanOptions};
+use fcgrasp::SearchMethod;
 
 fn exhaustive_vs_pruned(c: &mut Criterion) {
     let mut group = c.benchmark_group("planar");

@@ -5,8 +5,9 @@
 
 use std::time::{Duration, Instant};
 
-use fcgrasp::shapes::{comb, regular_polygon, star, NoisyBlob, Shape};
-use fcgrasp::{plan, PlanOptions, Polygon, SearchMethod};
+use fcgrasp::planar::shapes::{comb, regular_polygon, star, NoisyBlob, Shape};
+use fcgrasp::planar::{plan, PlanOptions, Polygon};
+use fcgrasp::SearchMethod;
 
 fn median<T>(mut f: impl FnMut() -> T) -> (Duration, T) {
     let mut times = Vec::new();

@@ -28,7 +28,7 @@ use std::time::Instant;
 
 use fcgrasp::spatial::shapes::scan_like_sphere;
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialPlanOptions, TriangleMesh,
+    plan, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
 };
 use fcgrasp::{KindFilter, SearchMethod};
 
@@ -46,13 +46,13 @@ fn run(label: &str, rings: usize, segments: usize, jitter: f64, exhaustive: bool
     )
     .expect("faces");
     let prep = t0.elapsed();
-    let options = |method| SpatialPlanOptions {
+    let options = |method| PlanOptions {
         top_k: 10,
         kinds: KindFilter::All,
         method,
-        ..SpatialPlanOptions::default()
+        ..PlanOptions::default()
     };
-    let pruned = plan_faces(&faces, &options(SearchMethod::Pruned));
+    let pruned = plan(&faces, &options(SearchMethod::Pruned));
     println!(
         "{label}: {n_tri} triangles, {} faces, {} pieces; mesh + faces {:.3} s",
         faces.faces.len(),
@@ -74,7 +74,7 @@ fn run(label: &str, rings: usize, segments: usize, jitter: f64, exhaustive: bool
         .collect();
     println!("  top widths (min/max): {}", widths.join(" "));
     if exhaustive {
-        let full = plan_faces(&faces, &options(SearchMethod::Exhaustive));
+        let full = plan(&faces, &options(SearchMethod::Exhaustive));
         println!(
             "  exhaustive: {:8.3} s  ({} piece pairs evaluated), same result: {}, speed-up {:.1}×",
             full.stats.elapsed.as_secs_f64(),

@@ -13,7 +13,7 @@ use std::time::Instant;
 
 use fcgrasp::spatial::shapes::scan_like_sphere;
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialPlanOptions, TriangleMesh,
+    plan, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
 };
 use fcgrasp::{Gripper, Ranking, SearchMethod};
 
@@ -82,15 +82,15 @@ fn main() {
             faces.pieces.len()
         );
         for (name, rank, gripper, reachable_only) in cases {
-            let options = |method| SpatialPlanOptions {
+            let options = |method| PlanOptions {
                 method,
                 rank,
                 gripper,
                 reachable_only,
-                ..SpatialPlanOptions::default()
+                ..PlanOptions::default()
             };
             let t = Instant::now();
-            let pruned = plan_faces(&faces, &options(SearchMethod::Pruned));
+            let pruned = plan(&faces, &options(SearchMethod::Pruned));
             let tp = t.elapsed().as_secs_f64();
             let mut line = format!(
                 "  {name:<38} pruned {tp:8.3} s ({:>9} pairs, {} grasps)",
@@ -99,7 +99,7 @@ fn main() {
             );
             if exhaustive {
                 let t = Instant::now();
-                let full = plan_faces(&faces, &options(SearchMethod::Exhaustive));
+                let full = plan(&faces, &options(SearchMethod::Exhaustive));
                 let te = t.elapsed().as_secs_f64();
                 assert_eq!(full.grasps, pruned.grasps, "{label}, {name}");
                 line += &format!("   exhaustive {te:8.3} s   {:7.1}×", te / tp);

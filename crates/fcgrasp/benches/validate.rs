@@ -6,8 +6,8 @@
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, Throughput};
-use fcgrasp::shapes::{comb, star, NoisyBlob, Shape};
-use fcgrasp::{Friction, Polygon};
+use fcgrasp::planar::shapes::{comb, star, NoisyBlob, Shape};
+use fcgrasp::planar::{Friction, Polygon};
 
 fn try_new(shape: Shape) -> Polygon {
     Polygon::try_new(shape.outer, shape.holes, Friction::Uniform(0.5))

@@ -2,9 +2,10 @@
 //!
 //! Run with `cargo run -p fcgrasp --example plan_polygon`.
 
-use fcgrasp::{plan, verify::verify_grasp, DVec2, Friction, PlanOptions, Polygon};
+use fcgrasp::planar::{plan, verify_grasp, Friction, PlanOptions, Polygon};
+use fcgrasp::DVec2;
 
-fn main() -> Result<(), fcgrasp::PolygonError> {
+fn main() -> Result<(), fcgrasp::planar::PolygonError> {
     let outer = [
         [0.0, 0.0],
         [6.0, 0.0],

@@ -3,7 +3,7 @@
 //! `cargo run --release -p fcgrasp --example spatial_reach_cost`
 //!
 //! Builds the [`Obstacles`] hierarchy once, plans the top 10 grasps, then times
-//! `check_spatial_reach` (6 sweeps each) for several finger radii, with the default opening
+//! `check_reach` (6 sweeps each) for several finger radii, with the default opening
 //! (squeeze sweeps start 2·scale away) and with a gripper opening of 2.2 (sweeps of about 0.1).
 //! Also times an expand-style check whose sweeps cross the whole interior (centre to surface).
 //! Two meshes: the scan-like sphere (radial noise 0.002, jittered vertices: locally non-convex,
@@ -13,11 +13,10 @@
 
 use std::time::Instant;
 
-use fcgrasp::spatial::reach::{check_spatial_reach, Obstacles};
 use fcgrasp::spatial::shapes::scan_like_sphere;
+use fcgrasp::spatial::{check_reach, Obstacles};
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialContact,
-    SpatialPlanOptions, TriangleMesh,
+    plan, ContactRegion, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
 };
 use fcgrasp::{GraspKind, Gripper};
 use glam::DVec3;
@@ -50,7 +49,7 @@ fn run(noise: f64, jitter: f64) {
         },
     )
     .expect("faces");
-    let grasps = plan_faces(&faces, &SpatialPlanOptions::default()).grasps;
+    let grasps = plan(&faces, &PlanOptions::default()).grasps;
     let reps = 200;
     for (label, aperture) in [("default opening", None), ("opening 2.2", Some(2.2))] {
         for r in [0.0, 0.01, 0.05] {
@@ -63,7 +62,7 @@ fn run(noise: f64, jitter: f64) {
             let t = Instant::now();
             for _ in 0..reps {
                 for g in &grasps {
-                    reachable += check_spatial_reach(&obstacles, &gripper, g.kind, &g.contacts)
+                    reachable += check_reach(&obstacles, &gripper, g.kind, &g.contacts)
                         .is_reachable() as usize;
                 }
             }
@@ -78,7 +77,7 @@ fn run(noise: f64, jitter: f64) {
     }
     // Expand-style: fingers start at the centre and move out to two antipodal points (as if
     // in a spherical cavity): each sweep crosses the interior, about 1 long.
-    let contact = |p: DVec3| SpatialContact {
+    let contact = |p: DVec3| ContactRegion {
         shell: 0,
         face: 0,
         piece: 0,
@@ -98,8 +97,8 @@ fn run(noise: f64, jitter: f64) {
     let t = Instant::now();
     let mut reachable = 0;
     for _ in 0..reps * 10 {
-        reachable += check_spatial_reach(&obstacles, &gripper, GraspKind::Expand, &contacts)
-            .is_reachable() as usize;
+        reachable +=
+            check_reach(&obstacles, &gripper, GraspKind::Expand, &contacts).is_reachable() as usize;
     }
     println!(
         "expand across the interior, r = 0.01: {:.1} µs per check (reachable: {})",

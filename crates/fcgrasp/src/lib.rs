@@ -1,16 +1,27 @@
 //! # fcgrasp
 //!
-//! Exact two-finger force-closure grasps of polygons, after Ponce-style *independent regions of
-//! contact* as constructed in closed form by "Fast Construction of Force-Closure Grasps"
-//! (IEEE Trans. Robotics and Automation 12(4), 1996), with the transcription's errors corrected.
+//! Exact two-finger force-closure grasps of polygons and triangle meshes, after "Fast
+//! Construction of Force-Closure Grasps" (IEEE Trans. Robotics and Automation 12(4), 1996), with
+//! the transcription's errors corrected (`docs/DERIVATION.md` in the repository).
 //!
-//! Given a polygon (non-convex, with holes, friction per edge) the planner returns, for the best
-//! edge pairs, one segment on each edge such that *every* choice of one fingertip position in
-//! each segment is force-closure, with the segments as wide as possible (the smaller width first,
-//! then the larger).
+//! Given an object and friction, the planners return, for the best pairs of edges (polygons) or
+//! planar faces (meshes), one region on each such that *every* choice of one fingertip position
+//! in each region is force-closure, with the regions as wide as possible (the smaller width
+//! first, then the larger).
+//!
+//! The crate has one module per dimension, with the same file names and the same type names in
+//! each (as parry has `parry2d` and `parry3d`), and the vocabulary they share at the root:
+//!
+//! | module | what |
+//! |---|---|
+//! | [`planar`] | polygons: [`planar::Polygon`], [`planar::plan`], [`planar::Grasp`] |
+//! | [`spatial`] | triangle meshes: [`spatial::TriangleMesh`], [`spatial::FaceSet`], [`spatial::plan`], [`spatial::Grasp`] |
+//! | root | shared: [`GraspKind`], [`KindFilter`], [`Ranking`], [`SearchMethod`], [`Gripper`], [`GraspQuality`] |
+//! | [`geom`] | exact predicates and small constructions ([`Orientation`], [`geom::ear_clip`]) |
 //!
 //! ```
-//! use fcgrasp::{plan, PlanOptions, Polygon, GraspKind};
+//! use fcgrasp::planar::{plan, PlanOptions, Polygon};
+//! use fcgrasp::GraspKind;
 //!
 //! // A 2 × 1 rectangle with friction 0.5.
 //! let rect = Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], &[], 0.5)?;
@@ -21,32 +32,17 @@
 //! assert!((best.min_width() - 1.0).abs() < 1e-12);
 //! // Across the long sides they may slip by μ · h = 0.5 · 1.
 //! assert!((result.grasps[1].min_width() - 0.5).abs() < 1e-12);
-//! # Ok::<(), fcgrasp::PolygonError>(())
+//! # Ok::<(), fcgrasp::planar::PolygonError>(())
 //! ```
 
-pub mod aperture;
-pub mod edge;
-pub mod error;
-pub mod friction;
-pub mod grasp;
-pub mod gripper;
-pub mod orientation;
+pub mod geom;
+mod model;
 pub mod planar;
-pub mod polygon;
-pub mod segment;
-pub mod shapes;
 pub mod spatial;
-pub(crate) mod validate;
-pub mod verify;
 
-pub use edge::Edge;
-pub use error::PolygonError;
-pub use friction::FrictionCone;
-pub use glam::DVec2;
-pub use grasp::{ContactRegion, Grasp, GraspKind};
-pub use gripper::{Gripper, GripperError};
-pub use orientation::Orientation;
-pub use planar::{
-    plan, GraspQuality, KindFilter, Plan, PlanOptions, Ranking, Reach, SearchMethod, SearchStats,
+pub use geom::Orientation;
+pub use glam::{DVec2, DVec3};
+pub use model::{
+    GraspKind, GraspQuality, Gripper, GripperError, KindFilter, Ranking, SearchMethod,
+    MIN_WIDTH_REL,
 };
-pub use polygon::{Friction, Polygon, PolygonNote, Ring};

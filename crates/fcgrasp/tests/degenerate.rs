@@ -6,10 +6,10 @@
 
 mod support;
 
-use fcgrasp::planar::{solve_edge_pair, MIN_WIDTH_REL};
-use fcgrasp::{
-    plan, DVec2, Edge, Friction, Grasp, GraspKind, Plan, PlanOptions, Polygon, SearchMethod,
-};
+use fcgrasp::planar::solve_edge_pair;
+use fcgrasp::planar::{plan, Edge, Friction, Grasp, Plan, PlanOptions, Polygon};
+use fcgrasp::MIN_WIDTH_REL;
+use fcgrasp::{DVec2, GraspKind, SearchMethod};
 
 use support::closure::check_regions;
 use support::lp::{reference_pair, reference_segments};

@@ -7,8 +7,9 @@
 
 mod support;
 
-use fcgrasp::planar::MIN_WIDTH_REL;
-use fcgrasp::{plan, DVec2, Edge, Friction, GraspKind, PlanOptions, Polygon, SearchMethod};
+use fcgrasp::planar::{plan, Edge, Friction, PlanOptions, Polygon};
+use fcgrasp::MIN_WIDTH_REL;
+use fcgrasp::{DVec2, GraspKind, SearchMethod};
 use ttf_parser::{Face, OutlineBuilder};
 
 use support::closure::check_regions;

@@ -1,10 +1,8 @@
 //! Gripper constraints and quality measures, checked against independent brute force.
 
 use fcgrasp::planar::quality::{epsilon_l1, mu_required};
-use fcgrasp::{
-    plan, DVec2, Edge, Friction, Grasp, GraspKind, Gripper, KindFilter, PlanOptions, Polygon,
-    Ranking, Reach, SearchMethod,
-};
+use fcgrasp::planar::{plan, Edge, Friction, Grasp, PlanOptions, Polygon, Reach};
+use fcgrasp::{DVec2, GraspKind, Gripper, KindFilter, Ranking, SearchMethod};
 
 fn poly(outer: &[[f64; 2]], mu: f64) -> Polygon {
     Polygon::try_from_arrays(outer, &[], mu).unwrap()

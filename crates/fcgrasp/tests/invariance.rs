@@ -7,7 +7,8 @@ mod support;
 
 use std::f64::consts::PI;
 
-use fcgrasp::{plan, DVec2, Grasp, GraspKind, Plan, PlanOptions, Polygon, SearchMethod};
+use fcgrasp::planar::{plan, Grasp, Plan, PlanOptions, Polygon};
+use fcgrasp::{DVec2, GraspKind, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 
@@ -337,24 +338,24 @@ fn mirrored_input_is_reoriented() {
     let a = Polygon::try_new(
         outer.to_vec(),
         vec![hole.clone()],
-        fcgrasp::Friction::Uniform(0.6),
+        fcgrasp::planar::Friction::Uniform(0.6),
     )
     .unwrap();
     let flip = |p: &DVec2| v(-p.x, p.y);
     let b = Polygon::try_new(
         outer.iter().map(flip).collect(),
         vec![hole.iter().map(flip).collect()],
-        fcgrasp::Friction::Uniform(0.6),
+        fcgrasp::planar::Friction::Uniform(0.6),
     )
     .unwrap();
     assert!(b
         .notes()
         .iter()
-        .any(|n| matches!(n, fcgrasp::PolygonNote::Reoriented { ring: 0 })));
+        .any(|n| matches!(n, fcgrasp::planar::PolygonNote::Reoriented { ring: 0 })));
     assert!(b
         .notes()
         .iter()
-        .any(|n| matches!(n, fcgrasp::PolygonNote::Reoriented { ring: 1 })));
+        .any(|n| matches!(n, fcgrasp::planar::PolygonNote::Reoriented { ring: 1 })));
     let (pa, pb) = (
         plan_all(&a, SearchMethod::Pruned),
         plan_all(&b, SearchMethod::Pruned),
@@ -375,7 +376,8 @@ fn mirrored_input_is_reoriented() {
 
 #[test]
 fn splitting_edges_at_exactly_collinear_points_changes_nothing() {
-    use fcgrasp::{Friction, Orientation};
+    use fcgrasp::geom::Orientation;
+    use fcgrasp::planar::Friction;
     let total_inserted = std::cell::Cell::new(0usize);
     let mut runner = TestRunner::new(Config {
         cases: 128,

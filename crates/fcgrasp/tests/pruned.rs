@@ -1,9 +1,8 @@
 //! The pruned search returns exactly the exhaustive search's ranked top-K, ties included, for any
 //! thread count.
 
-use fcgrasp::{
-    plan, DVec2, Friction, Gripper, KindFilter, Plan, PlanOptions, Polygon, Ranking, SearchMethod,
-};
+use fcgrasp::planar::{plan, Friction, Plan, PlanOptions, Polygon};
+use fcgrasp::{DVec2, Gripper, KindFilter, Ranking, SearchMethod};
 use proptest::prelude::*;
 
 fn run(poly: &Polygon, k: usize, kinds: KindFilter, method: SearchMethod, threads: usize) -> Plan {

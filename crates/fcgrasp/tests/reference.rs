@@ -5,10 +5,11 @@
 
 mod support;
 
-use fcgrasp::planar::{solve_edge_pair, MIN_WIDTH_REL};
-use fcgrasp::{
-    plan, DVec2, Edge, GraspKind, KindFilter, Orientation, PlanOptions, Polygon, SearchMethod,
-};
+use fcgrasp::geom::Orientation;
+use fcgrasp::planar::solve_edge_pair;
+use fcgrasp::planar::{plan, Edge, PlanOptions, Polygon};
+use fcgrasp::MIN_WIDTH_REL;
+use fcgrasp::{DVec2, GraspKind, KindFilter, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
 
@@ -755,7 +756,7 @@ fn check_input_terms(
     polygon: &Polygon,
     rings: &[Vec<DVec2>],
     friction: &dyn Fn(usize, usize) -> f64,
-    grasps: &[fcgrasp::Grasp],
+    grasps: &[fcgrasp::planar::Grasp],
 ) -> Result<(), TestCaseError> {
     let tol = 1e-9 * polygon.scale();
     for g in grasps {

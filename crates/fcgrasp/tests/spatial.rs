@@ -7,20 +7,19 @@ use support::mesh::{faces_of, random_hull};
 
 use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, extrude_frame, transform, RawMesh};
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialGrasp, SpatialPlan,
-    SpatialPlanOptions, TriangleMesh,
+    self, FaceOptions, FaceSet, Grasp, MeshFriction, MeshOptions, Plan, PlanOptions, TriangleMesh,
 };
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DMat3, DVec2, DVec3};
 
-fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> SpatialPlan {
-    plan_faces(
+fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> Plan {
+    spatial::plan(
         faces,
-        &SpatialPlanOptions {
+        &PlanOptions {
             top_k,
             kinds: KindFilter::All,
             method,
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     )
 }
@@ -28,7 +27,7 @@ fn plan(faces: &FaceSet, top_k: usize, method: SearchMethod) -> SpatialPlan {
 /// Independent dense check: `n` evenly spaced points on each region, every pair strictly inside
 /// both cones except end-point pairs, which may lie on the boundary (relative slack 1e-8).
 /// The cone test here is by angles (acos), unlike both the planner and the library verifier.
-fn assert_holds_densely(g: &SpatialGrasp, n: usize) {
+fn assert_holds_densely(g: &Grasp, n: usize) {
     let [a, b] = &g.contacts;
     let sign = if g.kind == GraspKind::Squeeze {
         1.0
@@ -111,7 +110,7 @@ fn unit_cube_gives_mu_along_the_diagonal() {
     }
 }
 
-fn widths(result: &SpatialPlan) -> Vec<(f64, f64, GraspKind)> {
+fn widths(result: &Plan) -> Vec<(f64, f64, GraspKind)> {
     result
         .grasps
         .iter()

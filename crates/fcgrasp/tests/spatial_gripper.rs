@@ -5,16 +5,14 @@ mod support;
 
 use support::mesh::{faces_of, random_hull};
 
+use fcgrasp::spatial::is_force_closure;
 use fcgrasp::spatial::shapes::{cuboid, extrude, RawMesh};
-use fcgrasp::spatial::verify::is_force_closure;
-use fcgrasp::spatial::{
-    plan_faces, FaceSet, MeshFriction, SpatialGrasp, SpatialPlan, SpatialPlanOptions,
-};
+use fcgrasp::spatial::{self, FaceSet, Grasp, MeshFriction, Plan, PlanOptions};
 use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
 use glam::{DVec2, DVec3};
 
-fn plan(faces: &FaceSet, options: SpatialPlanOptions) -> SpatialPlan {
-    let p = plan_faces(faces, &options);
+fn plan(faces: &FaceSet, options: PlanOptions) -> Plan {
+    let p = spatial::plan(faces, &options);
     assert_eq!(p.stats.rejected_by_verification, 0);
     p
 }
@@ -26,7 +24,7 @@ fn gripper(max: Option<f64>, min: Option<f64>, r: f64) -> Gripper {
 /// Brute force over `n + 1` evenly spaced points of each region: every pair force-closure
 /// (closed at the corners, by the library's independent predicate with the end points nudged
 /// towards the centre) and within the aperture range.
-fn assert_every_pair_within(g: &SpatialGrasp, min: f64, max: f64, n: usize) {
+fn assert_every_pair_within(g: &Grasp, min: f64, max: f64, n: usize) {
     let [a, b] = &g.contacts;
     for i in 0..=n {
         for j in 0..=n {
@@ -51,7 +49,7 @@ fn assert_every_pair_within(g: &SpatialGrasp, min: f64, max: f64, n: usize) {
 }
 
 /// The axis of the faces' normals a grasp uses: 0 (x), 1 (y) or 2 (z).
-fn axis(g: &SpatialGrasp) -> usize {
+fn axis(g: &Grasp) -> usize {
     let n = g.contacts[0].normal.abs();
     if n.x > 0.9 {
         0
@@ -69,7 +67,7 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
         &cuboid(DVec3::new(10.0, 1.0, 1.0)),
         MeshFriction::Uniform(0.5),
     );
-    let free = plan(&faces, SpatialPlanOptions::default());
+    let free = plan(&faces, PlanOptions::default());
     assert!(
         free.grasps.iter().any(|g| axis(g) == 0),
         "{:?}",
@@ -77,9 +75,9 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
     );
     let limited = plan(
         &faces,
-        SpatialPlanOptions {
+        PlanOptions {
             gripper: gripper(Some(5.0), None, 0.0),
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     assert!(!limited.grasps.is_empty());
@@ -91,9 +89,9 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
     // A tight bound trims the across regions: at most √(1 + w²) ≤ 1.1 apart.
     let tight = plan(
         &faces,
-        SpatialPlanOptions {
+        PlanOptions {
             gripper: gripper(Some(1.1), None, 0.0),
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     assert!(!tight.grasps.is_empty());
@@ -104,9 +102,9 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
     // A lower bound of 2 keeps only the end-to-end grasp.
     let wide = plan(
         &faces,
-        SpatialPlanOptions {
+        PlanOptions {
             gripper: gripper(None, Some(2.0), 0.0),
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     assert!(!wide.grasps.is_empty());
@@ -117,9 +115,9 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
     // Nothing fits a bound below the bar's thickness.
     let none = plan(
         &faces,
-        SpatialPlanOptions {
+        PlanOptions {
             gripper: gripper(Some(0.9), None, 0.0),
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     assert!(none.grasps.is_empty());
@@ -187,14 +185,14 @@ fn pruned_equals_exhaustive_under_every_option() {
             for rank in RANKS {
                 for reachable_only in [false, true] {
                     for k in [1, 5] {
-                        let options = |method| SpatialPlanOptions {
+                        let options = |method| PlanOptions {
                             top_k: k,
                             kinds: KindFilter::All,
                             method,
                             rank,
                             gripper: g,
                             reachable_only,
-                            ..SpatialPlanOptions::default()
+                            ..PlanOptions::default()
                         };
                         let p = plan(&faces, options(SearchMethod::Pruned));
                         let e = plan(&faces, options(SearchMethod::Exhaustive));
@@ -213,7 +211,7 @@ fn pruned_equals_exhaustive_under_every_option() {
 }
 
 /// The ranking key of a grasp under `rank` (larger is better), as the search documents it.
-fn score(g: &SpatialGrasp, rank: Ranking) -> f64 {
+fn score(g: &Grasp, rank: Ranking) -> f64 {
     match rank {
         Ranking::Width => 0.0,
         Ranking::Epsilon => g.quality.epsilon,
@@ -230,11 +228,11 @@ fn top_k_under_every_order_is_exact_not_a_resort_of_the_width_top_k() {
             // Every candidate (all pairs, all kinds), in the width order.
             let all = plan(
                 &faces,
-                SpatialPlanOptions {
+                PlanOptions {
                     top_k: usize::MAX,
                     method: SearchMethod::Exhaustive,
                     gripper: g,
-                    ..SpatialPlanOptions::default()
+                    ..PlanOptions::default()
                 },
             )
             .grasps;
@@ -246,11 +244,11 @@ fn top_k_under_every_order_is_exact_not_a_resort_of_the_width_top_k() {
                 for k in [1, 3, 7] {
                     let got = plan(
                         &faces,
-                        SpatialPlanOptions {
+                        PlanOptions {
                             top_k: k,
                             rank,
                             gripper: g,
-                            ..SpatialPlanOptions::default()
+                            ..PlanOptions::default()
                         },
                     )
                     .grasps;
@@ -273,10 +271,10 @@ fn no_grasp_is_reported_twice() {
         for method in [SearchMethod::Pruned, SearchMethod::Exhaustive] {
             let grasps = plan(
                 &faces,
-                SpatialPlanOptions {
+                PlanOptions {
                     top_k: usize::MAX,
                     method,
-                    ..SpatialPlanOptions::default()
+                    ..PlanOptions::default()
                 },
             )
             .grasps;

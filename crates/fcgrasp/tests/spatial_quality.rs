@@ -3,12 +3,12 @@
 //! `mu_required` against the independent Theorem 3 check `spatial::verify::is_force_closure`;
 //! the upper bound; degenerate pairs. The LP checks of ε itself are the unit tests of the module.
 //!
-//! Run: `cargo test -p fcgrasp --test spatial_quality`.
+//! Run: `cargo test -p fcgrasp --test grasp_quality`.
 
+use fcgrasp::spatial::is_force_closure;
 use fcgrasp::spatial::quality::{
-    axis_offset, epsilon_soft, epsilon_upper_bound, mu_required, spatial_quality, SoftContact,
+    axis_offset, epsilon_soft, epsilon_upper_bound, grasp_quality, mu_required, SoftContact,
 };
-use fcgrasp::spatial::verify::is_force_closure;
 use fcgrasp::GraspKind;
 use glam::{DMat3, DVec3};
 
@@ -320,7 +320,7 @@ fn degenerate_pairs_have_zero_epsilon() {
         let mut reversed = pair;
         reversed.a.normal = -pair.a.normal;
         assert_eq!(reversed.epsilon(), 0.0);
-        let q = spatial_quality(kind, &reversed.a, &reversed.b, pair.o, pair.l);
+        let q = grasp_quality(kind, &reversed.a, &reversed.b, pair.o, pair.l);
         assert_eq!((q.epsilon, q.mu_required), (0.0, f64::INFINITY));
         assert!(!is_force_closure(
             kind,
@@ -337,13 +337,13 @@ fn degenerate_pairs_have_zero_epsilon() {
 #[test]
 fn quality_of_a_cube_grasp() {
     let cube = cube_pair();
-    let q = spatial_quality(GraspKind::Squeeze, &cube.a, &cube.b, cube.o, cube.l);
+    let q = grasp_quality(GraspKind::Squeeze, &cube.a, &cube.b, cube.o, cube.l);
     assert_eq!(q.aperture, 2.0);
     assert_eq!(q.mu_required, 0.0);
     assert_eq!(q.axis_offset, 0.0);
     // ε = min(γ/√3, μ/√(μ² + 8)) (derived in the unit test `cube_closed_form`).
     let expected = (0.9 / 3f64.sqrt()).min(0.6 / (0.36f64 + 8.0).sqrt());
     assert!((q.epsilon - expected).abs() < 1e-12, "{}", q.epsilon);
-    let e = spatial_quality(GraspKind::Expand, &cube.a, &cube.b, cube.o, cube.l);
+    let e = grasp_quality(GraspKind::Expand, &cube.a, &cube.b, cube.o, cube.l);
     assert_eq!(e.mu_required, f64::INFINITY);
 }

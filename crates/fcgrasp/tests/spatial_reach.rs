@@ -3,15 +3,13 @@
 //! (dense points along the centre path, point–triangle distances to every triangle, computed
 //! by projection onto the plane here, not by the library's Voronoi-region code).
 
-use fcgrasp::spatial::reach::{
-    check_spatial_reach, grasp_sweeps, Obstacles, SpatialReach, SpatialSweep,
-};
 use fcgrasp::spatial::shapes::{
     convex_hull, cuboid, extrude, extrude_frame, noisy_sphere, transform, RawMesh,
 };
+use fcgrasp::spatial::{check_reach, grasp_sweeps, Obstacles, Reach, Sweep};
 use fcgrasp::spatial::{
-    plan_faces, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialContact, SpatialGrasp,
-    SpatialPlanOptions, TriangleMesh,
+    plan, ContactRegion, FaceOptions, FaceSet, Grasp, MeshFriction, MeshOptions, PlanOptions,
+    TriangleMesh,
 };
 use fcgrasp::{GraspKind, Gripper};
 use glam::{DMat3, DVec2, DVec3};
@@ -20,7 +18,7 @@ fn pts(p: &[[f64; 2]]) -> Vec<DVec2> {
     p.iter().map(|&[x, y]| DVec2::new(x, y)).collect()
 }
 
-fn mesh_and_grasps(raw: &RawMesh, mu: f64, top_k: usize) -> (TriangleMesh, Vec<SpatialGrasp>) {
+fn mesh_and_grasps(raw: &RawMesh, mu: f64, top_k: usize) -> (TriangleMesh, Vec<Grasp>) {
     let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
     let faces = FaceSet::build(
         &mesh,
@@ -30,11 +28,11 @@ fn mesh_and_grasps(raw: &RawMesh, mu: f64, top_k: usize) -> (TriangleMesh, Vec<S
         },
     )
     .unwrap();
-    let plan = plan_faces(
+    let plan = plan(
         &faces,
-        &SpatialPlanOptions {
+        &PlanOptions {
             top_k,
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     assert_eq!(plan.stats.rejected_by_verification, 0);
@@ -48,12 +46,12 @@ fn fingers(r: f64) -> Gripper {
     }
 }
 
-/// `check_spatial_reach`, and for a blocked verdict the brute-force check that the reported
+/// `check_reach`, and for a blocked verdict the brute-force check that the reported
 /// triangle comes within r of a sweep of that finger (the faces here are exactly planar, so the
 /// checked sweeps are those of `grasp_sweeps`).
-fn reach(obstacles: &Obstacles, r: f64, g: &SpatialGrasp) -> SpatialReach {
-    let verdict = check_spatial_reach(obstacles, &fingers(r), g.kind, &g.contacts);
-    if let SpatialReach::Blocked(o) = verdict {
+fn reach(obstacles: &Obstacles, r: f64, g: &Grasp) -> Reach {
+    let verdict = check_reach(obstacles, &fingers(r), g.kind, &g.contacts);
+    if let Reach::Blocked(o) = verdict {
         let tri = obstacles.triangles()[o.triangle];
         let near = grasp_sweeps(obstacles.scale(), &fingers(r), g.kind, &g.contacts)
             .iter()
@@ -97,7 +95,7 @@ const SAMPLES: usize = 2000;
 /// spaced centre positions, refined by golden-section search between the neighbours of the
 /// best sample (the distance to a convex set is convex along a line, so its minimum lies
 /// there).
-fn sampled_clearance(sweep: &SpatialSweep, tri: [DVec3; 3]) -> f64 {
+fn sampled_clearance(sweep: &Sweep, tri: [DVec3; 3]) -> f64 {
     let at = |t: f64| point_triangle_distance(sweep.from.lerp(sweep.to, t), tri);
     let (best, mut min) = (0..=SAMPLES)
         .map(|i| (i, at(i as f64 / SAMPLES as f64)))
@@ -150,7 +148,7 @@ enum CFace {
     SlotBottom,
 }
 
-fn c_face(c: &SpatialContact, h: f64) -> CFace {
+fn c_face(c: &ContactRegion, h: f64) -> CFace {
     let p = c.point();
     let near = |a: f64, b: f64| (a - b).abs() < 1e-9;
     if (near(c.normal.y.abs(), 1.0) && (near(p.y, 1.0) || near(p.y, 2.0))) && p.x > 1.0 {
@@ -183,11 +181,7 @@ fn c_prism_slot_grasps_need_a_finger_that_fits() {
                 // close from outside: free for any finger size.
                 outer += 1;
                 for r in [0.0, 0.1, 0.3, 0.6, 2.0] {
-                    assert_eq!(
-                        reach(&obstacles, r, g),
-                        SpatialReach::Reachable,
-                        "r = {r}: {g:?}"
-                    );
+                    assert_eq!(reach(&obstacles, r, g), Reach::Reachable, "r = {r}: {g:?}");
                 }
             }
             (
@@ -199,7 +193,7 @@ fn c_prism_slot_grasps_need_a_finger_that_fits() {
                 let k = if faces[0] == CFace::SlotWall { 0 } else { 1 };
                 let wall_y = g.contacts[k].point().y;
                 for r in [0.0, 0.1, 0.3, 0.6] {
-                    let SpatialReach::Blocked(o) = reach(&obstacles, r, g) else {
+                    let Reach::Blocked(o) = reach(&obstacles, r, g) else {
                         panic!("r = {r}: squeeze across the slot reached {g:?}")
                     };
                     // The finger on the slot wall, first stopped by the other arm (across the
@@ -217,14 +211,10 @@ fn c_prism_slot_grasps_need_a_finger_that_fits() {
                 // Fingers start at the axis midpoint in the slot (width 1) and move apart.
                 slot_expand += 1;
                 for r in [0.0, 0.1, 0.3, 0.45] {
-                    assert_eq!(
-                        reach(&obstacles, r, g),
-                        SpatialReach::Reachable,
-                        "r = {r}: {g:?}"
-                    );
+                    assert_eq!(reach(&obstacles, r, g), Reach::Reachable, "r = {r}: {g:?}");
                 }
                 for r in [0.55, 0.6, 1.0] {
-                    let SpatialReach::Blocked(o) = reach(&obstacles, r, g) else {
+                    let Reach::Blocked(o) = reach(&obstacles, r, g) else {
                         panic!("r = {r}: a sphere wider than the slot fitted in it: {g:?}")
                     };
                     // Hits a slot wall.
@@ -241,7 +231,7 @@ fn c_prism_slot_grasps_need_a_finger_that_fits() {
                 // One finger comes in through the slot mouth: point fingers pass, a sphere wider
                 // than the slot does not.
                 bottom += 1;
-                assert_eq!(reach(&obstacles, 0.0, g), SpatialReach::Reachable, "{g:?}");
+                assert_eq!(reach(&obstacles, 0.0, g), Reach::Reachable, "{g:?}");
                 assert!(!reach(&obstacles, 0.6, g).is_reachable(), "{g:?}");
             }
             other => panic!("unclassified grasp {other:?}: {g:?}"),
@@ -305,7 +295,7 @@ fn u_slot_expand_grasps_fit_fingers_narrower_than_the_slot() {
                 let r = f * 0.5 * w;
                 assert_eq!(
                     reach(&obstacles, r, g),
-                    SpatialReach::Reachable,
+                    Reach::Reachable,
                     "w = {w}, r = {r}"
                 );
             }
@@ -333,7 +323,7 @@ fn cube_is_reachable_from_outside_also_at_a_corner() {
             for r in [0.0, 0.01, 0.2, 1.0] {
                 assert_eq!(
                     reach(&obstacles, r, g),
-                    SpatialReach::Reachable,
+                    Reach::Reachable,
                     "μ = {mu}, r = {r}"
                 );
             }
@@ -342,7 +332,7 @@ fn cube_is_reachable_from_outside_also_at_a_corner() {
     // Regions ending on cube corners: across the cube's body diagonal, bottom to top face.
     let (mesh, _) = mesh_and_grasps(&cuboid(DVec3::ONE), 0.5, 1);
     let obstacles = Obstacles::from_mesh(&mesh);
-    let bottom = SpatialContact {
+    let bottom = ContactRegion {
         shell: 0,
         face: 0,
         piece: 0,
@@ -351,7 +341,7 @@ fn cube_is_reachable_from_outside_also_at_a_corner() {
         normal: DVec3::NEG_Z,
         friction: 0.5,
     };
-    let top = SpatialContact {
+    let top = ContactRegion {
         region: [DVec3::new(0.5, 0.5, 1.0), DVec3::ONE],
         normal: DVec3::Z,
         triangles: vec![2, 3],
@@ -360,8 +350,8 @@ fn cube_is_reachable_from_outside_also_at_a_corner() {
     let contacts = [bottom, top];
     for r in [0.0, 0.05, 0.5] {
         assert_eq!(
-            check_spatial_reach(&obstacles, &fingers(r), GraspKind::Squeeze, &contacts),
-            SpatialReach::Reachable,
+            check_reach(&obstacles, &fingers(r), GraspKind::Squeeze, &contacts),
+            Reach::Reachable,
             "r = {r}"
         );
     }
@@ -376,13 +366,7 @@ struct Tally {
     close: usize,
 }
 
-fn compare_sweep(
-    name: &str,
-    obstacles: &Obstacles,
-    sweep: &SpatialSweep,
-    r: f64,
-    tally: &mut Tally,
-) {
+fn compare_sweep(name: &str, obstacles: &Obstacles, sweep: &Sweep, r: f64, tally: &mut Tally) {
     let scale = obstacles.scale();
     let tris = obstacles.triangles();
     let clearance: Vec<f64> = tris.iter().map(|t| sampled_clearance(sweep, *t)).collect();
@@ -460,7 +444,7 @@ fn compare_with_sampled(
             from.lerp(point(), 0.3)
         };
         let r = radii[k % radii.len()] * scale;
-        let sweep = SpatialSweep {
+        let sweep = Sweep {
             finger: 0,
             from,
             to,
@@ -552,12 +536,12 @@ fn other_shells_are_obstacles_too() {
         let across_x = g.contacts[0].normal.x.abs() > 0.99;
         for r in [0.0, 0.1] {
             match reach(&obstacles, r, g) {
-                SpatialReach::Blocked(o) => {
+                Reach::Blocked(o) => {
                     assert!(across_x, "r = {r}: {g:?} blocked by {o:?}");
                     assert!(o.triangle >= 12, "blocked by cube B, not {o:?}");
                     assert!(g.contacts[o.finger].point().x > 0.5, "the finger on x = 1");
                 }
-                SpatialReach::Reachable => assert!(!across_x, "r = {r}: {g:?} reached through B"),
+                Reach::Reachable => assert!(!across_x, "r = {r}: {g:?} reached through B"),
             }
         }
     }

@@ -9,8 +9,8 @@
 
 use fcgrasp::spatial::shapes::{convex_hull, extrude, extrude_frame, RawMesh};
 use fcgrasp::spatial::{
-    plan_faces, solve_segment_pair, FaceOptions, FaceSet, MeshFriction, MeshOptions, SpatialCone,
-    SpatialPlanOptions, TriangleMesh,
+    plan, solve_segment_pair, FaceOptions, FaceSet, FrictionCone, MeshFriction, MeshOptions,
+    PlanOptions, TriangleMesh,
 };
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DVec2, DVec3};
@@ -64,13 +64,13 @@ fn holds_with_margin(w: DVec3, na: DVec3, mua: f64, nb: DVec3, mub: f64, margin:
 }
 
 fn check_no_feasible_pair_is_missed(name: &str, faces: &FaceSet, margin: f64) -> (usize, usize) {
-    let plan = plan_faces(
+    let plan = plan(
         faces,
-        &SpatialPlanOptions {
+        &PlanOptions {
             top_k: usize::MAX,
             kinds: KindFilter::All,
             method: SearchMethod::Exhaustive,
-            ..SpatialPlanOptions::default()
+            ..PlanOptions::default()
         },
     );
     let found: HashSet<(usize, usize, GraspKind)> = plan
@@ -189,8 +189,8 @@ fn segment_pair_solver_is_optimal_against_brute_force() {
         // a segment of face A along a random direction g onto face B.
         let na = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, -1.0).normalize();
         let nb = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, 1.0).normalize();
-        let ca = SpatialCone::of_face(na, 0.2 + rng.next());
-        let cb = SpatialCone::of_face(nb, 0.2 + rng.next());
+        let ca = FrictionCone::of_face(na, 0.2 + rng.next());
+        let cb = FrictionCone::of_face(nb, 0.2 + rng.next());
         let t = na.any_orthonormal_vector();
         let t2 = na.cross(t);
         let ang = rng.next() * std::f64::consts::TAU;

@@ -5,8 +5,9 @@
 //!
 //! Run: `cargo test -p fcgrasp --test validation`.
 
-use fcgrasp::shapes::{comb, regular_polygon, star, NoisyBlob};
-use fcgrasp::{DVec2, Friction, Polygon, PolygonError, PolygonNote};
+use fcgrasp::planar::shapes::{comb, regular_polygon, star, NoisyBlob};
+use fcgrasp::planar::{Friction, Polygon, PolygonError, PolygonNote};
+use fcgrasp::DVec2;
 
 fn v(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)

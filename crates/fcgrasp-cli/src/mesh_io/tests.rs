@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{
-    plan_faces, verify_spatial_grasp, FaceOptions, FaceSet, MeshError, MeshFriction, MeshNote,
-    MeshOptions, SpatialPlanOptions,
+    plan, verify_grasp, FaceOptions, FaceSet, MeshError, MeshFriction, MeshNote, MeshOptions,
+    PlanOptions,
 };
 use fcgrasp::{KindFilter, SearchMethod};
 
@@ -48,7 +48,7 @@ fn best_width(mesh: &TriangleMesh, mu: f64) -> f64 {
         },
     )
     .unwrap();
-    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    let plan = plan(&faces, &PlanOptions::default());
     plan.grasps[0].min_width()
 }
 
@@ -399,17 +399,17 @@ fn geomview_polyhedra() {
                     },
                 )
                 .unwrap();
-                let opts = |method| SpatialPlanOptions {
+                let opts = |method| PlanOptions {
                     top_k: 10,
                     kinds: KindFilter::All,
                     method,
-                    ..SpatialPlanOptions::default()
+                    ..PlanOptions::default()
                 };
-                let pruned = plan_faces(&faces, &opts(SearchMethod::Pruned));
-                let full = plan_faces(&faces, &opts(SearchMethod::Exhaustive));
+                let pruned = plan(&faces, &opts(SearchMethod::Pruned));
+                let full = plan(&faces, &opts(SearchMethod::Exhaustive));
                 assert_eq!(pruned.grasps, full.grasps, "{}", path.display());
                 for g in &pruned.grasps {
-                    assert_eq!(verify_spatial_grasp(&faces, g), Ok(()));
+                    assert_eq!(verify_grasp(&faces, g), Ok(()));
                 }
                 eprintln!(
                     "{}: {} triangles, {} faces, {} grasps, best {:.4}",
@@ -434,10 +434,10 @@ fn geomview_polyhedra() {
             .unwrap_or_else(|| panic!("{name} did not load"))
     };
     // cube.off: a rotated cube of edge 2·1.632993/√2 = 2.309401: opposite faces, width μ·edge.
-    let (_, faces, plan) = get("cube.off");
+    let (_, faces, result) = get("cube.off");
     assert_eq!(faces.faces.len(), 6);
-    assert_eq!(plan.grasps.len(), 3);
-    for g in &plan.grasps {
+    assert_eq!(result.grasps.len(), 3);
+    for g in &result.grasps {
         assert!(
             (g.min_width() - 0.5 * 2.309401).abs() < 1e-5,
             "{}",
@@ -447,8 +447,8 @@ fn geomview_polyhedra() {
     // The other Platonic solids: dodecahedron and icosahedron have parallel opposite faces,
     // the tetrahedron has no pair within 2·atan 0.5 ≈ 53° of opposite.
     for name in ["dodec.off", "icosa.off", "octa.off"] {
-        let (_, faces, plan) = get(name);
-        assert!(!plan.grasps.is_empty(), "{name}");
+        let (_, faces, found) = get(name);
+        assert!(!found.grasps.is_empty(), "{name}");
         assert!(faces.faces.len() >= 8);
     }
     assert!(get("tetra.off").2.grasps.is_empty());
@@ -478,13 +478,8 @@ fn geomview_polyhedra() {
                 },
             )
             .unwrap();
-            for g in &plan_faces(&faces, &SpatialPlanOptions::default()).grasps {
-                assert_eq!(
-                    verify_spatial_grasp(&faces, g),
-                    Ok(()),
-                    "{}",
-                    path.display()
-                );
+            for g in &plan(&faces, &PlanOptions::default()).grasps {
+                assert_eq!(verify_grasp(&faces, g), Ok(()), "{}", path.display());
             }
             open += 1;
         }
@@ -497,7 +492,7 @@ fn scene_ply_reads_back() {
     let raw = parse(off_cube("OFF", "").as_bytes(), MeshFormat::Off).unwrap();
     let mesh = validate(raw).unwrap();
     let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
-    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    let plan = plan(&faces, &PlanOptions::default());
     let scene = fcgrasp::spatial::scene(&mesh, &plan.grasps);
     let mut out = Vec::new();
     write_scene_ply(&mut out, &scene).unwrap();
@@ -532,7 +527,7 @@ fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
     )
     .unwrap();
     assert_eq!(faces.faces.len(), 6);
-    let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+    let plan = plan(&faces, &PlanOptions::default());
     assert_eq!(plan.grasps.len(), 3);
     for g in &plan.grasps {
         assert!(
@@ -540,6 +535,6 @@ fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
             "{}",
             g.min_width()
         );
-        assert_eq!(verify_spatial_grasp(&faces, g), Ok(()));
+        assert_eq!(verify_grasp(&faces, g), Ok(()));
     }
 }

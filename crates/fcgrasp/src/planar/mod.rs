@@ -1,15 +1,61 @@
-//! Planar (polygon) grasp planning.
+//! Planar grasp planning: polygons with holes, friction per edge (the paper's Sec. II–VI).
+//!
+//! Two contacts at **p** and **q** are force-closure iff the segment **pq** lies strictly inside
+//! both friction cones (Nguyen). The planner returns, for the best pairs of planning edges, one
+//! *region* on each edge such that every choice of one fingertip position in each region is
+//! force-closure, ranked by the smaller region width, then the larger.
+//!
+//! Pipeline (the same files as in [`crate::spatial`]):
+//!
+//! | step | file | what |
+//! |---|---|---|
+//! | 1 | `polygon`, `validate`, `error` | [`Polygon::try_new`]: rings normalised, typed [`PolygonError`]s naming ring, vertex and edge |
+//! | 2 | `edge`, `cone` | planning [`Edge`]s (collinear runs of equal friction merged) and their [`FrictionCone`]s |
+//! | 3 | `pair` | [`solve_edge_pair`]: the closed form for one edge pair, with the paper's corrections |
+//! | 4 | `search`, `pruned` | [`plan`]: exhaustive or exact branch-and-bound search, top-K under every [`Ranking`](crate::Ranking) |
+//! | 5 | `verify` | [`verify_grasp`]: every reported grasp re-checked from the definition alone |
+//! | 6 | `quality`, `reach` | quality measures of the centre grasp; disk-finger reachability ([`check_reach`]) |
+//! | 7 | `grasp` | the result types: [`Grasp`], [`ContactRegion`], [`Reach`] |
+//! | – | `shapes` | deterministic generators of large test polygons |
+//!
+//! Conventions: rings are stored counter-clockwise (outer) and clockwise (holes), so that the
+//! material lies on the left of every edge. Normals point **into the material** (the direction a
+//! finger pushes); on meshes they point out of it (see [`crate::spatial`]), and each module states
+//! which it uses.
+//!
+//! ```
+//! use fcgrasp::planar::{plan, verify_grasp, PlanOptions, Polygon};
+//! use fcgrasp::GraspKind;
+//!
+//! let rect = Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], &[], 0.5)?;
+//! let result = plan(&rect, &PlanOptions::default());
+//! assert_eq!(result.grasps[0].kind, GraspKind::Squeeze);
+//! assert_eq!(verify_grasp(&rect, &result.grasps[0]), Ok(()));
+//! # Ok::<(), fcgrasp::planar::PolygonError>(())
+//! ```
 
-pub mod aperture;
-pub mod edge_pair;
-pub(crate) mod pruned;
+mod cone;
+mod edge;
+mod error;
+mod grasp;
+mod pair;
+mod polygon;
+mod pruned;
 pub mod quality;
-pub mod reach;
-pub mod search;
+mod reach;
+mod search;
+pub mod shapes;
+mod validate;
+mod verify;
 
-pub use edge_pair::{criterion_1, solve_edge_pair, PairSolution};
-pub use quality::GraspQuality;
-pub use reach::{Obstacle, Reach};
-pub use search::{
-    plan, KindFilter, Plan, PlanOptions, Ranking, SearchMethod, SearchStats, MIN_WIDTH_REL,
+pub use cone::FrictionCone;
+pub use edge::Edge;
+pub use error::PolygonError;
+pub use grasp::{ContactRegion, Grasp};
+pub use pair::{criterion_1, solve_edge_pair, PairSolution};
+pub use polygon::{Friction, Polygon, PolygonNote, Ring, MAX_COORDINATE, MIN_SCALE};
+pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Reach, Sweep};
+pub use search::{plan, Plan, PlanOptions, SearchStats};
+pub use verify::{
+    is_force_closure, is_force_closure_closed, verify_grasp, VerificationFailure, BOUNDARY_REL_TOL,
 };

@@ -37,9 +37,10 @@ use std::collections::BinaryHeap;
 
 use rayon::prelude::*;
 
-use crate::planar::edge_pair::PairSolution;
-use crate::planar::search::{evaluate, Candidate, Ranking, SearchContext, TopK};
-use crate::GraspKind;
+use crate::model::GraspKind;
+use crate::model::{Ranked, Ranking, TopK};
+use crate::planar::search::{evaluate, Candidate, SearchContext};
+use crate::planar::PairSolution;
 
 /// Slack added to every angular window, in radians.
 const WINDOW_SLACK: f64 = 1e-9;

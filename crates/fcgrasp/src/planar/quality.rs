@@ -6,22 +6,8 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::edge::Edge;
-use crate::grasp::GraspKind;
-
-/// Quality measures of the centre grasp.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GraspQuality {
-    /// Distance between the two contact points.
-    pub aperture: f64,
-    /// Smallest common friction coefficient at which the centre pair is force-closure:
-    /// max(|**u**ᵢ·**w**| / **n**ᵢ·**w**, |**u**ⱼ·**w**| / −**n**ⱼ·**w**). Lower is more robust.
-    pub mu_required: f64,
-    /// Ferrari–Canny L1 measure ε (see [`epsilon_l1`]).
-    pub epsilon: f64,
-    /// Distance from the area centroid to the grasp axis. Smaller means less torque under gravity.
-    pub axis_offset: f64,
-}
+use crate::model::{GraspKind, GraspQuality};
+use crate::planar::Edge;
 
 /// Quality of the contact pair (**p** on `ep`, **q** on `eq`) of the given kind, with torques
 /// about `centroid` scaled by the characteristic length `length`.

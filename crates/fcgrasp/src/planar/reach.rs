@@ -24,10 +24,11 @@
 
 use glam::DVec2;
 
-use crate::grasp::{Grasp, GraspKind};
-use crate::gripper::Gripper;
-use crate::polygon::Polygon;
-use crate::segment::{point_segment_closest, segment_closest, segments_intersect};
+use crate::geom::{point_segment_param, segment_closest, segments_intersect};
+use crate::model::GraspKind;
+use crate::model::Gripper;
+use crate::planar::Grasp;
+use crate::planar::Polygon;
 
 /// What first blocks a finger's approach.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -158,7 +159,7 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
             let (dist, t) = segment_closest(sweep.from, sweep.to, edge.tail, edge.head);
             if hit || dist < r {
                 let x = sweep.from + t * (sweep.to - sweep.from);
-                let (_, s) = point_segment_closest(x, edge.tail, edge.head);
+                let s = point_segment_param(x, edge.tail, edge.head);
                 if first[k].is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
                     first[k] = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
                 }
@@ -209,7 +210,7 @@ mod tests {
         )
         .unwrap();
         let opts = PlanOptions {
-            kinds: crate::planar::KindFilter::Expand,
+            kinds: crate::model::KindFilter::Expand,
             ..PlanOptions::default()
         };
         let grasps = plan(&plate, &opts).grasps;
@@ -245,7 +246,7 @@ mod tests {
         )
         .unwrap();
         let opts = PlanOptions {
-            kinds: crate::planar::KindFilter::Expand,
+            kinds: crate::model::KindFilter::Expand,
             ..PlanOptions::default()
         };
         let disk = Gripper {

@@ -1,68 +1,19 @@
 //! Object-level search: the best grasps over all edge pairs (paper, Sec. VI).
 
-use std::cmp::Ordering;
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
-use crate::grasp::{ContactRegion, Grasp, GraspKind};
-use crate::gripper::Gripper;
-use crate::planar::aperture::trim_factor;
-use crate::planar::edge_pair::{solve_edge_pair, PairSolution};
-use crate::planar::quality::{grasp_quality, GraspQuality};
-use crate::planar::reach::{check_reach, Reach};
-use crate::polygon::Polygon;
-use crate::verify::verify_grasp;
-
-/// Regions narrower than this fraction of the object's scale are not reported: such a grasp
-/// exists only in exact arithmetic (e.g. at a single vertex).
-pub const MIN_WIDTH_REL: f64 = 1e-10;
-
-/// Which grasp kinds to report.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum KindFilter {
-    #[default]
-    All,
-    Squeeze,
-    Expand,
-}
-
-impl KindFilter {
-    /// Whether grasps of `kind` pass the filter.
-    pub fn admits(self, kind: GraspKind) -> bool {
-        match self {
-            KindFilter::All => true,
-            KindFilter::Squeeze => kind == GraspKind::Squeeze,
-            KindFilter::Expand => kind == GraspKind::Expand,
-        }
-    }
-}
-
-/// How edge pairs are enumerated. Both return the same ranked grasps.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum SearchMethod {
-    /// Exact branch and bound over edge pairs.
-    #[default]
-    Pruned,
-    /// Every edge pair (the reference).
-    Exhaustive,
-}
-
-/// The order in which grasps are ranked. Every order breaks ties by (smaller width, larger
-/// width, edge indices, kind), and the top-K is exact under each, not a re-sort of another
-/// order's top-K.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Ranking {
-    /// The paper's order: larger smaller-width first, then larger larger-width.
-    #[default]
-    Width,
-    /// Larger Ferrari–Canny ε of the centre grasp first.
-    Epsilon,
-    /// Smaller friction coefficient required by the centre grasp first.
-    MuRequired,
-    /// Smaller distance from the centroid to the grasp axis first.
-    AxisOffset,
-}
+use crate::model::trim_factor_2d;
+use crate::model::GraspQuality;
+use crate::model::Gripper;
+use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
+use crate::planar::quality::grasp_quality;
+use crate::planar::verify_grasp;
+use crate::planar::Polygon;
+use crate::planar::{check_reach, Reach};
+use crate::planar::{solve_edge_pair, PairSolution};
+use crate::planar::{ContactRegion, Grasp};
 
 /// Options of [`plan`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -124,97 +75,16 @@ pub(crate) struct Candidate {
     pub score: f64,
 }
 
-impl Candidate {
-    /// Ranking: larger score first, then larger smaller-width, then larger larger-width, then
-    /// lower edge indices, then squeeze before expand. A total order, so results do not depend on
-    /// visiting order.
-    pub fn rank_cmp(&self, other: &Candidate) -> Ordering {
-        other
-            .score
-            .total_cmp(&self.score)
-            .then(
-                other
-                    .solution
-                    .min_width()
-                    .total_cmp(&self.solution.min_width()),
-            )
-            .then(
-                other
-                    .solution
-                    .max_width()
-                    .total_cmp(&self.solution.max_width()),
-            )
-            .then(self.i.cmp(&other.i))
-            .then(self.j.cmp(&other.j))
-            .then(self.solution.kind.cmp(&other.solution.kind))
-    }
-}
-
-/// The best `k` candidates seen so far, kept sorted best first.
-#[derive(Clone, Debug)]
-pub(crate) struct TopK {
-    k: usize,
-    items: Vec<Candidate>,
-}
-
-impl TopK {
-    pub fn new(k: usize) -> TopK {
-        TopK {
-            k,
-            items: Vec::with_capacity(k.min(1024) + 1),
+impl Ranked for Candidate {
+    fn rank_key(&self) -> RankKey {
+        RankKey {
+            score: self.score,
+            min_width: self.solution.min_width(),
+            max_width: self.solution.max_width(),
+            first: self.i,
+            second: self.j,
+            kind: self.solution.kind,
         }
-    }
-
-    /// The K-th best smaller width so far, or −∞ while fewer than K are held.
-    pub fn threshold(&self) -> f64 {
-        if self.items.len() < self.k {
-            f64::NEG_INFINITY
-        } else {
-            self.items
-                .last()
-                .map_or(f64::NEG_INFINITY, |c| c.solution.min_width())
-        }
-    }
-
-    /// The K-th best candidate, once K are held.
-    pub fn kth(&self) -> Option<&Candidate> {
-        if self.items.len() < self.k {
-            None
-        } else {
-            self.items.last()
-        }
-    }
-
-    /// Whether `c` would enter the list.
-    pub fn accepts(&self, c: &Candidate) -> bool {
-        self.k > 0
-            && self
-                .kth()
-                .is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
-    }
-
-    pub fn push(&mut self, c: Candidate) {
-        if !self.accepts(&c) {
-            return;
-        }
-        if self.items.len() == self.k {
-            self.items.pop();
-        }
-        let at = self
-            .items
-            .partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
-        self.items.insert(at, c);
-    }
-
-    pub fn merge(mut self, other: TopK) -> TopK {
-        for c in other.items {
-            self.push(c);
-        }
-        self
-    }
-
-    pub fn into_sorted(self) -> Vec<Candidate> {
-        self.items
     }
 }
 
@@ -275,7 +145,7 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
 /// Solves one pair (i < j), applies the kind filter, the aperture trim, the ranking score and,
 /// for candidates that would enter `top`, the reachability filter; then offers it to `top`.
 #[inline]
-pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) {
+pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<Candidate>) {
     let edges = ctx.polygon.edges();
     let Some(mut solution) = solve_edge_pair(&edges[i], &edges[j], ctx.min_width) else {
         return;
@@ -285,7 +155,7 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK) 
     }
     if ctx.gripper.limits_aperture() {
         let seg = |e: usize, (a, b): (f64, f64)| (edges[e].at(a), edges[e].at(b));
-        let Some(lambda) = trim_factor(
+        let Some(lambda) = trim_factor_2d(
             seg(i, solution.intervals[0]),
             seg(j, solution.intervals[1]),
             ctx.gripper.min_aperture,

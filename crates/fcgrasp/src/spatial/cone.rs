@@ -10,17 +10,17 @@ use glam::DVec3;
 /// the forces a fingertip can push into the material without slipping; its half-angle is
 /// φ = atan μ. Membership is a second-order cone constraint, convex in **w**.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialCone {
+pub struct FrictionCone {
     /// Inward unit normal **m**.
     pub axis: DVec3,
     /// Friction coefficient μ ≥ 0.
     pub mu: f64,
 }
 
-impl SpatialCone {
+impl FrictionCone {
     /// The cone of a face with outward unit normal `outward` and friction `mu`.
-    pub fn of_face(outward: DVec3, mu: f64) -> SpatialCone {
-        SpatialCone { axis: -outward, mu }
+    pub fn of_face(outward: DVec3, mu: f64) -> FrictionCone {
+        FrictionCone { axis: -outward, mu }
     }
 
     /// Half-angle φ = atan μ.
@@ -53,7 +53,7 @@ mod tests {
 
     #[test]
     fn membership() {
-        let c = SpatialCone::of_face(DVec3::new(0.0, 0.0, -1.0), 0.5); // axis +z
+        let c = FrictionCone::of_face(DVec3::new(0.0, 0.0, -1.0), 0.5); // axis +z
         assert!(c.contains_strictly(DVec3::new(0.3, 0.3, 1.0)));
         assert!(!c.contains_strictly(DVec3::new(0.3, 0.4, 1.0))); // |t| = 0.5: boundary
         assert!(c.contains_closed(DVec3::new(0.3, 0.4, 1.0), 1e-12));

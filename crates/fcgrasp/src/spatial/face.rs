@@ -25,10 +25,11 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::spatial::convex::{diameter, signed_area2};
-use crate::spatial::mass::ShellMass;
-use crate::spatial::mesh::TriangleMesh;
-use crate::spatial::reach::Obstacles;
+use crate::geom::convex_diameter;
+use crate::geom::signed_area2;
+use crate::spatial::Obstacles;
+use crate::spatial::ShellMass;
+use crate::spatial::TriangleMesh;
 
 /// Friction of the triangles of a mesh.
 #[derive(Clone, Debug, PartialEq)]
@@ -387,7 +388,7 @@ fn make_piece(
         .iter()
         .map(|&v| frame.to_plane(mesh.positions()[v]))
         .collect();
-    let diameter = diameter(&outline).map_or(0.0, |d| d.2);
+    let diameter = convex_diameter(&outline).map_or(0.0, |d| d.2);
     let c2 = outline.iter().copied().sum::<DVec2>() / outline.len() as f64;
     let radius = outline.iter().map(|q| q.distance(c2)).fold(0.0, f64::max);
     let points = outline.iter().map(|&q| frame.to_space(q)).collect();
@@ -411,7 +412,8 @@ fn make_piece(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::mesh::{tests::cube, MeshOptions};
+    use crate::spatial::mesh::tests::cube;
+    use crate::spatial::MeshOptions;
 
     #[test]
     fn cube_has_six_square_faces() {

@@ -2,14 +2,14 @@
 
 use glam::DVec3;
 
-use crate::grasp::GraspKind;
-use crate::planar::quality::GraspQuality;
-use crate::spatial::reach::SpatialReach;
+use crate::model::GraspKind;
+use crate::model::GraspQuality;
+use crate::spatial::Reach;
 
 /// One independent region of contact on a mesh face: a segment such that, with any point of
 /// the partner region, the two soft-finger contacts are force-closure (Theorem 3).
 #[derive(Clone, Debug, PartialEq)]
-pub struct SpatialContact {
+pub struct ContactRegion {
     pub shell: usize,
     /// Planar face index in [`FaceSet::faces`](crate::spatial::FaceSet::faces).
     pub face: usize,
@@ -24,7 +24,7 @@ pub struct SpatialContact {
     pub friction: f64,
 }
 
-impl SpatialContact {
+impl ContactRegion {
     /// Length of the region: how far the fingertip may slip.
     pub fn width(&self) -> f64 {
         self.region[0].distance(self.region[1])
@@ -38,20 +38,20 @@ impl SpatialContact {
 
 /// A two-finger force-closure grasp on a mesh: two independent regions of contact.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SpatialGrasp {
+pub struct Grasp {
     pub kind: GraspKind,
     /// On the piece with the lower index first.
-    pub contacts: [SpatialContact; 2],
+    pub contacts: [ContactRegion; 2],
     /// False when other region pairs of the same widths exist on these segments (parallel
     /// segments: the regions may slide together).
     pub unique: bool,
     /// Quality measures of the centre grasp (soft fingers; see [`crate::spatial::quality`]).
     pub quality: GraspQuality,
     /// Whether sphere fingers can reach the contacts (see [`crate::spatial::reach`]).
-    pub reach: SpatialReach,
+    pub reach: Reach,
 }
 
-impl SpatialGrasp {
+impl Grasp {
     pub fn shell(&self) -> usize {
         self.contacts[0].shell
     }

@@ -14,7 +14,7 @@
 
 use glam::DVec3;
 
-use crate::spatial::mesh::TriangleMesh;
+use crate::spatial::TriangleMesh;
 
 /// Centroid and maximum radius of one shell.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -17,7 +17,7 @@
 use glam::DVec3;
 use thiserror::Error;
 
-use crate::spatial::weld::weld;
+use crate::geom::weld;
 
 /// Options of [`TriangleMesh::try_new`].
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -41,7 +41,9 @@ impl NormalIndex {
         NormalIndex { buckets }
     }
 
-    /// The buckets that may hold a normal within angle `radius` of the unit vector `dir`.
+    /// The buckets that may hold a normal within angle `radius` of the unit vector `dir` (the
+    /// unsorted reference of [`buckets_near_sorted`](Self::buckets_near_sorted), for the tests).
+    #[cfg(test)]
     pub fn buckets_near(&self, dir: DVec3, radius: f64) -> impl Iterator<Item = &[usize]> {
         let (theta, psi) = polar(dir);
         let lo = theta - radius;
@@ -71,8 +73,8 @@ impl NormalIndex {
 }
 
 impl NormalIndex {
-    /// The same buckets as [`buckets_near`](Self::buckets_near) (empty ones left out), nearest
-    /// bucket centre first (ties in grid order), so that a search meets its best partners early.
+    /// The non-empty buckets that may hold a normal within angle `radius` of the unit vector
+    /// `dir`, nearest bucket centre first (ties in grid order), so that a search meets its best partners early.
     pub fn buckets_near_sorted(&self, dir: DVec3, radius: f64) -> Vec<&[usize]> {
         let (theta, psi) = polar(dir);
         let mut cells: Vec<(f64, usize)> = Vec::new();

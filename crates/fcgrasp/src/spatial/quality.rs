@@ -90,8 +90,8 @@
 
 use glam::DVec3;
 
-use crate::grasp::GraspKind;
-use crate::planar::quality::GraspQuality;
+use crate::model::GraspKind;
+use crate::model::GraspQuality;
 
 /// One soft-finger contact: point, outward unit normal, Coulomb friction μ, torsional friction γ
 /// (a length: the torsional moment about the normal is bounded by |τₙ| ≤ γ·fₙ).
@@ -127,17 +127,17 @@ const SIDE_REL_TOL: f64 = 1e-9;
 /// `length` (> 0).
 ///
 /// ```
-/// use fcgrasp::spatial::quality::{spatial_quality, SoftContact};
+/// use fcgrasp::spatial::quality::{grasp_quality, SoftContact};
 /// use fcgrasp::GraspKind;
 /// use glam::DVec3;
 ///
 /// // Squeezing the cube [−1, 1]³ across its x faces: ε = min(γ/√3, μ/√(μ² + 8)).
 /// let side = |s: f64| SoftContact { point: s * DVec3::X, normal: s * DVec3::X, friction: 0.5, torsion: 0.5 };
-/// let q = spatial_quality(GraspKind::Squeeze, &side(1.0), &side(-1.0), DVec3::ZERO, 3f64.sqrt());
+/// let q = grasp_quality(GraspKind::Squeeze, &side(1.0), &side(-1.0), DVec3::ZERO, 3f64.sqrt());
 /// assert_eq!((q.aperture, q.mu_required, q.axis_offset), (2.0, 0.0, 0.0));
 /// assert!((q.epsilon - 0.5 / 8.25f64.sqrt()).abs() < 1e-12);
 /// ```
-pub fn spatial_quality(
+pub fn grasp_quality(
     kind: GraspKind,
     a: &SoftContact,
     b: &SoftContact,
@@ -1062,7 +1062,7 @@ mod tests {
         assert_eq!(axis_offset(p, p, DVec3::new(3.0, 4.0, 0.0)), 5.0);
         let a = contact(p, down, 0.7, 0.2);
         let b = contact(q, up, 0.7, 0.2);
-        let g = spatial_quality(GraspKind::Squeeze, &a, &b, DVec3::new(0.0, 1.0, 0.0), 2.0);
+        let g = grasp_quality(GraspKind::Squeeze, &a, &b, DVec3::new(0.0, 1.0, 0.0), 2.0);
         assert_eq!(g.aperture, 5f64.sqrt());
         assert_eq!(
             g.mu_required,
@@ -1094,7 +1094,7 @@ mod tests {
             let eps = epsilon_soft(&a, &b, o, l);
             if eps > 1e-6 {
                 found += 1;
-                assert!(!crate::spatial::verify::is_force_closure(
+                assert!(!crate::spatial::is_force_closure(
                     kind, a.point, a.normal, a.friction, b.point, b.normal, b.friction
                 ));
                 check_against_lp(&a, &b, o, l, &mut rng);

@@ -22,10 +22,10 @@
 //! lowered into a slot along another direction is outside this model.
 //!
 //! The swept sphere collides with a triangle when the centre segment meets it (decided exactly,
-//! [`segment_meets_triangle`](crate::spatial::distance::segment_meets_triangle)) or passes
+//! [`segment_meets_triangle`](crate::geom::segment_meets_triangle)) or passes
 //! within distance < r of it. Every triangle of the mesh is an obstacle, on every shell. (Where
 //! a face is planar only within the merge tolerance, its contact points are first moved onto
-//! the actual surface, see [`check_spatial_reach`].) A
+//! the actual surface, see [`check_reach`].) A
 //! grasp is reachable when every sweep of [`grasp_sweeps`] is free: both fingers at the grasp
 //! point (the region midpoints), and each finger at both ends of its region with the partner at
 //! its midpoint.
@@ -47,34 +47,34 @@
 //! concave edges, so those checks stop at the first blocked sweep.
 //!
 //! ```
-//! use fcgrasp::spatial::reach::{check_spatial_reach, Obstacles, SpatialReach};
-//! use fcgrasp::spatial::{shapes, plan_faces, FaceOptions, FaceSet, MeshOptions, SpatialPlanOptions, TriangleMesh};
+//! use fcgrasp::spatial::{check_reach, Obstacles, Reach};
+//! use fcgrasp::spatial::{FaceOptions, FaceSet, MeshOptions, plan, PlanOptions, shapes, TriangleMesh};
 //! use fcgrasp::Gripper;
 //! use glam::DVec3;
 //!
 //! let (positions, triangles) = shapes::cuboid(DVec3::ONE);
 //! let mesh = TriangleMesh::try_new(positions, triangles, MeshOptions::default())?;
 //! let faces = FaceSet::build(&mesh, &FaceOptions::default())?;
-//! let grasp = &plan_faces(&faces, &SpatialPlanOptions::default()).grasps[0];
+//! let grasp = &plan(&faces, &PlanOptions::default()).grasps[0];
 //! let obstacles = Obstacles::from_mesh(&mesh); // once per mesh
 //! let fingers = Gripper { finger_radius: 0.1, ..Gripper::default() };
 //! // Opposite faces of a cube, squeezed from outside: free.
-//! assert_eq!(check_spatial_reach(&obstacles, &fingers, grasp.kind, &grasp.contacts), SpatialReach::Reachable);
+//! assert_eq!(check_reach(&obstacles, &fingers, grasp.kind, &grasp.contacts), Reach::Reachable);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
 use glam::DVec3;
 
-use crate::grasp::GraspKind;
-use crate::gripper::Gripper;
-use crate::spatial::distance::{point_triangle_closest, segment_triangle_closest};
-use crate::spatial::grasp::SpatialContact;
-use crate::spatial::mesh::TriangleMesh;
+use crate::geom::{point_triangle_closest, segment_triangle_closest};
+use crate::model::GraspKind;
+use crate::model::Gripper;
+use crate::spatial::ContactRegion;
+use crate::spatial::TriangleMesh;
 
 /// What first blocks a finger's approach.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialObstacle {
-    /// Which finger (0 or 1, as in `SpatialGrasp::contacts`).
+pub struct Obstacle {
+    /// Which finger (0 or 1, as in `Grasp::contacts`).
     pub finger: usize,
     /// Index of the triangle hit, in the list given to [`Obstacles::new`] (for
     /// [`Obstacles::from_mesh`], the mesh's triangle index).
@@ -85,20 +85,20 @@ pub struct SpatialObstacle {
 
 /// Verdict of the approach check.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SpatialReach {
+pub enum Reach {
     Reachable,
-    Blocked(SpatialObstacle),
+    Blocked(Obstacle),
 }
 
-impl SpatialReach {
+impl Reach {
     pub fn is_reachable(&self) -> bool {
-        matches!(self, SpatialReach::Reachable)
+        matches!(self, Reach::Reachable)
     }
 }
 
 /// A straight sweep of a finger centre from `from` to `to`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialSweep {
+pub struct Sweep {
     pub finger: usize,
     pub from: DVec3,
     pub to: DVec3,
@@ -205,7 +205,7 @@ impl Obstacles {
     /// The triangle a sphere of radius `radius` whose centre follows `sweep` meets first
     /// (smallest parameter along the sweep at which it comes within `radius`; ties by triangle
     /// index), if any.
-    pub fn sweep_obstacle(&self, sweep: &SpatialSweep, radius: f64) -> Option<SpatialObstacle> {
+    pub fn sweep_obstacle(&self, sweep: &Sweep, radius: f64) -> Option<Obstacle> {
         let (p, q) = (sweep.from, sweep.to);
         // Boxes are grown by r and a margin far above the rounding of the slab test (relative
         // to the coordinates' magnitude), so that the prefilter never drops a triangle the
@@ -254,19 +254,19 @@ impl Obstacles {
                 }
             }
         }
-        best.map(|(_, triangle, point)| SpatialObstacle {
+        best.map(|(_, triangle, point)| Obstacle {
             finger: sweep.finger,
             triangle,
             point,
         })
     }
 
-    /// How far the triangles of a contact's face ([`SpatialContact::triangles`], indices into
+    /// How far the triangles of a contact's face ([`ContactRegion::triangles`], indices into
     /// this list) rise above the fitted plane its region lies on: ε = max(0, max over their
     /// corners **v** of (**v** − **c**)·**n**), **c** the region midpoint. Zero for an exactly
     /// planar face; at most the face merge's tolerance (`FaceOptions::coplanar_rel`·scale).
     /// Out-of-range indices are ignored.
-    pub fn face_rise(&self, contact: &SpatialContact) -> f64 {
+    pub fn face_rise(&self, contact: &ContactRegion) -> f64 {
         let origin = contact.point();
         contact
             .triangles
@@ -363,7 +363,7 @@ pub fn finger_sweep(
     normal: DVec3,
     c: DVec3,
     partner: DVec3,
-) -> SpatialSweep {
+) -> Sweep {
     let lift = 1e-9 * scale;
     let end = c + gripper.finger_radius * normal;
     let mid = (c + partner) * 0.5;
@@ -379,7 +379,7 @@ pub fn finger_sweep(
     };
     // Stop a hair (δ) short of the contact along the path, so that touching there, also on an
     // edge or corner where neighbouring triangles pass through the contact, is not a collision.
-    SpatialSweep {
+    Sweep {
         finger,
         from,
         to: end - lift * dir,
@@ -392,8 +392,8 @@ pub fn grasp_sweeps(
     scale: f64,
     gripper: &Gripper,
     kind: GraspKind,
-    contacts: &[SpatialContact; 2],
-) -> Vec<SpatialSweep> {
+    contacts: &[ContactRegion; 2],
+) -> Vec<Sweep> {
     lifted_sweeps(scale, gripper, kind, contacts, [0.0, 0.0])
 }
 
@@ -402,9 +402,9 @@ fn lifted_sweeps(
     scale: f64,
     gripper: &Gripper,
     kind: GraspKind,
-    contacts: &[SpatialContact; 2],
+    contacts: &[ContactRegion; 2],
     lift: [f64; 2],
-) -> Vec<SpatialSweep> {
+) -> Vec<Sweep> {
     let m = [contacts[0].point(), contacts[1].point()];
     let sweep = |finger: usize, c: DVec3| {
         let n = contacts[finger].normal;
@@ -436,29 +436,29 @@ fn lifted_sweeps(
 /// are therefore first moved ε along the normal onto the actual surface, so that a finger
 /// touching the face is not taken to collide with it or with a neighbour at the region's end.
 /// For an exactly planar face (ε = 0) the sweeps are those of [`grasp_sweeps`].
-pub fn check_spatial_reach(
+pub fn check_reach(
     obstacles: &Obstacles,
     gripper: &Gripper,
     kind: GraspKind,
-    contacts: &[SpatialContact; 2],
-) -> SpatialReach {
+    contacts: &[ContactRegion; 2],
+) -> Reach {
     let lift = [
         obstacles.face_rise(&contacts[0]),
         obstacles.face_rise(&contacts[1]),
     ];
     for sweep in lifted_sweeps(obstacles.scale(), gripper, kind, contacts, lift) {
         if let Some(obstacle) = obstacles.sweep_obstacle(&sweep, gripper.finger_radius) {
-            return SpatialReach::Blocked(obstacle);
+            return Reach::Blocked(obstacle);
         }
     }
-    SpatialReach::Reachable
+    Reach::Reachable
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::spatial::shapes::{cuboid, scan_like_sphere};
-    use crate::spatial::{plan_faces, FaceOptions, FaceSet, MeshOptions, SpatialPlanOptions};
+    use crate::spatial::{plan, FaceOptions, FaceSet, MeshOptions, PlanOptions};
 
     fn mesh_of(raw: crate::spatial::shapes::RawMesh) -> TriangleMesh {
         TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).unwrap()
@@ -477,21 +477,21 @@ mod tests {
         let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
         let obstacles = Obstacles::from_mesh(&mesh);
         assert_eq!(obstacles.len(), 12);
-        let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+        let plan = plan(&faces, &PlanOptions::default());
         assert_eq!(plan.grasps.len(), 3);
         for g in &plan.grasps {
             for r in [0.0, 0.05, 0.3, 2.0] {
                 assert_eq!(
-                    check_spatial_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
-                    SpatialReach::Reachable,
+                    check_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
+                    Reach::Reachable,
                     "r = {r}"
                 );
             }
         }
     }
 
-    fn contact(region: [DVec3; 2], normal: DVec3) -> SpatialContact {
-        SpatialContact {
+    fn contact(region: [DVec3; 2], normal: DVec3) -> ContactRegion {
+        ContactRegion {
             shell: 0,
             face: 0,
             piece: 0,
@@ -512,8 +512,8 @@ mod tests {
         ];
         for r in [0.0, 0.1, 0.5] {
             assert_eq!(
-                check_spatial_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
-                SpatialReach::Reachable,
+                check_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
+                Reach::Reachable,
                 "r = {r}"
             );
         }
@@ -540,11 +540,10 @@ mod tests {
                 DVec3::NEG_X,
             ),
         ];
-        let check =
-            |r: f64| check_spatial_reach(&obstacles, &gripper(r), GraspKind::Expand, &contacts);
-        assert_eq!(check(0.0), SpatialReach::Reachable);
+        let check = |r: f64| check_reach(&obstacles, &gripper(r), GraspKind::Expand, &contacts);
+        assert_eq!(check(0.0), Reach::Reachable);
         match check(0.1) {
-            SpatialReach::Blocked(o) => {
+            Reach::Blocked(o) => {
                 assert_eq!(o.finger, 0);
                 // On the hole wall y = −½, next to the corner.
                 let t = obstacles.triangles()[o.triangle];
@@ -554,12 +553,12 @@ mod tests {
                     "{o:?}"
                 );
             }
-            SpatialReach::Reachable => {
+            Reach::Reachable => {
                 panic!("a sphere in the concave corner overlaps the side wall")
             }
         }
         // Squeeze with the fingers in the hole: from outside along the axis, through material.
-        let squeeze = check_spatial_reach(&obstacles, &gripper(0.0), GraspKind::Squeeze, &contacts);
+        let squeeze = check_reach(&obstacles, &gripper(0.0), GraspKind::Squeeze, &contacts);
         assert!(!squeeze.is_reachable());
     }
 
@@ -600,16 +599,15 @@ mod tests {
         let mut tris = wall(0.0).to_vec();
         tris.extend(wall(0.5));
         let both = Obstacles::new(tris, 1.0);
-        let verdict =
-            |r: f64| check_spatial_reach(&both, &gripper(r), GraspKind::Expand, &contacts);
+        let verdict = |r: f64| check_reach(&both, &gripper(r), GraspKind::Expand, &contacts);
         assert!(verdict(0.0).is_reachable());
         assert!(verdict(0.2499).is_reachable());
         match verdict(0.25) {
-            SpatialReach::Blocked(o) => {
+            Reach::Blocked(o) => {
                 assert_eq!(o.finger, 0);
                 assert!(o.triangle >= 2, "the partner's wall");
             }
-            SpatialReach::Reachable => panic!("exact fit"),
+            Reach::Reachable => panic!("exact fit"),
         }
         assert!(!verdict(0.26).is_reachable());
     }
@@ -624,7 +622,7 @@ mod tests {
         let mesh = mesh_of((p, t));
         let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
         let obstacles = Obstacles::from_mesh(&mesh);
-        let grasps = plan_faces(&faces, &SpatialPlanOptions::default()).grasps;
+        let grasps = plan(&faces, &PlanOptions::default()).grasps;
         let top: Vec<_> = grasps
             .iter()
             .filter(|g| g.contacts.iter().any(|c| c.normal.z > 0.99))
@@ -637,8 +635,8 @@ mod tests {
         assert_eq!(obstacles.face_rise(&g.contacts[1 - k]), 0.0);
         for r in [0.0, 0.1, 0.5] {
             assert_eq!(
-                check_spatial_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
-                SpatialReach::Reachable,
+                check_reach(&obstacles, &gripper(r), g.kind, &g.contacts),
+                Reach::Reachable,
                 "r = {r}"
             );
         }
@@ -646,7 +644,7 @@ mod tests {
         // face is 0.99·10⁻⁸ above it: reachable after the lift (by the rise, 10⁻⁸); the raw
         // sweep to that end crosses the top face.
         let top_tris: Vec<usize> = (0..12).filter(|&t| mesh.normal(t).z > 0.99).collect();
-        let top = SpatialContact {
+        let top = ContactRegion {
             triangles: top_tris.clone(),
             ..contact(
                 [DVec3::new(0.5, 0.5, 1.0), DVec3::new(0.99, 0.99, 1.0)],
@@ -661,8 +659,8 @@ mod tests {
         assert!((obstacles.face_rise(&contacts[1]) - 1e-8).abs() < 1e-15);
         for r in [0.0, 0.1] {
             assert_eq!(
-                check_spatial_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
-                SpatialReach::Reachable,
+                check_reach(&obstacles, &gripper(r), GraspKind::Squeeze, &contacts),
+                Reach::Reachable,
                 "r = {r}"
             );
             let raw = grasp_sweeps(
@@ -683,7 +681,7 @@ mod tests {
     fn grazing_an_edge_counts_for_point_fingers() {
         // The segment touches the unit cube only at the point (1, 0, ½) of its edge.
         let obstacles = Obstacles::from_mesh(&mesh_of(cuboid(DVec3::ONE)));
-        let graze = SpatialSweep {
+        let graze = Sweep {
             finger: 1,
             from: DVec3::new(0.0, -1.0, 0.5),
             to: DVec3::new(2.0, 1.0, 0.5),
@@ -694,7 +692,7 @@ mod tests {
         assert_eq!(o.finger, 1);
         assert!(o.point.distance(DVec3::new(1.0, 0.0, 0.5)) < 1e-15, "{o:?}");
         // Moved by 10⁻¹⁵ away from the edge: free for point fingers, not for r = 10⁻¹².
-        let off = SpatialSweep {
+        let off = Sweep {
             from: graze.from + DVec3::new(1e-15, -1e-15, 0.0),
             to: graze.to + DVec3::new(1e-15, -1e-15, 0.0),
             ..graze
@@ -724,7 +722,7 @@ mod tests {
             let p = 1.5 * DVec3::new(rnd(), rnd(), rnd());
             let q = p + 0.6 * DVec3::new(rnd(), rnd(), rnd());
             let r = [0.0, 0.01, 0.1][k % 3];
-            let sweep = SpatialSweep {
+            let sweep = Sweep {
                 finger: 0,
                 from: p,
                 to: q,

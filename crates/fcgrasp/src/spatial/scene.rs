@@ -6,8 +6,8 @@
 
 use glam::DVec3;
 
-use crate::spatial::grasp::SpatialGrasp;
-use crate::spatial::mesh::TriangleMesh;
+use crate::spatial::Grasp;
+use crate::spatial::TriangleMesh;
 
 /// Coloured triangles: plain data.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -75,7 +75,7 @@ impl Scene {
 }
 
 /// The mesh (grey) with `grasps` marked in [`GRASP_COLORS`] order.
-pub fn scene(mesh: &TriangleMesh, grasps: &[SpatialGrasp]) -> Scene {
+pub fn scene(mesh: &TriangleMesh, grasps: &[Grasp]) -> Scene {
     let mut s = Scene {
         positions: mesh.positions().to_vec(),
         colors: vec![[190, 190, 190]; mesh.positions().len()],
@@ -99,17 +99,17 @@ pub fn scene(mesh: &TriangleMesh, grasps: &[SpatialGrasp]) -> Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::face::{FaceOptions, FaceSet};
-    use crate::spatial::mesh::MeshOptions;
-    use crate::spatial::search::{plan_faces, SpatialPlanOptions};
     use crate::spatial::shapes::cuboid;
+    use crate::spatial::MeshOptions;
+    use crate::spatial::{plan, PlanOptions};
+    use crate::spatial::{FaceOptions, FaceSet};
 
     #[test]
     fn scene_adds_closed_markers() {
         let (p, t) = cuboid(DVec3::ONE);
         let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
         let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
-        let plan = plan_faces(&faces, &SpatialPlanOptions::default());
+        let plan = plan(&faces, &PlanOptions::default());
         let s = scene(&mesh, &plan.grasps);
         assert_eq!(s.positions.len(), s.colors.len());
         // Per grasp: 2 boxes of 8 + 2 octahedra of 6 + the axis box of 8 vertices.
@@ -134,7 +134,7 @@ mod tests {
         assert!(
             m.notes()
                 .iter()
-                .all(|n| !matches!(n, crate::spatial::mesh::MeshNote::Flipped { .. })),
+                .all(|n| !matches!(n, crate::spatial::MeshNote::Flipped { .. })),
             "{:?}",
             m.notes()
         );

@@ -45,13 +45,13 @@
 //! Ranking (a total order, so the result does not depend on visiting order or thread count):
 //! the [`Ranking`] key first (nothing under `Width`; larger ε, smaller μ required or smaller axis
 //! offset otherwise), then larger smaller width, larger larger width, lower first piece, lower
-//! second piece, squeeze before expand. Every grasp is re-checked by [`verify_spatial_grasp`]
+//! second piece, squeeze before expand. Every grasp is re-checked by [`verify_grasp`]
 //! before it is returned.
 //!
 //! # Gripper and other orders
 //!
 //! * Aperture limits: each solved pair's regions are scaled about their centres by
-//!   [`trim_factor`] (conservative, see [`crate::aperture`]). The trimmed widths are at most the
+//!   [`trim_factor`] (conservative, see [`crate::model`]). The trimmed widths are at most the
 //!   untrimmed ones, so the diameter bound and the width floor stay valid.
 //! * Non-width orders: the diameter bound says nothing about ε, μ or the offset, so every pair
 //!   the normal index admits is solved (Criterion 1 still prunes exactly), except under
@@ -62,41 +62,40 @@
 //!   when [`epsilon_upper_bound`] and then [`epsilon_hint_bound`] (the nearest-facet types of
 //!   the worker's last few exact ε) could still enter the top K; a candidate whose bound ranks
 //!   after the K-th best cannot (its ε is at most the bound).
-//! * `reachable_only`: the sphere sweeps ([`check_spatial_reach`]) run only for a candidate that
+//! * `reachable_only`: the sphere sweeps ([`check_reach`]) run only for a candidate that
 //!   would enter the top K, so they cost ≈ K checks plus those displaced later.
 
-use std::cmp::Ordering;
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
-use crate::aperture::{scale_about_centre, trim_factor};
-use crate::gripper::Gripper;
-use crate::planar::quality::GraspQuality;
-use crate::planar::{KindFilter, Ranking, SearchMethod, MIN_WIDTH_REL};
-use crate::spatial::face::{FaceOptions, FaceSet};
-use crate::spatial::face_pair::{solve_piece_pair, PairCounters, PieceGrasp};
-use crate::spatial::grasp::{SpatialContact, SpatialGrasp};
-use crate::spatial::mesh::TriangleMesh;
-use crate::spatial::normal_index::NormalIndex;
+use crate::model::GraspQuality;
+use crate::model::Gripper;
+use crate::model::{scale_about_centre, trim_factor};
+use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
 use crate::spatial::quality::{
-    axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, mu_required,
-    spatial_quality, FacetType, SoftContact,
+    axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, grasp_quality,
+    mu_required, FacetType, SoftContact,
 };
-use crate::spatial::reach::{check_spatial_reach, SpatialReach};
-use crate::spatial::verify::verify_spatial_grasp;
+use crate::spatial::verify_grasp;
+use crate::spatial::NormalIndex;
+use crate::spatial::TriangleMesh;
+use crate::spatial::{check_reach, Reach};
+use crate::spatial::{solve_piece_pair, PairCounters, PieceGrasp};
+use crate::spatial::{ContactRegion, Grasp};
+use crate::spatial::{FaceOptions, FaceSet};
 
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
 pub const DISTANCE_REL: f64 = 1e-9;
 
 /// Default torsional friction of the soft fingers, relative: γ = κ·μ·L (see
-/// [`SpatialPlanOptions::torsion`]).
+/// [`PlanOptions::torsion`]).
 pub const DEFAULT_TORSION: f64 = 0.1;
 
-/// Options of [`plan_faces`] and [`plan_mesh`].
+/// Options of [`plan`] and [`plan_mesh`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SpatialPlanOptions {
+pub struct PlanOptions {
     /// How many grasps to return, best first (over all shells together).
     pub top_k: usize,
     pub kinds: KindFilter,
@@ -113,9 +112,9 @@ pub struct SpatialPlanOptions {
     pub torsion: f64,
 }
 
-impl Default for SpatialPlanOptions {
+impl Default for PlanOptions {
     fn default() -> Self {
-        SpatialPlanOptions {
+        PlanOptions {
             top_k: 10,
             kinds: KindFilter::All,
             method: SearchMethod::Pruned,
@@ -129,7 +128,7 @@ impl Default for SpatialPlanOptions {
 
 /// Counters of one spatial search.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct SpatialStats {
+pub struct SearchStats {
     pub shells: usize,
     pub faces: usize,
     pub pieces: usize,
@@ -148,10 +147,10 @@ pub struct SpatialStats {
 
 /// The result of a spatial search.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SpatialPlan {
+pub struct Plan {
     /// Best first, at most `top_k`.
-    pub grasps: Vec<SpatialGrasp>,
-    pub stats: SpatialStats,
+    pub grasps: Vec<Grasp>,
+    pub stats: SearchStats,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -165,7 +164,20 @@ struct Candidate {
     score: f64,
 }
 
-impl Candidate {
+impl Ranked for Candidate {
+    const MAY_REPEAT: bool = true;
+
+    fn rank_key(&self) -> RankKey {
+        RankKey {
+            score: self.score,
+            min_width: self.grasp.min_width(),
+            max_width: self.grasp.max_width(),
+            first: self.a,
+            second: self.b,
+            kind: self.grasp.kind,
+        }
+    }
+
     /// Whether `other` reports the same grasp: the same faces and kind, and regions equal up to
     /// 10⁻⁹ of their width (different convex pieces of one face can yield the same regions).
     fn same_grasp(&self, other: &Candidate) -> bool {
@@ -179,88 +191,6 @@ impl Candidate {
             .flatten()
             .zip(other.grasp.regions.iter().flatten())
             .all(|(p, q)| p.distance(*q) <= tol)
-    }
-
-    fn rank_cmp(&self, other: &Candidate) -> Ordering {
-        other
-            .score
-            .total_cmp(&self.score)
-            .then(other.grasp.min_width().total_cmp(&self.grasp.min_width()))
-            .then(other.grasp.max_width().total_cmp(&self.grasp.max_width()))
-            .then(self.a.cmp(&other.a))
-            .then(self.b.cmp(&other.b))
-            .then(self.grasp.kind.cmp(&other.grasp.kind))
-    }
-}
-
-#[derive(Clone, Debug)]
-struct TopK {
-    k: usize,
-    items: Vec<Candidate>,
-}
-
-impl TopK {
-    fn new(k: usize) -> TopK {
-        TopK {
-            k,
-            items: Vec::new(),
-        }
-    }
-
-    /// The K-th best smaller width, or −∞ while fewer than K are held.
-    fn threshold(&self) -> f64 {
-        if self.items.len() < self.k {
-            f64::NEG_INFINITY
-        } else {
-            self.items
-                .last()
-                .map_or(f64::NEG_INFINITY, |c| c.grasp.min_width())
-        }
-    }
-
-    /// The K-th best candidate, once K are held.
-    fn kth(&self) -> Option<&Candidate> {
-        if self.items.len() < self.k {
-            None
-        } else {
-            self.items.last()
-        }
-    }
-
-    /// Whether `c` would enter the list.
-    fn accepts(&self, c: &Candidate) -> bool {
-        self.k > 0
-            && self
-                .kth()
-                .is_none_or(|worst| c.rank_cmp(worst) == Ordering::Less)
-    }
-
-    /// Inserts `c` if it ranks among the best K, keeping one candidate (the best ranked) of
-    /// each set of duplicates ([`Candidate::same_grasp`]).
-    fn push(&mut self, c: Candidate) {
-        if !self.accepts(&c) {
-            return;
-        }
-        if let Some(at) = self.items.iter().position(|x| x.same_grasp(&c)) {
-            if self.items[at].rank_cmp(&c) != Ordering::Greater {
-                return;
-            }
-            self.items.remove(at);
-        }
-        if self.items.len() == self.k {
-            self.items.pop();
-        }
-        let at = self
-            .items
-            .partition_point(|x| x.rank_cmp(&c) == Ordering::Less);
-        self.items.insert(at, c);
-    }
-
-    fn merge(mut self, other: TopK) -> TopK {
-        for c in other.items {
-            self.push(c);
-        }
-        self
     }
 }
 
@@ -286,7 +216,7 @@ impl Tally {
 /// What every pair evaluation needs.
 struct SearchContext<'a> {
     faces: &'a FaceSet,
-    options: &'a SpatialPlanOptions,
+    options: &'a PlanOptions,
 }
 
 impl SearchContext<'_> {
@@ -308,11 +238,11 @@ impl SearchContext<'_> {
     fn quality(&self, a: usize, b: usize, grasp: &PieceGrasp) -> GraspQuality {
         let shell = &self.faces.shells[self.faces.pieces[a].shell];
         let [p, q] = self.soft_contacts(a, b, grasp);
-        spatial_quality(grasp.kind, &p, &q, shell.centroid, shell.max_radius)
+        grasp_quality(grasp.kind, &p, &q, shell.centroid, shell.max_radius)
     }
 
-    fn reach(&self, c: &Candidate) -> SpatialReach {
-        check_spatial_reach(
+    fn reach(&self, c: &Candidate) -> Reach {
+        check_reach(
             &self.faces.obstacles,
             &self.options.gripper,
             c.grasp.kind,
@@ -328,7 +258,7 @@ fn evaluate(
     a: usize,
     b: usize,
     floor: f64,
-    top: &mut TopK,
+    top: &mut TopK<Candidate>,
     tally: &mut Tally,
 ) {
     let faces = ctx.faces;
@@ -425,7 +355,7 @@ fn evaluate(
 }
 
 /// Plans the best force-closure grasps on the faces of a mesh.
-pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan {
+pub fn plan(faces: &FaceSet, options: &PlanOptions) -> Plan {
     let start = Instant::now();
     let n = faces.pieces.len();
     let mut by_shell: Vec<Vec<usize>> = Vec::new();
@@ -446,18 +376,18 @@ pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan 
     };
     let mut rejected = 0;
     let grasps = top
-        .items
+        .into_sorted()
         .iter()
         .map(|c| to_grasp(&ctx, c))
         .filter(|g| {
-            let ok = verify_spatial_grasp(faces, g).is_ok();
+            let ok = verify_grasp(faces, g).is_ok();
             rejected += usize::from(!ok);
             ok
         })
         .collect();
-    SpatialPlan {
+    Plan {
         grasps,
-        stats: SpatialStats {
+        stats: SearchStats {
             shells: by_shell.len(),
             faces: faces.faces.len(),
             pieces: n,
@@ -475,14 +405,14 @@ pub fn plan_faces(faces: &FaceSet, options: &SpatialPlanOptions) -> SpatialPlan 
 pub fn plan_mesh(
     mesh: &TriangleMesh,
     face_options: &FaceOptions,
-    options: &SpatialPlanOptions,
-) -> Result<(FaceSet, SpatialPlan), crate::spatial::face::FaceError> {
+    options: &PlanOptions,
+) -> Result<(FaceSet, Plan), crate::spatial::FaceError> {
     let faces = FaceSet::build(mesh, face_options)?;
-    let plan = plan_faces(&faces, options);
+    let plan = plan(&faces, options);
     Ok((faces, plan))
 }
 
-fn exhaustive(ctx: &SearchContext) -> (TopK, Tally) {
+fn exhaustive(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
     let (faces, options) = (ctx.faces, ctx.options);
     let n = faces.pieces.len();
     (0..n)
@@ -506,7 +436,7 @@ fn exhaustive(ctx: &SearchContext) -> (TopK, Tally) {
         )
 }
 
-fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
+fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
     let (faces, options) = (ctx.faces, ctx.options);
     // The diameter bound limits the smaller width: it prunes only under the width order (under
     // the others every pair the normal index admits is solved).
@@ -538,14 +468,14 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
     // The best K-th width any worker has seen: a lower bound of the final K-th best, shared so
     // that every worker prunes with it (non-negative f64 bits order like the values).
     let shared = AtomicU64::new(0);
-    let threshold = |top: &TopK| {
+    let threshold = |top: &TopK<Candidate>| {
         if !by_width {
             return f64::NEG_INFINITY;
         }
         top.threshold()
             .max(f64::from_bits(shared.load(AtomicOrdering::Relaxed)))
     };
-    let raise = |top: &TopK| {
+    let raise = |top: &TopK<Candidate>| {
         let t = top.threshold();
         if t > 0.0 {
             shared.fetch_max(t.to_bits(), AtomicOrdering::Relaxed);
@@ -555,7 +485,7 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
     // of the axis from −n_a and from n_b (either kind), and α + β ≥ θ = ∠(−n_a, n_b), so
     // μ ≥ tan(θ/2). Once K candidates are held, pairs with θ > 2·atan(μ_K) (plus slack) cannot
     // enter; a pair with equal bound is still solved (ties are broken by the widths).
-    let mu_bound = |top: &TopK| {
+    let mu_bound = |top: &TopK<Candidate>| {
         if options.rank != Ranking::MuRequired {
             return None;
         }
@@ -585,11 +515,11 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
     } else {
         Vec::new()
     };
-    let offset_cut = |top: &TopK, piece: usize| {
+    let offset_cut = |top: &TopK<Candidate>, piece: usize| {
         options.rank == Ranking::AxisOffset
             && top.kth().is_some_and(|c| offset_floor[piece] > -c.score)
     };
-    let visit = |(mut top, mut tally): (TopK, Tally), &a: &usize| {
+    let visit = |(mut top, mut tally): (TopK<Candidate>, Tally), &a: &usize| {
         let pa = &faces.pieces[a];
         if pa.diameter < threshold(&top) || offset_cut(&top, a) {
             return (top, tally);
@@ -644,11 +574,11 @@ fn pruned(ctx: &SearchContext) -> (TopK, Tally) {
 }
 
 /// The world-space contact regions of a candidate.
-fn contacts(faces: &FaceSet, c: &Candidate) -> [SpatialContact; 2] {
+fn contacts(faces: &FaceSet, c: &Candidate) -> [ContactRegion; 2] {
     let contact = |piece: usize, region: [glam::DVec3; 2]| {
         let p = &faces.pieces[piece];
         let f = &faces.faces[p.face];
-        SpatialContact {
+        ContactRegion {
             shell: p.shell,
             face: p.face,
             piece,
@@ -664,8 +594,8 @@ fn contacts(faces: &FaceSet, c: &Candidate) -> [SpatialContact; 2] {
     ]
 }
 
-fn to_grasp(ctx: &SearchContext, c: &Candidate) -> SpatialGrasp {
-    SpatialGrasp {
+fn to_grasp(ctx: &SearchContext, c: &Candidate) -> Grasp {
+    Grasp {
         kind: c.grasp.kind,
         contacts: contacts(ctx.faces, c),
         unique: c.grasp.unique,

@@ -3,6 +3,8 @@
 
 use glam::{DVec2, DVec3};
 
+use crate::geom::ear_clip;
+
 /// A raw triangle mesh: positions and triangles as index triples.
 pub type RawMesh = (Vec<DVec3>, Vec<[usize; 3]>);
 
@@ -80,39 +82,6 @@ pub fn extrude_frame(outer: &[DVec2], inner: &[DVec2], height: f64) -> RawMesh {
         t.push([i0 + k, i1 + k, i1 + j]);
     }
     (p, t)
-}
-
-/// Triangles of a simple counter-clockwise polygon by ear clipping (O(n³), for small inputs).
-pub fn ear_clip(ring: &[DVec2]) -> Vec<[usize; 3]> {
-    let mut idx: Vec<usize> = (0..ring.len()).collect();
-    let mut out = Vec::new();
-    while idx.len() > 3 {
-        let m = idx.len();
-        let ear = (0..m).find(|&k| {
-            let (a, b, c) = (
-                ring[idx[(k + m - 1) % m]],
-                ring[idx[k]],
-                ring[idx[(k + 1) % m]],
-            );
-            (b - a).perp_dot(c - b) > 0.0
-                && idx.iter().all(|&v| {
-                    let q = ring[v];
-                    q == a
-                        || q == b
-                        || q == c
-                        || !((b - a).perp_dot(q - a) >= 0.0
-                            && (c - b).perp_dot(q - b) >= 0.0
-                            && (a - c).perp_dot(q - c) >= 0.0)
-                })
-        });
-        let Some(k) = ear else { break };
-        out.push([idx[(k + m - 1) % m], idx[k], idx[(k + 1) % m]]);
-        idx.remove(k);
-    }
-    if idx.len() == 3 {
-        out.push([idx[0], idx[1], idx[2]]);
-    }
-    out
 }
 
 /// Convex hull of points in general position (incremental, exact `orient3d`), or `None` if
@@ -268,7 +237,7 @@ pub fn transform(mesh: &RawMesh, rotation: glam::DMat3, translation: DVec3) -> R
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::mesh::{MeshOptions, TriangleMesh};
+    use crate::spatial::{MeshOptions, TriangleMesh};
 
     #[test]
     fn generated_meshes_are_closed_and_outward() {

@@ -18,17 +18,17 @@
 
 use glam::DVec3;
 
-use crate::grasp::GraspKind;
-use crate::spatial::convex::contains;
-use crate::spatial::face::FaceSet;
-use crate::spatial::grasp::SpatialGrasp;
+use crate::geom::convex_contains;
+use crate::model::GraspKind;
+use crate::spatial::FaceSet;
+use crate::spatial::Grasp;
 
 /// Relative slack (to |**w**|) for region end points on the cone boundary.
 pub const BOUNDARY_REL_TOL: f64 = 1e-9;
 
 /// Why a spatial grasp failed verification.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SpatialVerificationFailure {
+pub enum VerificationFailure {
     /// An end point of contact `contact` is not on its face piece.
     OffFace { contact: usize },
     /// Point `i` of region 0 and point `j` of region 1 (0 start, 1 midpoint, 2 end) are not
@@ -70,18 +70,15 @@ pub fn is_force_closure(
 }
 
 /// Re-checks a grasp reported on `faces` by the definition.
-pub fn verify_spatial_grasp(
-    faces: &FaceSet,
-    grasp: &SpatialGrasp,
-) -> Result<(), SpatialVerificationFailure> {
+pub fn verify_grasp(faces: &FaceSet, grasp: &Grasp) -> Result<(), VerificationFailure> {
     let tol = 1e-9 * faces.scale;
     for (c, contact) in grasp.contacts.iter().enumerate() {
         let piece = &faces.pieces[contact.piece];
         let frame = &faces.faces[piece.face].frame;
         for p in contact.region {
             let off = (frame.normal.dot(p) - frame.offset()).abs();
-            if off > tol || !contains(&piece.outline, frame.to_plane(p), tol) {
-                return Err(SpatialVerificationFailure::OffFace { contact: c });
+            if off > tol || !convex_contains(&piece.outline, frame.to_plane(p), tol) {
+                return Err(VerificationFailure::OffFace { contact: c });
             }
         }
     }
@@ -103,7 +100,7 @@ pub fn verify_spatial_grasp(
             if !(in_cone(w, -a.normal, a.friction, slack)
                 && in_cone(-w, -b.normal, b.friction, slack))
             {
-                return Err(SpatialVerificationFailure::NotForceClosure { i, j });
+                return Err(VerificationFailure::NotForceClosure { i, j });
             }
         }
     }

@@ -8,9 +8,9 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::spatial::face::FaceSet;
-use crate::spatial::grasp::SpatialGrasp;
-use crate::spatial::mesh::TriangleMesh;
+use crate::spatial::FaceSet;
+use crate::spatial::Grasp;
+use crate::spatial::TriangleMesh;
 
 /// An orthographic camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -153,7 +153,7 @@ pub fn view_mesh(mesh: &TriangleMesh, faces: &FaceSet, view: &OrthoView) -> Mesh
 }
 
 /// Projects a grasp.
-pub fn view_grasp(grasp: &SpatialGrasp, view: &OrthoView) -> GraspView {
+pub fn view_grasp(grasp: &Grasp, view: &OrthoView) -> GraspView {
     let points = grasp.points();
     GraspView {
         regions: [0, 1].map(|k| grasp.contacts[k].region.map(|p| view.project(p))),
@@ -165,9 +165,9 @@ pub fn view_grasp(grasp: &SpatialGrasp, view: &OrthoView) -> GraspView {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spatial::face::FaceOptions;
-    use crate::spatial::mesh::MeshOptions;
     use crate::spatial::shapes::cuboid;
+    use crate::spatial::FaceOptions;
+    use crate::spatial::MeshOptions;
 
     #[test]
     fn cube_from_a_corner_shows_three_faces() {

@@ -1,12 +1,13 @@
 //! Independent force-closure check of contact pairs and region pairs (test code; does not use
-//! `fcgrasp::verify` or `fcgrasp::FrictionCone`).
+//! `fcgrasp::planar::verify_grasp` or `fcgrasp::planar::FrictionCone`).
 //!
 //! Two hard fingers with Coulomb friction at **p** (edge i) and **q** (edge j) are force-closure
 //! iff the segment **pq** lies strictly inside both friction cones: for a squeeze
 //! **w** = **q** − **p** satisfies μ_i (**n**_i·**w**) − |**u**_i·**w**| > 0 and the same for −**w**
 //! on edge j; for an expand the signs of **w** are swapped.
 
-use fcgrasp::{DVec2, Edge, GraspKind};
+use fcgrasp::planar::Edge;
+use fcgrasp::{DVec2, GraspKind};
 
 fn unit(e: &Edge) -> (DVec2, DVec2) {
     let u = (e.head - e.tail) / (e.head - e.tail).length();

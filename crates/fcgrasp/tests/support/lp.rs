@@ -17,7 +17,8 @@
 //! The LP is solved in a frame centred on the pair and scaled to unit size, so that microlp's
 //! absolute feasibility tolerance is relative to the pair.
 
-use fcgrasp::{DVec2, Edge, GraspKind};
+use fcgrasp::planar::Edge;
+use fcgrasp::{DVec2, GraspKind};
 use microlp::{ComparisonOp, Error, OptimizationDirection, Problem, SolveOptions, Variable};
 
 /// One kind's optimum on one edge pair.

@@ -3,7 +3,8 @@
 
 use std::f64::consts::PI;
 
-use fcgrasp::{DVec2, Friction, Polygon};
+use fcgrasp::planar::{Friction, Polygon};
+use fcgrasp::DVec2;
 use proptest::prelude::*;
 
 /// A star-shaped ring around the origin: vertex k at angle 2π(k + jitter_k)/n and radius r_k.

@@ -2,34 +2,8 @@
 
 use glam::DVec2;
 
-use crate::planar::quality::GraspQuality;
-use crate::planar::reach::Reach;
-
-/// How the two fingers load the object (paper, Criterion 2 and Fig. 10).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum GraspKind {
-    /// The contact segment lies in front of both edges and the fingers press towards each other.
-    Squeeze,
-    /// The contact segment lies behind both edges and the fingers press apart (e.g. inside a
-    /// hole or a slot).
-    Expand,
-}
-
-impl GraspKind {
-    /// `"squeeze"` or `"expand"`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            GraspKind::Squeeze => "squeeze",
-            GraspKind::Expand => "expand",
-        }
-    }
-}
-
-impl std::fmt::Display for GraspKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
+use crate::model::{GraspKind, GraspQuality};
+use crate::planar::Reach;
 
 /// One independent region of contact: a segment of one planning edge such that, together with
 /// any point of the partner region, the contact pair is force-closure.

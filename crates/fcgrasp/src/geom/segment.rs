@@ -1,9 +1,8 @@
-//! Segment predicates and distances.
+//! Segments in the plane: the exact intersection predicate, closest points and distances.
 
-use glam::{DVec2, DVec3};
+use glam::DVec2;
 
-use crate::orientation::Orientation;
-use crate::spatial::distance::segment_segment_closest;
+use crate::geom::Orientation;
 
 /// Whether the closed segments [**p**, **q**] and [**r**, **s**] share a point, decided exactly
 /// (bounding boxes first, then the exact orientation predicate).
@@ -33,22 +32,22 @@ pub fn segments_intersect(p: DVec2, q: DVec2, r: DVec2, s: DVec2) -> bool {
         || (o4 == C && within(r, s, q))
 }
 
-/// Distance from **p** to the segment [**a**, **b**], with the parameter t ∈ [0, 1] of the closest
-/// point **a** + t(**b** − **a**).
-pub fn point_segment_closest(p: DVec2, a: DVec2, b: DVec2) -> (f64, f64) {
+/// The parameter t ∈ [0, 1] of the point **a** + t(**b** − **a**) of the segment [**a**, **b**]
+/// closest to **p** (0 on a zero-length segment).
+pub fn point_segment_param(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let ab = b - a;
     let len2 = ab.length_squared();
-    let t = if len2 > 0.0 {
+    if len2 > 0.0 {
         ((p - a).dot(ab) / len2).clamp(0.0, 1.0)
     } else {
         0.0
-    };
-    ((a + t * ab - p).length(), t)
+    }
 }
 
 /// Distance from **p** to the segment [**a**, **b**].
 pub fn point_segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    point_segment_closest(p, a, b).0
+    let t = point_segment_param(p, a, b);
+    (a + t * (b - a) - p).length()
 }
 
 /// Distance between segments [**a**, **b**] and [**c**, **d**] (0 when they intersect), with the
@@ -68,31 +67,30 @@ pub fn segment_closest(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> (f64, f64) {
         };
         return (0.0, t);
     }
-    let (da, _) = point_segment_closest(a, c, d);
-    let (db, _) = point_segment_closest(b, c, d);
-    let (dc, tc) = point_segment_closest(c, a, b);
-    let (dd, td) = point_segment_closest(d, a, b);
-    [(da, 0.0), (db, 1.0), (dc, tc), (dd, td)]
-        .into_iter()
-        .min_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)))
-        .expect("four candidates")
+    let (tc, td) = (point_segment_param(c, a, b), point_segment_param(d, a, b));
+    let at = |t: f64| a + t * (b - a);
+    [
+        (point_segment_distance(a, c, d), 0.0),
+        (point_segment_distance(b, c, d), 1.0),
+        (at(tc).distance(c), tc),
+        (at(td).distance(d), td),
+    ]
+    .into_iter()
+    .min_by(|x, y| x.0.total_cmp(&y.0).then(x.1.total_cmp(&y.1)))
+    .expect("four candidates")
 }
 
 /// Distance between segments [**a**, **b**] and [**c**, **d**] (0 when they intersect).
+#[cfg(test)]
 pub fn segment_distance(a: DVec2, b: DVec2, c: DVec2, d: DVec2) -> f64 {
     segment_closest(a, b, c, d).0
-}
-
-/// Distance between the segments [**a**, **b**] and [**c**, **d**] in space.
-/// (closest points by [`segment_segment_closest`]).
-pub fn segment_distance_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
-    let (s, t) = segment_segment_closest(a, b, c, d);
-    (a + s * (b - a)).distance(c + t * (d - c))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::segment_distance_3d;
+    use glam::DVec3;
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

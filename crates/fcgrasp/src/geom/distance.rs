@@ -8,8 +8,7 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::orientation::Orientation;
-use crate::segment::segments_intersect;
+use crate::geom::{segments_intersect, Orientation};
 
 /// Exact sign of the orientation determinant of (**a**, **b**, **c**, **d**):
 /// positive iff **d** lies on the side of the plane through **a**, **b**, **c** opposite to
@@ -118,6 +117,13 @@ pub fn segment_segment_closest(p1: DVec3, q1: DVec3, p2: DVec3, q2: DVec3) -> (f
         s = ((b - c) / a).clamp(0.0, 1.0);
     }
     (s, t)
+}
+
+/// Distance between the segments [**a**, **b**] and [**c**, **d**] in space.
+/// (closest points by [`segment_segment_closest`]).
+pub fn segment_distance_3d(a: DVec3, b: DVec3, c: DVec3, d: DVec3) -> f64 {
+    let (s, t) = segment_segment_closest(a, b, c, d);
+    (a + s * (b - a)).distance(c + t * (d - c))
 }
 
 /// Whether the closed segment [**p**, **q**] and the closed triangle [**a**, **b**, **c**] share a

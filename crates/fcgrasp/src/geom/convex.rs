@@ -52,7 +52,7 @@ pub fn intersect_convex(subject: &[DVec2], clip: &[DVec2]) -> Vec<DVec2> {
 
 /// The two vertices farthest apart (the polygon's diameter, its longest chord), as indices, or
 /// `None` for an empty polygon. O(n²), fine for the small pieces of a mesh face.
-pub fn diameter(poly: &[DVec2]) -> Option<(usize, usize, f64)> {
+pub fn convex_diameter(poly: &[DVec2]) -> Option<(usize, usize, f64)> {
     let mut best: Option<(usize, usize, f64)> = None;
     for i in 0..poly.len() {
         for j in i + 1..poly.len() {
@@ -66,7 +66,7 @@ pub fn diameter(poly: &[DVec2]) -> Option<(usize, usize, f64)> {
 }
 
 /// Whether `p` lies in the closed convex counter-clockwise polygon, with slack `tol` (distance).
-pub fn contains(poly: &[DVec2], p: DVec2, tol: f64) -> bool {
+pub fn convex_contains(poly: &[DVec2], p: DVec2, tol: f64) -> bool {
     let n = poly.len();
     (0..n).all(|i| {
         let (a, b) = (poly[i], poly[(i + 1) % n]);
@@ -95,7 +95,7 @@ mod tests {
         let b = square(DVec2::new(1.0, 1.0), 1.0);
         let i = intersect_convex(&b, &a);
         assert!((signed_area2(&i) - 2.0).abs() < 1e-12);
-        let (_, _, d) = diameter(&i).unwrap();
+        let (_, _, d) = convex_diameter(&i).unwrap();
         assert!((d - 2f64.sqrt()).abs() < 1e-12);
         // Clockwise subject gives the same region.
         let mut bc = b.clone();
@@ -111,7 +111,7 @@ mod tests {
         let right = clip_half_plane(&a, |p| p.x);
         assert!((signed_area2(&left) - 4.0).abs() < 1e-12);
         assert!((signed_area2(&right) - 4.0).abs() < 1e-12);
-        assert!(contains(&a, DVec2::new(1.0, 0.3), 0.0));
-        assert!(!contains(&a, DVec2::new(1.0 + 1e-9, 0.3), 0.0));
+        assert!(convex_contains(&a, DVec2::new(1.0, 0.3), 0.0));
+        assert!(!convex_contains(&a, DVec2::new(1.0 + 1e-9, 0.3), 0.0));
     }
 }

@@ -15,9 +15,10 @@
 
 use glam::DVec2;
 
-use crate::friction::FrictionCone;
-use crate::grasp::{Grasp, GraspKind};
-use crate::polygon::Polygon;
+use crate::model::GraspKind;
+use crate::planar::FrictionCone;
+use crate::planar::Grasp;
+use crate::planar::Polygon;
 
 /// Relative slack (to |**q** − **p**|) allowed for region end points on the cone boundary.
 pub const BOUNDARY_REL_TOL: f64 = 1e-9;

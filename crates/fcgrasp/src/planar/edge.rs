@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use crate::friction::FrictionCone;
+use crate::planar::FrictionCone;
 
 /// A planning edge: a maximal run of collinear input edges of one ring with equal friction,
 /// directed so that the material lies on its left.

@@ -3,7 +3,7 @@
 //! # Conventions
 //!
 //! Face A has outward unit normal **n**_A, plane **n**_A·**x** = d_A, friction μ_A, φ_A = atan μ_A,
-//! ψ_A = π/2 − φ_A; its friction cone C_A has axis **m**_A = −**n**_A (see [`SpatialCone`]). Contacts
+//! ψ_A = π/2 − φ_A; its friction cone C_A has axis **m**_A = −**n**_A (see [`FrictionCone`]). Contacts
 //! **p** ∈ A, **q** ∈ B are a squeeze grasp iff **q** − **p** ∈ int(C_A ∩ −C_B), an expand iff
 //! **p** − **q** ∈ int(C_A ∩ −C_B) (Theorem 3). The grasp generating cone G = C_A ∩ −C_B is the
 //! intersection of two circular cones with axes **a**₁ = −**n**_A and **a**₂ = **n**_B.
@@ -71,12 +71,13 @@
 
 use glam::{DVec2, DVec3};
 
-use crate::edge::Edge;
-use crate::grasp::GraspKind;
+use crate::geom::convex_diameter;
+use crate::geom::{clip_half_plane, intersect_convex, signed_area2};
+use crate::model::GraspKind;
 use crate::planar::solve_edge_pair;
-use crate::spatial::cone::SpatialCone;
-use crate::spatial::convex::{clip_half_plane, diameter, intersect_convex, signed_area2};
-use crate::spatial::face::{ConvexPiece, PlanarFace};
+use crate::planar::Edge;
+use crate::spatial::FrictionCone;
+use crate::spatial::{ConvexPiece, PlanarFace};
 
 /// Optimal regions on one pair of pieces for one grasp kind.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -218,8 +219,8 @@ pub fn solve_piece_pair(
     if !squeeze_possible && !expand_possible {
         return best;
     }
-    let cone_a = SpatialCone::of_face(na, mua);
-    let cone_b = SpatialCone::of_face(nb, mub);
+    let cone_a = FrictionCone::of_face(na, mua);
+    let cone_b = FrictionCone::of_face(nb, mub);
     let mut directions = candidate_directions(na, mua, nb, mub, pa.center, pb.center);
     // Whether the centre-to-centre direction, oriented for `kind`, lies strictly inside G: then
     // it is a candidate, and its matched chord already realises the kind (decided before any
@@ -296,7 +297,7 @@ pub fn solve_piece_pair(
                 Vec::new()
             };
             for part in [whole, far] {
-                let Some((i, j, len)) = diameter(&part) else {
+                let Some((i, j, len)) = convex_diameter(&part) else {
                     continue;
                 };
                 if len <= min_width || len < floor {
@@ -420,7 +421,7 @@ pub fn candidate_directions(
 
 /// The direction **w**/|**w**| of a contact difference **w** (= **q** − **p** for a squeeze, **p** − **q**
 /// for an expand, **p** ∈ A, **q** ∈ B) that maximises the smaller of the two cone margins
-/// min(h_A(**w**), h_B(−**w**)) (h = [`SpatialCone::margin`]), if that maximum is positive, i.e. if the kind is feasible at all.
+/// min(h_A(**w**), h_B(−**w**)) (h = [`FrictionCone::margin`]), if that maximum is positive, i.e. if the kind is feasible at all.
 ///
 /// Exact reduction: only **q** in front of plane A (behind, for an expand) can be used, so B is
 /// clipped to that side, and every difference then has **w**·**a**₁ > 0. In the gnomonic plane
@@ -437,8 +438,8 @@ pub fn max_margin_direction(
     b_pts: &[DVec3],
     na: DVec3,
     da: f64,
-    cone_a: SpatialCone,
-    cone_b: SpatialCone,
+    cone_a: FrictionCone,
+    cone_b: FrictionCone,
     kind: GraspKind,
     tol: f64,
 ) -> Option<DVec3> {
@@ -516,7 +517,7 @@ pub fn max_margin_direction(
             .min(depth(x))
     };
     // Quick rejection: K must meet the disk |x| < μ_A.
-    if hull.len() >= 3 && !crate::spatial::convex::contains(&hull, DVec2::ZERO, 0.0) {
+    if hull.len() >= 3 && !crate::geom::convex_contains(&hull, DVec2::ZERO, 0.0) {
         let dist = (0..hull.len())
             .map(|i| point_segment_distance(DVec2::ZERO, hull[i], hull[(i + 1) % hull.len()]))
             .fold(f64::INFINITY, f64::min);
@@ -649,9 +650,9 @@ fn convex_hull_2d(mut pts: Vec<DVec2>) -> Vec<DVec2> {
 /// `min_width` exists, or when the segments are collinear or not coplanar within `tol`.
 pub fn solve_segment_pair(
     s1: [DVec3; 2],
-    c1: SpatialCone,
+    c1: FrictionCone,
     s2: [DVec3; 2],
-    c2: SpatialCone,
+    c2: FrictionCone,
     min_width: f64,
     tol: f64,
 ) -> Option<PieceGrasp> {
@@ -719,8 +720,8 @@ pub fn solve_segment_pair(
 /// fails by rounding, shrinks both regions about their midpoints to the largest passing factor.
 fn settle(
     g: PieceGrasp,
-    ca: SpatialCone,
-    cb: SpatialCone,
+    ca: FrictionCone,
+    cb: FrictionCone,
     min_width: f64,
     counters: &mut PairCounters,
 ) -> Option<PieceGrasp> {
@@ -781,8 +782,8 @@ mod tests {
 
     #[test]
     fn parallel_segments_give_mu_times_gap() {
-        let bottom = SpatialCone::of_face(-DVec3::Z, 0.5);
-        let top = SpatialCone::of_face(DVec3::Z, 0.5);
+        let bottom = FrictionCone::of_face(-DVec3::Z, 0.5);
+        let top = FrictionCone::of_face(DVec3::Z, 0.5);
         let s1 = [DVec3::ZERO, DVec3::new(1.0, 1.0, 0.0)];
         let s2 = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(1.0, 1.0, 1.0)];
         let g = solve_segment_pair(s1, bottom, s2, top, 1e-12, 1e-12).unwrap();
@@ -796,8 +797,8 @@ mod tests {
         // Segments along x on z = 0 and z = 1, offset in y by 0.3: the plane through them is
         // tilted, s = sin γ with tan γ = 0.3, μ′ = √(μ² cos²γ − sin²γ).
         let mu: f64 = 0.8;
-        let bottom = SpatialCone::of_face(-DVec3::Z, mu);
-        let top = SpatialCone::of_face(DVec3::Z, mu);
+        let bottom = FrictionCone::of_face(-DVec3::Z, mu);
+        let top = FrictionCone::of_face(DVec3::Z, mu);
         let s1 = [DVec3::ZERO, DVec3::new(10.0, 0.0, 0.0)];
         let s2 = [DVec3::new(0.0, 0.3, 1.0), DVec3::new(10.0, 0.3, 1.0)];
         let g = solve_segment_pair(s1, bottom, s2, top, 1e-12, 1e-12).unwrap();
@@ -817,8 +818,8 @@ mod tests {
 
     #[test]
     fn skew_segments_are_refused() {
-        let c = SpatialCone::of_face(-DVec3::Z, 0.5);
-        let d = SpatialCone::of_face(DVec3::Z, 0.5);
+        let c = FrictionCone::of_face(-DVec3::Z, 0.5);
+        let d = FrictionCone::of_face(DVec3::Z, 0.5);
         let s1 = [DVec3::ZERO, DVec3::X];
         let s2 = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 1.0)];
         assert!(solve_segment_pair(s1, c, s2, d, 1e-12, 1e-12).is_none());

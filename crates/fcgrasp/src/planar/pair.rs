@@ -65,8 +65,8 @@
 
 use glam::DVec2;
 
-use crate::edge::Edge;
-use crate::grasp::GraspKind;
+use crate::model::GraspKind;
+use crate::planar::Edge;
 
 /// |**u**₁ × **u**₂| at or below which two edges are treated as parallel.
 pub const PARALLEL_CROSS: f64 = 1e-12;

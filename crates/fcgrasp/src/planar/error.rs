@@ -39,7 +39,7 @@ pub enum PolygonError {
     /// A hole lies inside another hole.
     #[error("ring {ring}: the hole lies inside hole ring {container}")]
     HoleInsideHole { ring: usize, container: usize },
-    /// A coordinate's magnitude exceeds [`MAX_COORDINATE`](crate::polygon::MAX_COORDINATE), where
+    /// A coordinate's magnitude exceeds [`MAX_COORDINATE`](crate::planar::MAX_COORDINATE), where
     /// the exact predicates' products would overflow.
     #[error("ring {ring}, vertex {vertex}: coordinate {value:e} is out of the supported range (|x| ≤ 1e120)")]
     CoordinateOutOfRange {
@@ -48,7 +48,7 @@ pub enum PolygonError {
         value: f64,
     },
     /// The larger side of the outer ring's bounding box is smaller than
-    /// [`MIN_SCALE`](crate::polygon::MIN_SCALE), where products of coordinate differences underflow.
+    /// [`MIN_SCALE`](crate::planar::MIN_SCALE), where products of coordinate differences underflow.
     #[error(
         "the object is too small to plan reliably (size {size:.3e}; rescale it to at least 1e-120)"
     )]

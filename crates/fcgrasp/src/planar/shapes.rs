@@ -13,7 +13,7 @@
 //! | [`regular_polygon`] | N | all edges (nearly) the same length |
 //!
 //! ```
-//! use fcgrasp::shapes::{comb, NoisyBlob};
+//! use fcgrasp::planar::shapes::{comb, NoisyBlob};
 //!
 //! let blob = NoisyBlob::new(10_000, 7).with_holes(3, 64).generate().unwrap();
 //! assert_eq!(blob.edge_count(), 10_000 + 3 * 64);
@@ -22,13 +22,13 @@
 //!
 //! let teeth = comb(100).unwrap();
 //! assert_eq!(teeth.outer.len(), 400);
-//! # Ok::<(), fcgrasp::PolygonError>(())
+//! # Ok::<(), fcgrasp::planar::PolygonError>(())
 //! ```
 
 use glam::DVec2;
 
-use crate::error::PolygonError;
-use crate::polygon::{Friction, Polygon};
+use crate::planar::PolygonError;
+use crate::planar::{Friction, Polygon};
 
 mod blob;
 mod comb;

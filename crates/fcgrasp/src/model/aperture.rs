@@ -20,9 +20,9 @@
 //! unconstrained centre grasp violates the bounds is dropped even when another of its
 //! force-closure pairs would meet them.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
-use crate::segment::segment_distance_3d;
+use crate::geom::segment_distance_3d;
 
 /// A region as its two end points, in space (planar regions have z = 0).
 pub type Segment3 = [DVec3; 2];
@@ -76,6 +76,7 @@ pub fn trim_factor(
 }
 
 /// The regions scaled about their centres by [`trim_factor`].
+#[cfg(test)]
 pub fn trim_to_aperture(
     i: Segment3,
     j: Segment3,
@@ -90,6 +91,36 @@ pub fn trim_to_aperture(
 pub fn scale_about_centre([a, b]: Segment3, lambda: f64) -> Segment3 {
     let (c, h) = ((a + b) * 0.5, (b - a) * 0.5);
     [c - lambda * h, c + lambda * h]
+}
+
+/// A planar region as its two end points.
+pub type Segment2 = (DVec2, DVec2);
+
+fn lift((a, b): Segment2) -> Segment3 {
+    [a.extend(0.0), b.extend(0.0)]
+}
+
+/// [`trim_factor`] of two planar regions (lifted to the plane z = 0).
+pub fn trim_factor_2d(
+    i: Segment2,
+    j: Segment2,
+    min_aperture: Option<f64>,
+    max_aperture: Option<f64>,
+) -> Option<f64> {
+    trim_factor(lift(i), lift(j), min_aperture, max_aperture)
+}
+
+/// [`trim_to_aperture`] of two planar regions.
+#[cfg(test)]
+pub fn trim_to_aperture_2d(
+    i: Segment2,
+    j: Segment2,
+    min_aperture: Option<f64>,
+    max_aperture: Option<f64>,
+) -> Option<(Segment2, Segment2)> {
+    let (a, b) = trim_to_aperture(lift(i), lift(j), min_aperture, max_aperture)?;
+    let drop = |[p, q]: Segment3| (p.truncate(), q.truncate());
+    Some((drop(a), drop(b)))
 }
 
 #[cfg(test)]
@@ -143,5 +174,19 @@ mod tests {
         let q = [v(0.0, 0.0, 2.0); 2];
         assert_eq!(trim_factor(p, q, Some(1.0), Some(3.0)), Some(1.0));
         assert_eq!(trim_factor(p, q, None, Some(1.0)), None);
+    }
+
+    #[test]
+    fn planar_regions_are_trimmed_in_their_plane() {
+        let v = DVec2::new;
+        let i = (v(0.0, 0.0), v(4.0, 0.0));
+        let j = (v(0.0, 1.0), v(4.0, 3.0));
+        let (a, b) = trim_to_aperture_2d(i, j, Some(1.5), Some(4.0)).unwrap();
+        assert!(crate::geom::segment_distance(a.0, a.1, b.0, b.1) >= 1.5 - 1e-12);
+        for p in [a.0, a.1] {
+            for q in [b.0, b.1] {
+                assert!((q - p).length() <= 4.0 + 1e-12);
+            }
+        }
     }
 }

@@ -51,10 +51,10 @@
 
 use glam::DVec2;
 
-use crate::error::PolygonError;
-use crate::orientation::Orientation;
-use crate::polygon::Ring;
-use crate::segment::segments_intersect;
+use crate::geom::segments_intersect;
+use crate::geom::Orientation;
+use crate::planar::PolygonError;
+use crate::planar::Ring;
 
 /// Checks that every ring is simple, rings are pairwise disjoint, every hole lies inside the
 /// outer ring and no hole lies inside another. See the module documentation for the order in
@@ -851,7 +851,7 @@ impl<T: Copy> SweepStatus<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::shapes::{comb, star, NoisyBlob, Shape, SplitMix64};
+    use crate::planar::shapes::{comb, star, NoisyBlob, Shape, SplitMix64};
     use proptest::prelude::*;
 
     fn v(x: f64, y: f64) -> DVec2 {

@@ -2,10 +2,10 @@
 
 use glam::DVec2;
 
-use crate::edge::Edge;
-use crate::error::PolygonError;
-use crate::orientation::Orientation;
-use crate::validate;
+use crate::geom::Orientation;
+use crate::planar::validate;
+use crate::planar::Edge;
+use crate::planar::PolygonError;
 
 /// Largest accepted coordinate magnitude: products in the exact predicates stay finite.
 pub const MAX_COORDINATE: f64 = 1e120;

@@ -1,0 +1,47 @@
+//! Grasp kinds: how the two fingers load the object.
+
+/// How the two fingers load the object (paper, Criterion 2 and Fig. 10).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum GraspKind {
+    /// The contact segment lies in front of both edges and the fingers press towards each other.
+    Squeeze,
+    /// The contact segment lies behind both edges and the fingers press apart (e.g. inside a
+    /// hole or a slot).
+    Expand,
+}
+
+impl GraspKind {
+    /// `"squeeze"` or `"expand"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            GraspKind::Squeeze => "squeeze",
+            GraspKind::Expand => "expand",
+        }
+    }
+}
+
+impl std::fmt::Display for GraspKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Which grasp kinds to report.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum KindFilter {
+    #[default]
+    All,
+    Squeeze,
+    Expand,
+}
+
+impl KindFilter {
+    /// Whether grasps of `kind` pass the filter.
+    pub fn admits(self, kind: GraspKind) -> bool {
+        match self {
+            KindFilter::All => true,
+            KindFilter::Squeeze => kind == GraspKind::Squeeze,
+            KindFilter::Expand => kind == GraspKind::Expand,
+        }
+    }
+}

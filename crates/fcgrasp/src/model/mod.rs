@@ -1,0 +1,22 @@
+//! The vocabulary both planners share: grasp kinds, rankings, search options, the gripper, the
+//! quality measures, the aperture trim and the ranked top-K of a search.
+//!
+//! Everything public here is re-exported at the crate root.
+
+mod aperture;
+mod gripper;
+mod kind;
+mod options;
+mod quality;
+mod ranking;
+mod top_k;
+
+pub use gripper::{Gripper, GripperError};
+pub use kind::{GraspKind, KindFilter};
+pub use options::{SearchMethod, MIN_WIDTH_REL};
+pub use quality::GraspQuality;
+pub use ranking::Ranking;
+
+pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
+pub(crate) use ranking::{RankKey, Ranked};
+pub(crate) use top_k::TopK;
