@@ -8,7 +8,7 @@ use std::io;
 use std::path::PathBuf;
 
 use fcgrasp::planar::PolygonError;
-use fcgrasp::spatial::FaceError;
+use fcgrasp::spatial::{FaceError, MeshError};
 use thiserror::Error;
 
 use crate::mesh_io::MeshReadError;
@@ -47,8 +47,9 @@ pub enum CliError {
     #[error("{}: {source}", path.display())]
     Input { path: PathBuf, source: InputError },
     /// A mesh file that cannot be read or is not a valid mesh; the message starts with the file
-    /// and names the line, vertex, triangle, face or edge.
-    #[error("{0}")]
+    /// and names the line, vertex, triangle, face or edge. An open mesh gets the flag that
+    /// accepts it.
+    #[error("{0}{hint}", hint = open_mesh_hint(.0))]
     Mesh(MeshReadError),
     /// The planar faces of a mesh could not be built (friction).
     #[error("{}: {source}", path.display())]
@@ -90,6 +91,17 @@ impl CliError {
     /// ends the program quietly rather than with a message.
     pub fn is_broken_pipe(&self) -> bool {
         matches!(self, CliError::Stdout(e) if e.kind() == io::ErrorKind::BrokenPipe)
+    }
+}
+
+/// The flag that accepts an open mesh, after the library's message that the mesh is open.
+fn open_mesh_hint(err: &MeshReadError) -> &'static str {
+    match err {
+        MeshReadError::Invalid {
+            source: MeshError::OpenEdge { .. },
+            ..
+        } => "; use --allow-open to accept it",
+        _ => "",
     }
 }
 

@@ -58,12 +58,9 @@ enum Source {
     File,
 }
 
-/// Index in [`FIELDS`] of the library's field name (`"max-aperture"`, …).
+/// Index in [`FIELDS`] of the library's field name (`"max_aperture"`, …).
 fn field_index(library_field: &str) -> usize {
-    FIELDS
-        .iter()
-        .position(|f| f.replace('_', "-") == library_field)
-        .unwrap_or(2)
+    FIELDS.iter().position(|f| *f == library_field).unwrap_or(2)
 }
 
 /// How a limit is named: `--max-aperture` for a flag, `"max_aperture"` in a file.
@@ -92,6 +89,7 @@ fn describe_error(err: &GripperError, source_of: impl Fn(usize) -> Source) -> St
             name(0, source_of(0)),
             fmt_num(max)
         ),
+        _ => err.to_string(),
     }
 }
 

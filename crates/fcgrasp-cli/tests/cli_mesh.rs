@@ -941,7 +941,7 @@ fn open_mesh_needs_allow_open() {
     let err = plan_error(&file, &[]);
     assert!(
         err.starts_with("triangle ")
-            && err.contains("has no neighbour (the mesh is open; 3 open edges in all; use --allow-open to accept it)"),
+            && err.contains("has no neighbour (the mesh is open; 3 open edges in all); use --allow-open to accept it"),
         "{err}"
     );
     // Accepted with --allow-open: a note, and grasps with the normals as given.

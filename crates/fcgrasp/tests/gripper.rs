@@ -390,7 +390,8 @@ fn mu_required_is_the_force_closure_threshold() {
             shape.edges()[g.contacts[0].edge],
             shape.edges()[g.contacts[1].edge],
         );
-        let m = mu_required(g.kind, p, &e0, q, &e1);
+        let m =
+            mu_required(g.kind, p, &e0, q, &e1).expect("a reported grasp needs finite friction");
         assert_eq!(m, g.quality.mu_required);
         let with = |mu: f64| (Edge { friction: mu, ..e0 }, Edge { friction: mu, ..e1 });
         let (a, b) = with(m * (1.0 + 1e-9) + 1e-12);

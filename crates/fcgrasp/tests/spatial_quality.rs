@@ -206,7 +206,8 @@ fn epsilon_is_invariant_under_rigid_motions_mirroring_scaling_and_swaps() {
 /// ε. Returns ε at (1 + 10⁻³, 1 − 10⁻³)·mu_required.
 fn around_threshold(k: usize, kind: GraspKind, mut pair: Pair) -> (f64, f64) {
     let (a, b) = (pair.a, pair.b);
-    let m = mu_required(kind, a.point, a.normal, b.point, b.normal);
+    let m = mu_required(kind, a.point, a.normal, b.point, b.normal)
+        .unwrap_or_else(|| panic!("pair {k}: no friction suffices"));
     assert!(m.is_finite() && m > 0.0, "pair {k}: {m}");
     let other = match kind {
         GraspKind::Squeeze => GraspKind::Expand,
@@ -214,7 +215,7 @@ fn around_threshold(k: usize, kind: GraspKind, mut pair: Pair) -> (f64, f64) {
     };
     assert_eq!(
         mu_required(other, a.point, a.normal, b.point, b.normal),
-        f64::INFINITY
+        None
     );
     let mut eps = [0.0; 2];
     for (i, (factor, closes)) in [(1.0 + 1e-3, true), (1.0 - 1e-3, false)]
@@ -310,7 +311,7 @@ fn degenerate_pairs_have_zero_epsilon() {
         let (a, b) = (coincident.a, coincident.b);
         assert_eq!(
             mu_required(kind, a.point, a.normal, b.point, b.normal),
-            f64::INFINITY
+            None
         );
         assert_eq!(
             axis_offset(a.point, a.point, pair.o),

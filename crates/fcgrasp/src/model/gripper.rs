@@ -15,12 +15,13 @@ pub struct Gripper {
 
 /// Why gripper limits were rejected.
 #[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
 pub enum GripperError {
     /// A limit is negative, NaN or infinite.
     #[error("{field} must be a finite non-negative number, got {value}")]
     Invalid { field: &'static str, value: f64 },
     /// `min_aperture > max_aperture`.
-    #[error("min-aperture {min} exceeds max-aperture {max}")]
+    #[error("min_aperture {min} exceeds max_aperture {max}")]
     EmptyApertureRange { min: f64, max: f64 },
 }
 
@@ -37,9 +38,9 @@ impl Gripper {
             }
             _ => Ok(()),
         };
-        check("max-aperture", max_aperture)?;
-        check("min-aperture", min_aperture)?;
-        check("finger-radius", finger_radius)?;
+        check("max_aperture", max_aperture)?;
+        check("min_aperture", min_aperture)?;
+        check("finger_radius", finger_radius)?;
         if let (Some(min), Some(max)) = (min_aperture, max_aperture) {
             if min > max {
                 return Err(GripperError::EmptyApertureRange { min, max });
@@ -72,7 +73,7 @@ mod tests {
         assert!(matches!(
             Gripper::try_new(None, None, Some(-1.0)),
             Err(GripperError::Invalid {
-                field: "finger-radius",
+                field: "finger_radius",
                 ..
             })
         ));

@@ -8,6 +8,7 @@ use thiserror::Error;
 
 /// Why a polygon was rejected.
 #[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
 pub enum PolygonError {
     /// A ring has fewer than three distinct vertices.
     #[error("ring {ring}: {count} distinct vertices, at least 3 are needed")]

@@ -24,7 +24,7 @@ pub fn grasp_quality(
     let aperture = axis.length();
     GraspQuality {
         aperture,
-        mu_required: mu_required(kind, p, ep, q, eq),
+        mu_required: mu_required(kind, p, ep, q, eq).unwrap_or(f64::INFINITY),
         epsilon: epsilon_l1(p, ep, q, eq, centroid, length),
         axis_offset: if aperture > 0.0 {
             (centroid - p).perp_dot(axis).abs() / aperture
@@ -34,17 +34,14 @@ pub fn grasp_quality(
     }
 }
 
-/// Smallest μ (common to both contacts) making the pair force-closure, or +∞ if the segment does
-/// not point into the material at both contacts.
-pub fn mu_required(kind: GraspKind, p: DVec2, ep: &Edge, q: DVec2, eq: &Edge) -> f64 {
+/// Smallest μ (common to both contacts) making the pair force-closure, or `None` if the segment
+/// does not point into the material at both contacts (no friction suffices).
+pub fn mu_required(kind: GraspKind, p: DVec2, ep: &Edge, q: DVec2, eq: &Edge) -> Option<f64> {
     let w = match kind {
         GraspKind::Squeeze => q - p,
         GraspKind::Expand => p - q,
     };
-    match (ep.cone().mu_required(w), eq.cone().mu_required(-w)) {
-        (Some(a), Some(b)) => a.max(b),
-        _ => f64::INFINITY,
-    }
+    Some(ep.cone().mu_required(w)?.max(eq.cone().mu_required(-w)?))
 }
 
 /// The planar wrench (f_x, f_y, τ/L) of force **f** at **c**, torque τ = (**c** − **o**) × **f**.
@@ -126,7 +123,8 @@ mod tests {
             &bottom,
             DVec2::new(1.5, 2.0),
             &top,
-        );
+        )
+        .unwrap();
         assert!((m - 0.25).abs() < 1e-15);
         assert_eq!(
             mu_required(
@@ -136,7 +134,7 @@ mod tests {
                 DVec2::new(1.5, 2.0),
                 &top
             ),
-            f64::INFINITY
+            None
         );
     }
 }

@@ -43,7 +43,7 @@ impl Default for PlanOptions {
 }
 
 /// Counters of one search.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct SearchStats {
     /// Planning edges (after merging collinear runs).
     pub edges: usize,
@@ -58,7 +58,7 @@ pub struct SearchStats {
 }
 
 /// The result of [`plan`].
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Plan {
     /// Best first, at most `top_k`.
     pub grasps: Vec<Grasp>,

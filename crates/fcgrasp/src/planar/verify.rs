@@ -78,6 +78,7 @@ pub fn is_force_closure_closed(
 
 /// Why a grasp failed verification.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum VerificationFailure {
     /// Contact `contact` does not lie on its edge.
     OffEdge { contact: usize },

@@ -58,6 +58,7 @@ impl Default for FaceOptions {
 
 /// Why faces could not be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
 pub enum FaceError {
     #[error("{found} friction coefficients for {expected} triangles")]
     FrictionCount { expected: usize, found: usize },

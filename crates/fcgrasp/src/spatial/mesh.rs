@@ -40,6 +40,7 @@ impl Default for MeshOptions {
 
 /// Why a mesh was rejected. Triangle and vertex numbers are those of the input.
 #[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
 pub enum MeshError {
     /// No vertices or no triangles.
     #[error("the mesh is empty ({vertices} vertices, {triangles} triangles)")]
@@ -61,7 +62,7 @@ pub enum MeshError {
         corners: [usize; 3],
     },
     /// An edge belongs to only one triangle: the mesh has a hole or a boundary.
-    #[error("triangle {triangle}: edge {edge:?} has no neighbour (the mesh is open; {count} open edges in all; use --allow-open to accept it)")]
+    #[error("triangle {triangle}: edge {edge:?} has no neighbour (the mesh is open; {count} open edges in all)")]
     OpenEdge {
         triangle: usize,
         edge: [usize; 2],

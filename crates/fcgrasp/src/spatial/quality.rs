@@ -79,10 +79,8 @@
 //! of the origin — or 0 as soon as a supporting hyperplane has the origin on or outside it, or
 //! when all wrenches lie on one hyperplane. The enumeration of all 8,008 subsets (depth-first,
 //! one row eliminated per level) is kept in the tests as the reference, and agrees on 600
-//! random and symmetric pairs. Measured: about 0.08 ms per call in release (1.1 ms for all
-//! subsets; best of 5 rounds over 200 random force-closure pairs, on the shared 2-core
-//! development machine): `cargo test --release -p fcgrasp --lib spatial::quality::tests::timing
-//! -- --nocapture` (the test prints, it does not assert on time).
+//! random and symmetric pairs. Cost per call: `cargo run --release -p fcgrasp --example
+//! epsilon_cost` (figures in `docs/BENCHMARKS.md`).
 //!
 //! [`epsilon_upper_bound`] is the minimum of h(**u**) over 32 fixed directions adapted to the
 //! grasp axis and to the coordinate axes (plus a relative rounding margin): cheap, and never
@@ -146,7 +144,8 @@ pub fn grasp_quality(
 ) -> GraspQuality {
     GraspQuality {
         aperture: (b.point - a.point).length(),
-        mu_required: mu_required(kind, a.point, a.normal, b.point, b.normal),
+        mu_required: mu_required(kind, a.point, a.normal, b.point, b.normal)
+            .unwrap_or(f64::INFINITY),
         epsilon: epsilon_soft(a, b, centroid, length),
         axis_offset: axis_offset(a.point, b.point, centroid),
     }
@@ -154,22 +153,18 @@ pub fn grasp_quality(
 
 /// Smallest common μ at which the pair is force-closure: the larger over the two contacts of
 /// tan ∠(push direction, inward normal) = |**v** × **n**| / (−**v**·**n**) for push **v** and outward
-/// normal **n**; +∞ if a push direction does not point into the material (**v**·(−**n**) ≤ 0, also
-/// when **p** = **q**).
-pub fn mu_required(kind: GraspKind, p: DVec3, np: DVec3, q: DVec3, nq: DVec3) -> f64 {
+/// normal **n**; `None` if a push direction does not point into the material (**v**·(−**n**) ≤ 0,
+/// also when **p** = **q**), where no friction suffices.
+pub fn mu_required(kind: GraspKind, p: DVec3, np: DVec3, q: DVec3, nq: DVec3) -> Option<f64> {
     let w = match kind {
         GraspKind::Squeeze => q - p,
         GraspKind::Expand => p - q,
     };
     let tan = |v: DVec3, outward: DVec3| {
         let along = -v.dot(outward);
-        if along > 0.0 {
-            v.cross(outward).length() / along
-        } else {
-            f64::INFINITY
-        }
+        (along > 0.0).then(|| v.cross(outward).length() / along)
     };
-    tan(w, np).max(tan(-w, nq))
+    Some(tan(w, np)?.max(tan(-w, nq)?))
 }
 
 /// Distance from `centroid` to the line through `p` and `q`: |(**o** − **p**) × (**q** − **p**)| / |**q** − **p**|,
@@ -1046,15 +1041,9 @@ mod tests {
         let q = DVec3::new(1.0, 0.0, 2.0);
         let down = -DVec3::Z; // outward at p: pushing up goes in
         let up = DVec3::Z;
-        assert!((mu_required(GraspKind::Squeeze, p, down, q, up) - 0.5).abs() < 1e-15);
-        assert_eq!(
-            mu_required(GraspKind::Expand, p, down, q, up),
-            f64::INFINITY
-        );
-        assert_eq!(
-            mu_required(GraspKind::Squeeze, p, down, p, up),
-            f64::INFINITY
-        );
+        assert!((mu_required(GraspKind::Squeeze, p, down, q, up).unwrap() - 0.5).abs() < 1e-15);
+        assert_eq!(mu_required(GraspKind::Expand, p, down, q, up), None);
+        assert_eq!(mu_required(GraspKind::Squeeze, p, down, p, up), None);
         let d = axis_offset(p, q, DVec3::new(0.0, 1.0, 0.0));
         assert!((d - 1.0).abs() < 1e-15);
         let d = axis_offset(p, q, DVec3::new(2.0, 0.0, -1.0));
@@ -1065,7 +1054,7 @@ mod tests {
         let g = grasp_quality(GraspKind::Squeeze, &a, &b, DVec3::new(0.0, 1.0, 0.0), 2.0);
         assert_eq!(g.aperture, 5f64.sqrt());
         assert_eq!(
-            g.mu_required,
+            Some(g.mu_required),
             mu_required(GraspKind::Squeeze, p, down, q, up)
         );
         assert_eq!(g.axis_offset, 1.0);
@@ -1087,8 +1076,10 @@ mod tests {
         let mut found = 0;
         for _ in 0..300 {
             let (mut a, mut b, o, l) = random_pair(&mut rng, (0.0, 1.5));
-            let m = [GraspKind::Squeeze, GraspKind::Expand]
-                .map(|k| (mu_required(k, a.point, a.normal, b.point, b.normal), k));
+            let m = [GraspKind::Squeeze, GraspKind::Expand].map(|k| {
+                let m = mu_required(k, a.point, a.normal, b.point, b.normal);
+                (m.unwrap_or(f64::INFINITY), k)
+            });
             let (m, kind) = if m[0].0 < m[1].0 { m[0] } else { m[1] };
             (a.friction, b.friction) = (0.999 * m, 0.999 * m);
             let eps = epsilon_soft(&a, &b, o, l);
@@ -1105,30 +1096,6 @@ mod tests {
     }
 
     /// Prints the time per call; asserts only on the results.
-    #[test]
-    fn timing() {
-        let mut rng = Rng(0x1234_5678_9abc_def1);
-        let pairs: Vec<_> = (0..200)
-            .map(|_| random_pair(&mut rng, (0.0, 0.65)))
-            .collect();
-        // The least of five rounds: the machine is shared.
-        let mut per_call = std::time::Duration::MAX;
-        let mut total = 0.0;
-        for _ in 0..5 {
-            let start = std::time::Instant::now();
-            total = pairs
-                .iter()
-                .map(|(a, b, o, l)| epsilon_soft(a, b, *o, *l))
-                .sum::<f64>();
-            per_call = per_call.min(start.elapsed() / pairs.len() as u32);
-        }
-        println!(
-            "epsilon_soft: {per_call:?} per call (best of 5 rounds over {} pairs)",
-            pairs.len()
-        );
-        assert!(total > 0.0);
-    }
-
     #[test]
     fn structured_enumeration_matches_all_subsets() {
         // Generic pairs (closing or not), and the symmetric configurations where facets contain

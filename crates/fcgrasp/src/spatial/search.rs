@@ -127,7 +127,7 @@ impl Default for PlanOptions {
 }
 
 /// Counters of one spatial search.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct SearchStats {
     pub shells: usize,
     pub faces: usize,
@@ -146,7 +146,7 @@ pub struct SearchStats {
 }
 
 /// The result of a spatial search.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Plan {
     /// Best first, at most `top_k`.
     pub grasps: Vec<Grasp>,
@@ -337,7 +337,8 @@ fn evaluate(
             }
             Ranking::MuRequired => {
                 let [p, q] = ctx.soft_contacts(a, b, &grasp);
-                candidate.score = -mu_required(grasp.kind, p.point, p.normal, q.point, q.normal);
+                candidate.score = -mu_required(grasp.kind, p.point, p.normal, q.point, q.normal)
+                    .unwrap_or(f64::INFINITY);
             }
             Ranking::AxisOffset => {
                 let [p, q] = ctx.soft_contacts(a, b, &grasp);

@@ -28,6 +28,7 @@ pub const BOUNDARY_REL_TOL: f64 = 1e-9;
 
 /// Why a spatial grasp failed verification.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum VerificationFailure {
     /// An end point of contact `contact` is not on its face piece.
     OffFace { contact: usize },
