@@ -211,9 +211,9 @@ fn compare_pair(
             // neither (4a, 4b).
             let whole = |(x0, x1): (f64, f64), e: &Edge| x1 - x0 >= e.length * (1.0 - 1e-12);
             let case = match (whole(c.intervals[0], e1), whole(c.intervals[1], e2)) {
-                (true, true) => TheoremCase::BothWhole,
-                (false, false) => TheoremCase::NeitherWhole,
-                _ => TheoremCase::OneWhole,
+                (true, true) => TheoremCase::Both,
+                (false, false) => TheoremCase::Neither,
+                _ => TheoremCase::One,
             };
             Ok(Some((c.kind, case)))
         }
@@ -494,10 +494,11 @@ struct Outcomes {
 }
 
 #[derive(Clone, Copy, Debug)]
+/// How many of the two regions are whole edges (Theorem 2).
 enum TheoremCase {
-    BothWhole,
-    OneWhole,
-    NeitherWhole,
+    Both,
+    One,
+    Neither,
 }
 
 /// Runs `compare_pair` on `cases` pairs from `strategy` and returns what happened.
@@ -535,9 +536,9 @@ fn run_pairs_of(
                     GraspKind::Expand => o.expand += 1,
                 }
                 match case {
-                    TheoremCase::BothWhole => o.both_whole += 1,
-                    TheoremCase::OneWhole => o.one_whole += 1,
-                    TheoremCase::NeitherWhole => o.neither_whole += 1,
+                    TheoremCase::Both => o.both_whole += 1,
+                    TheoremCase::One => o.one_whole += 1,
+                    TheoremCase::Neither => o.neither_whole += 1,
                 }
             }
         }

@@ -225,12 +225,9 @@ fn segment_pair_solver_is_optimal_against_brute_force() {
                     && cb.margin(-w) >= -1e-12 * w.length()
                     && w.length() > 0.0
             };
-            let mut table = vec![vec![false; n + 1]; n + 1];
-            for i in 0..=n {
-                for j in 0..=n {
-                    table[i][j] = ok(i, j);
-                }
-            }
+            let table: Vec<Vec<bool>> = (0..=n)
+                .map(|i| (0..=n).map(|j| ok(i, j)).collect())
+                .collect();
             for i0 in 0..=n {
                 for i1 in i0 + 1..=n {
                     for j0 in 0..=n {

@@ -26,7 +26,7 @@ pub struct Edge {
     pub first: usize,
     /// Number of normalised edges in this run.
     pub span: usize,
-    /// Index of this edge in [`Polygon::edges`](crate::Polygon::edges).
+    /// Index of this edge in [`Polygon::edges`](crate::planar::Polygon::edges).
     pub index: usize,
 }
 

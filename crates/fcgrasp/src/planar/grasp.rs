@@ -15,7 +15,7 @@ use crate::planar::Reach;
 pub struct ContactRegion {
     /// Ring of the edge (0 = outer, r ≥ 1 = hole r − 1).
     pub ring: usize,
-    /// Planning edge index in [`Polygon::edges`](crate::Polygon::edges).
+    /// Planning edge index in [`Polygon::edges`](crate::planar::Polygon::edges).
     pub edge: usize,
     /// Input edge (within `ring`) that contains `start`.
     pub input_edge: usize,
@@ -50,7 +50,7 @@ pub struct Grasp {
     pub unique: bool,
     /// Quality measures of the centre grasp.
     pub quality: GraspQuality,
-    /// Whether the fingers can reach the contacts (see [`crate::planar::reach`]).
+    /// Whether the fingers can reach the contacts (see [`check_reach`](crate::planar::check_reach)).
     pub reach: Reach,
 }
 

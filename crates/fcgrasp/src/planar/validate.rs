@@ -1335,15 +1335,15 @@ mod tests {
             input_len: pts.len(),
         };
         let unit = ring(&[(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]);
-        assert_eq!(exact_scaling(&[unit.clone()]), Some(0));
+        assert_eq!(exact_scaling(std::slice::from_ref(&unit)), Some(0));
         let tiny = ring(&[(0.0, 0.0), (1e-200, 0.0), (0.0, 1e-200)]);
         assert_eq!(
-            exact_scaling(&[tiny.clone()]),
+            exact_scaling(std::slice::from_ref(&tiny)),
             Some(-300 - binary_exponent(1e-200))
         );
         let huge = ring(&[(0.0, 0.0), (1e200, 0.0), (0.0, 1e200)]);
         assert_eq!(
-            exact_scaling(&[huge.clone()]),
+            exact_scaling(std::slice::from_ref(&huge)),
             Some(299 - binary_exponent(1e200))
         );
         let small = ring(&[(0.0, 0.0), (1e-100, 0.0), (0.0, 1e-100)]);

@@ -363,9 +363,9 @@ fn convex_pieces(
         loops[keep] = Some(merged);
     }
     let mut groups: Vec<Vec<usize>> = vec![Vec::new(); tris.len()];
-    for i in 0..tris.len() {
+    for (i, &t) in tris.iter().enumerate() {
         let r = find(&mut parent, i);
-        groups[r].push(tris[i]);
+        groups[r].push(t);
     }
     let mut out = Vec::new();
     for i in 0..tris.len() {

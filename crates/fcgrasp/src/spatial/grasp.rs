@@ -47,7 +47,7 @@ pub struct Grasp {
     pub unique: bool,
     /// Quality measures of the centre grasp (soft fingers; see [`crate::spatial::quality`]).
     pub quality: GraspQuality,
-    /// Whether sphere fingers can reach the contacts (see [`crate::spatial::reach`]).
+    /// Whether sphere fingers can reach the contacts (see [`check_reach`](crate::spatial::check_reach)).
     pub reach: Reach,
 }
 

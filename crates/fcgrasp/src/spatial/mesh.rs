@@ -298,7 +298,7 @@ impl TriangleMesh {
         let mut shell_of_root = vec![usize::MAX; tris.len()];
         let mut shells: Vec<Shell> = Vec::new();
         let mut triangle_shell = vec![0; tris.len()];
-        for t in 0..tris.len() {
+        for (t, shell_of_t) in triangle_shell.iter_mut().enumerate() {
             let r = find(&mut parent, t);
             if shell_of_root[r] == usize::MAX {
                 shell_of_root[r] = shells.len();
@@ -311,7 +311,7 @@ impl TriangleMesh {
             }
             let s = shell_of_root[r];
             shells[s].triangles.push(t);
-            triangle_shell[t] = s;
+            *shell_of_t = s;
         }
         if options.allow_open {
             let mut open_count = vec![0usize; shells.len()];

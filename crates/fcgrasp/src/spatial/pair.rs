@@ -345,7 +345,7 @@ fn enclosing_ball(p: &ConvexPiece) -> (DVec3, f64) {
             let (e, f) = (v - u, w - u);
             let n = e.cross(f);
             let n2 = n.length_squared();
-            if !(n2 > 0.0) {
+            if n2.is_nan() || n2 <= 0.0 {
                 return (p.center, p.radius);
             }
             u + (e.length_squared() * f.cross(n) + f.length_squared() * n.cross(e)) / (2.0 * n2)
@@ -567,7 +567,7 @@ pub fn max_margin_direction(
     };
     let best_at = |u: f64| -> (f64, f64) {
         let (lo, hi) = chord(u);
-        if !(lo <= hi) {
+        if lo.is_nan() || hi.is_nan() || lo > hi {
             return (f64::NEG_INFINITY, 0.0);
         }
         let (v, m) = golden_max(lo, hi, |v| margin(DVec2::new(u, v)));
@@ -680,7 +680,7 @@ pub fn solve_segment_pair(
     for (k, (seg, cone)) in [(s1, c1), (s2, c2)].into_iter().enumerate() {
         let s = cone.axis.dot(nu);
         let mu2 = cone.mu * cone.mu * (1.0 - s * s) - s * s;
-        if !(mu2 > 0.0) {
+        if mu2.is_nan() || mu2 <= 0.0 {
             return None;
         }
         let v = cone.axis - s * nu;

@@ -347,7 +347,7 @@ impl FacetSearch<'_> {
 
 /// The facet of conv(`points`) nearest to the origin, if the origin is strictly inside the
 /// (full-dimensional) hull: every one of the C(16, 6) = 8,008 six-point subsets (the reference
-/// of [`nearest_facet`] in the tests).
+/// of `nearest_facet` in the tests).
 #[cfg(test)]
 fn nearest_facet_brute_force(points: &[Wrench; PRIMITIVE_WRENCHES]) -> Option<Facet> {
     let scale = points.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
@@ -448,7 +448,7 @@ fn nearest_facet(points: &[Wrench; PRIMITIVE_WRENCHES], torsion: [Wrench; 2]) ->
     nearest_facet_and_type(points, torsion).map(|(f, _)| f)
 }
 
-/// Which of the 406 candidate hyperplanes of [`nearest_facet`] a facet is: the torsion side of
+/// Which of the 406 candidate hyperplanes of `nearest_facet` a facet is: the torsion side of
 /// each contact and the subset of the eight candidate points (a bit mask).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FacetType {
@@ -456,7 +456,7 @@ pub struct FacetType {
     mask: u8,
 }
 
-/// What one candidate hyperplane of [`nearest_facet`] is.
+/// What one candidate hyperplane of `nearest_facet` is.
 enum CandidateFacet {
     /// Its points are dependent, or points lie on both sides.
     NotAFacet,
@@ -1139,7 +1139,7 @@ mod tests {
     #[test]
     fn facet_type_hints_bound_epsilon_from_above() {
         // Hints from earlier pairs never undercut ε (exactly), and a pair's own type gives ε.
-        let mut rng = Rng(0x5eed_0f_f4ce7);
+        let mut rng = Rng(0x05ee_d0ff_4ce7);
         let mut hints: Vec<FacetType> = Vec::new();
         let mut tight = 0;
         for case in 0..300 {

@@ -16,8 +16,8 @@ pub const BAR_HEIGHT: f64 = 2.0;
 /// A comb of `teeth` upright teeth on a base bar: exactly 4 × `teeth` edges, counter-clockwise.
 ///
 /// The bar spans [0, W] × [0, h] with W = teeth · (w + g) − g; tooth i spans
-/// [i (w + g), i (w + g) + w] × [h, h + L], with tooth width w = [`TOOTH_WIDTH`], gap
-/// g = [`GAP_WIDTH`], length L = [`TOOTH_LENGTH`] and bar height h = [`BAR_HEIGHT`]. All
+/// [i (w + g), i (w + g) + w] × [h, h + L], with tooth width w = 1, gap
+/// g = 1, length L = 8 and bar height h = 2. All
 /// coordinates are small integers, so they are exact: every tooth has exactly the same width
 /// and length, edges come in large families of exactly parallel (vertical or horizontal) edges,
 /// and many vertices share an x or a y coordinate — a deliberately degenerate family.
