@@ -39,6 +39,8 @@ pub mod geom;
 mod model;
 pub mod planar;
 pub mod spatial;
+#[cfg(test)]
+mod test_rng;
 
 pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};

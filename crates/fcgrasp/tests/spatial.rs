@@ -5,7 +5,9 @@ mod support;
 
 use support::mesh::{faces_of, random_hull};
 
-use fcgrasp::spatial::shapes::{convex_hull, cuboid, extrude, extrude_frame, transform, RawMesh};
+use fcgrasp::spatial::shapes::{
+    convex_hull, cuboid, extrude, extrude_frame, l_outline, transform, RawMesh,
+};
 use fcgrasp::spatial::{
     self, FaceOptions, FaceSet, Grasp, MeshFriction, MeshOptions, Plan, PlanOptions, TriangleMesh,
 };
@@ -206,15 +208,7 @@ fn box_with_a_through_hole_has_expand_grasps_inside() {
 
 #[test]
 fn l_shaped_extrusion() {
-    let l = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ]
-    .map(|[x, y]| DVec2::new(x, y));
+    let l = l_outline();
     let faces = faces_of(&extrude(&l, 1.0), MeshFriction::Uniform(0.4));
     let all = plan(&faces, 1000, SearchMethod::Exhaustive);
     assert!(!all.grasps.is_empty());

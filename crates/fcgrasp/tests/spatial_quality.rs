@@ -12,36 +12,8 @@ use fcgrasp::spatial::quality::{
 use fcgrasp::GraspKind;
 use glam::{DMat3, DVec3};
 
-struct Rng(u64);
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-    fn vec3(&mut self) -> DVec3 {
-        DVec3::new(
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        )
-    }
-    fn dir3(&mut self) -> DVec3 {
-        loop {
-            let v = self.vec3();
-            if v.length() > 0.1 && v.length() < 1.0 {
-                return v.normalize();
-            }
-        }
-    }
-    fn rotation(&mut self) -> DMat3 {
-        DMat3::from_axis_angle(self.dir3(), self.range(0.0, std::f64::consts::TAU))
-    }
-}
+mod support;
+use support::rng::Rng;
 
 /// A pair input: contacts, centroid, length.
 #[derive(Clone, Copy, Debug)]

@@ -7,36 +7,17 @@
 //!   solver: it must never beat the closed form, and the closed form must be within the grid
 //!   step of it.
 
-use fcgrasp::spatial::shapes::{convex_hull, extrude, extrude_frame, RawMesh};
+use fcgrasp::spatial::shapes::{convex_hull, extrude, extrude_frame, l_outline};
 use fcgrasp::spatial::{
-    plan, solve_segment_pair, FaceOptions, FaceSet, FrictionCone, MeshFriction, MeshOptions,
-    PlanOptions, TriangleMesh,
+    plan, solve_segment_pair, FaceSet, FrictionCone, MeshFriction, PlanOptions,
 };
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DVec2, DVec3};
 use std::collections::HashSet;
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
-    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
-    FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction,
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap()
-}
+mod support;
+use support::mesh::faces_of;
+use support::rng::Rng;
 
 /// Points spread over a convex piece: vertices, centroid, and a barycentric grid of its fan.
 fn samples(faces: &FaceSet, piece: usize) -> Vec<DVec3> {
@@ -138,28 +119,20 @@ fn every_face_pair_the_dense_reference_finds_feasible_gets_a_grasp() {
         let pts: Vec<DVec3> = (0..n)
             .map(|_| {
                 DVec3::new(
-                    rng.next() * 4.0 - 2.0,
-                    rng.next() * 2.0 - 1.0,
-                    rng.next() * 3.0 - 1.5,
+                    rng.unit() * 4.0 - 2.0,
+                    rng.unit() * 2.0 - 1.0,
+                    rng.unit() * 3.0 - 1.5,
                 )
             })
             .collect();
         let raw = convex_hull(&pts).unwrap();
-        let friction: Vec<f64> = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rng.next()).collect();
+        let friction: Vec<f64> = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rng.unit()).collect();
         let faces = faces_of(&raw, MeshFriction::PerTriangle(friction));
         let (f, m) = check_no_feasible_pair_is_missed(&format!("hull {seed}"), &faces, 1e-3);
         feasible += f;
         missed += m;
     }
-    let l = [
-        [0.0, 0.0],
-        [2.0, 0.0],
-        [2.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 2.0],
-        [0.0, 2.0],
-    ]
-    .map(|[x, y]| DVec2::new(x, y));
+    let l = l_outline();
     let sq = |h: f64| [[-h, -h], [h, -h], [h, h], [-h, h]].map(|[x, y]| DVec2::new(x, y));
     for (name, raw) in [
         ("L", extrude(&l, 1.0)),
@@ -187,18 +160,18 @@ fn segment_pair_solver_is_optimal_against_brute_force() {
     for case in 0..300 {
         // Two faces: random normals near-opposite, random coplanar segments made by projecting
         // a segment of face A along a random direction g onto face B.
-        let na = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, -1.0).normalize();
-        let nb = DVec3::new(rng.next() - 0.5, rng.next() - 0.5, 1.0).normalize();
-        let ca = FrictionCone::of_face(na, 0.2 + rng.next());
-        let cb = FrictionCone::of_face(nb, 0.2 + rng.next());
+        let na = DVec3::new(rng.unit() - 0.5, rng.unit() - 0.5, -1.0).normalize();
+        let nb = DVec3::new(rng.unit() - 0.5, rng.unit() - 0.5, 1.0).normalize();
+        let ca = FrictionCone::of_face(na, 0.2 + rng.unit());
+        let cb = FrictionCone::of_face(nb, 0.2 + rng.unit());
         let t = na.any_orthonormal_vector();
         let t2 = na.cross(t);
-        let ang = rng.next() * std::f64::consts::TAU;
-        let a1 = DVec3::new(rng.next(), rng.next(), 0.0);
+        let ang = rng.unit() * std::f64::consts::TAU;
+        let a1 = DVec3::new(rng.unit(), rng.unit(), 0.0);
         let a1 = a1 - na * na.dot(a1);
-        let b1 = a1 + (ang.cos() * t + ang.sin() * t2) * (0.5 + 2.0 * rng.next());
-        let g = (DVec3::new(rng.next() - 0.5, rng.next() - 0.5, 0.0) * 0.8 + DVec3::Z).normalize();
-        let db = 1.0 + rng.next() * 2.0; // plane B: nb·x = db
+        let b1 = a1 + (ang.cos() * t + ang.sin() * t2) * (0.5 + 2.0 * rng.unit());
+        let g = (DVec3::new(rng.unit() - 0.5, rng.unit() - 0.5, 0.0) * 0.8 + DVec3::Z).normalize();
+        let db = 1.0 + rng.unit() * 2.0; // plane B: nb·x = db
         let hit = |x: DVec3| x + ((db - nb.dot(x)) / nb.dot(g)) * g;
         let (a2, b2) = (hit(a1), hit(b1));
         let solved = solve_segment_pair([a1, b1], ca, [a2, b2], cb, 1e-12, 1e-9);

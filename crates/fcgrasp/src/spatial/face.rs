@@ -434,15 +434,7 @@ mod tests {
     #[test]
     fn l_shaped_face_splits_into_two_convex_pieces() {
         // L-shaped prism: the L (6 vertices) extruded along z.
-        let l = [
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ]
-        .map(|[x, y]| DVec2::new(x, y));
+        let l = crate::spatial::shapes::l_outline();
         let (p, t) = crate::spatial::shapes::extrude(&l, 1.0);
         let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
         let fs = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();

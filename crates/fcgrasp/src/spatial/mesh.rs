@@ -469,22 +469,7 @@ pub(crate) mod tests {
 
     /// Unit cube [0,1]³, 12 outward triangles.
     pub(crate) fn cube() -> (Vec<DVec3>, Vec<[usize; 3]>) {
-        let p = (0..8)
-            .map(|i| DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
-            .collect();
-        let quads = [
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-        ];
-        let t = quads
-            .iter()
-            .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-            .collect();
-        (p, t)
+        crate::spatial::shapes::cuboid(DVec3::ONE)
     }
 
     #[test]

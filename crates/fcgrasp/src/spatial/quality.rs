@@ -728,40 +728,15 @@ mod tests {
         panic!("LP failed with every setting: {errors:?}\n{lp:?}");
     }
 
-    /// xorshift64: deterministic test randomness.
-    struct Rng(u64);
-    impl Rng {
-        fn unit(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-        fn range(&mut self, lo: f64, hi: f64) -> f64 {
-            lo + (hi - lo) * self.unit()
-        }
-        fn vec3(&mut self) -> DVec3 {
-            DVec3::new(
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            )
-        }
-        fn dir3(&mut self) -> DVec3 {
-            loop {
-                let v = self.vec3();
-                if v.length() > 0.1 && v.length() < 1.0 {
-                    return v.normalize();
-                }
-            }
-        }
-        fn dir6(&mut self) -> Wrench {
-            loop {
-                let u: Wrench = std::array::from_fn(|_| self.range(-1.0, 1.0));
-                let n = dot6(&u, &u).sqrt();
-                if n > 0.1 && n < 1.0 {
-                    return u.map(|x| x / n);
-                }
+    use crate::test_rng::Rng;
+
+    /// A unit vector of ℝ⁶ (rejection from the shell 0.1 < |u| < 1).
+    fn dir6(rng: &mut Rng) -> Wrench {
+        loop {
+            let u: Wrench = std::array::from_fn(|_| rng.range(-1.0, 1.0));
+            let n = dot6(&u, &u).sqrt();
+            if n > 0.1 && n < 1.0 {
+                return u.map(|x| x / n);
             }
         }
     }
@@ -860,7 +835,7 @@ mod tests {
         let delta = 1e-6 * scale;
         if let Some(f) = facet {
             for _ in 0..40 {
-                let u = rng.dir6();
+                let u = dir6(rng);
                 assert!(in_hull(&w, scaled(u, eps - delta)), "ε = {eps}, u = {u:?}");
             }
             assert!(!in_hull(&w, scaled(f.normal, eps + delta)), "ε = {eps}");

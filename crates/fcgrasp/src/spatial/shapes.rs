@@ -84,6 +84,21 @@ pub fn extrude_frame(outer: &[DVec2], inner: &[DVec2], height: f64) -> RawMesh {
     (p, t)
 }
 
+/// The L-shaped hexagon [0, 2]² ∖ (1, 2]², counter-clockwise: the outline of the non-convex
+/// test prisms (`extrude(&l_outline(), h)`), whose top and bottom faces split into two convex
+/// pieces.
+pub fn l_outline() -> [DVec2; 6] {
+    [
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ]
+    .map(|[x, y]| DVec2::new(x, y))
+}
+
 /// Convex hull of points in general position (incremental, exact `orient3d`), or `None` if
 /// all points are coplanar.
 pub fn convex_hull(points: &[DVec3]) -> Option<RawMesh> {
@@ -241,15 +256,7 @@ mod tests {
 
     #[test]
     fn generated_meshes_are_closed_and_outward() {
-        let l = [
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ]
-        .map(|[x, y]| DVec2::new(x, y));
+        let l = l_outline();
         let sq = |h: f64, c: f64| {
             [[-h, -h], [h, -h], [h, h], [-h, h]].map(|[x, y]| DVec2::new(x + c, y + c))
         };

@@ -20,13 +20,8 @@ pub fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
 /// The convex hull of `n` random points in [−2, 2] × [−1, 1] × [−1.5, 1.5] (xorshift from
 /// `seed`), with random per-triangle friction in [0.2, 1).
 pub fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
-    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
-    let mut rnd = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = super::rng::Rng(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1);
+    let mut rnd = move || rng.unit();
     let pts: Vec<DVec3> = (0..n)
         .map(|_| DVec3::new(rnd() * 4.0 - 2.0, rnd() * 2.0 - 1.0, rnd() * 3.0 - 1.5))
         .collect();

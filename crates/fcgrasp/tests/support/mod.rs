@@ -5,4 +5,6 @@
 pub mod closure;
 pub mod lp;
 pub mod mesh;
+#[path = "../../src/test_rng.rs"]
+pub mod rng;
 pub mod shapes;
