@@ -4,18 +4,22 @@
 //! Everything public here is re-exported at the crate root.
 
 mod aperture;
+mod grasp;
 mod gripper;
 mod kind;
 mod options;
 mod quality;
 mod ranking;
+mod reach;
 mod top_k;
 
+pub use grasp::{Grasp, Region};
 pub use gripper::{Gripper, GripperError};
 pub use kind::{GraspKind, KindFilter};
 pub use options::{SearchMethod, MIN_WIDTH_REL};
 pub use quality::GraspQuality;
 pub use ranking::Ranking;
+pub use reach::Reach;
 
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
 pub(crate) use ranking::{RankKey, Ranked};

@@ -2,8 +2,8 @@
 
 use glam::DVec2;
 
-use crate::model::{GraspKind, GraspQuality};
-use crate::planar::Reach;
+use crate::model::Region;
+use crate::planar::Obstacle;
 
 /// One independent region of contact: a segment of one planning edge such that, together with
 /// any point of the partner region, the contact pair is force-closure.
@@ -39,34 +39,19 @@ impl ContactRegion {
     }
 }
 
-/// A two-finger force-closure grasp on a polygon: two independent regions of contact.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Grasp {
-    pub kind: GraspKind,
-    /// The regions, on the edge with the smaller planning index first.
-    pub contacts: [ContactRegion; 2],
-    /// False when other region pairs with the same widths exist (parallel edges, footnote 2 of
-    /// the paper); the reported pair is then the centred one.
-    pub unique: bool,
-    /// Quality measures of the centre grasp.
-    pub quality: GraspQuality,
-    /// Whether the fingers can reach the contacts (see [`check_reach`](crate::planar::check_reach)).
-    pub reach: Reach,
-}
+impl Region for ContactRegion {
+    type Point = DVec2;
+    type Obstacle = Obstacle;
 
-impl Grasp {
-    /// The smaller region width (first ranking key).
-    pub fn min_width(&self) -> f64 {
-        self.contacts[0].width().min(self.contacts[1].width())
+    fn width(&self) -> f64 {
+        ContactRegion::width(self)
     }
 
-    /// The larger region width (second ranking key).
-    pub fn max_width(&self) -> f64 {
-        self.contacts[0].width().max(self.contacts[1].width())
-    }
-
-    /// The contact points of the grasp the regions define (their midpoints).
-    pub fn points(&self) -> [DVec2; 2] {
-        [self.contacts[0].midpoint(), self.contacts[1].midpoint()]
+    fn midpoint(&self) -> DVec2 {
+        ContactRegion::midpoint(self)
     }
 }
+
+/// A two-finger force-closure grasp on a polygon: two independent regions of contact, on the
+/// edge with the smaller planning index first.
+pub type Grasp = crate::model::Grasp<ContactRegion>;

@@ -53,6 +53,14 @@ pub struct Shape {
 }
 
 impl Shape {
+    /// A shape without holes.
+    pub fn simply_connected(outer: Vec<DVec2>) -> Shape {
+        Shape {
+            outer,
+            holes: Vec::new(),
+        }
+    }
+
     /// Total number of edges over all rings.
     pub fn edge_count(&self) -> usize {
         self.outer.len() + self.holes.iter().map(Vec::len).sum::<usize>()

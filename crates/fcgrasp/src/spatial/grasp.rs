@@ -2,9 +2,8 @@
 
 use glam::DVec3;
 
-use crate::model::GraspKind;
-use crate::model::GraspQuality;
-use crate::spatial::Reach;
+use crate::model::Region;
+use crate::spatial::Obstacle;
 
 /// One independent region of contact on a mesh face: a segment such that, with any point of
 /// the partner region, the two soft-finger contacts are force-closure (Theorem 3).
@@ -36,36 +35,27 @@ impl ContactRegion {
     }
 }
 
-/// A two-finger force-closure grasp on a mesh: two independent regions of contact.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Grasp {
-    pub kind: GraspKind,
-    /// On the piece with the lower index first.
-    pub contacts: [ContactRegion; 2],
-    /// False when other region pairs of the same widths exist on these segments (parallel
-    /// segments: the regions may slide together).
-    pub unique: bool,
-    /// Quality measures of the centre grasp (soft fingers; see [`crate::spatial::quality`]).
-    pub quality: GraspQuality,
-    /// Whether sphere fingers can reach the contacts (see [`check_reach`](crate::spatial::check_reach)).
-    pub reach: Reach,
+impl Region for ContactRegion {
+    type Point = DVec3;
+    type Obstacle = Obstacle;
+
+    fn width(&self) -> f64 {
+        ContactRegion::width(self)
+    }
+
+    fn midpoint(&self) -> DVec3 {
+        self.point()
+    }
 }
 
+/// A two-finger force-closure grasp on a mesh: two independent regions of contact (soft
+/// fingers, Theorem 3), on the convex piece with the lower index first. The shell of the grasp
+/// is that of its contacts, `contacts[0].shell`.
+pub type Grasp = crate::model::Grasp<ContactRegion>;
+
 impl Grasp {
+    /// The shell both contacts lie on.
     pub fn shell(&self) -> usize {
         self.contacts[0].shell
-    }
-
-    pub fn min_width(&self) -> f64 {
-        self.contacts[0].width().min(self.contacts[1].width())
-    }
-
-    pub fn max_width(&self) -> f64 {
-        self.contacts[0].width().max(self.contacts[1].width())
-    }
-
-    /// The contact points (region midpoints); the grasp axis joins them.
-    pub fn points(&self) -> [DVec3; 2] {
-        [self.contacts[0].point(), self.contacts[1].point()]
     }
 }

@@ -83,18 +83,8 @@ pub struct Obstacle {
     pub point: DVec3,
 }
 
-/// Verdict of the approach check.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Reach {
-    Reachable,
-    Blocked(Obstacle),
-}
-
-impl Reach {
-    pub fn is_reachable(&self) -> bool {
-        matches!(self, Reach::Reachable)
-    }
-}
+/// Verdict of the sphere-finger approach check.
+pub type Reach = crate::model::Reach<Obstacle>;
 
 /// A straight sweep of a finger centre from `from` to `to`.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -46,10 +46,7 @@ pub fn comb(teeth: usize) -> Option<Shape> {
     }
     // The last vertex pushed is the top-left corner of tooth 0; the left side closes the ring.
     debug_assert_eq!(outer.len(), 4 * teeth);
-    Some(Shape {
-        outer,
-        holes: Vec::new(),
-    })
+    Some(Shape::simply_connected(outer))
 }
 
 #[cfg(test)]

@@ -22,10 +22,7 @@ pub fn regular_polygon(edges: usize, radius: f64) -> Option<Shape> {
         |k| TAU * k as f64 / edges as f64,
         |_| radius,
     );
-    Some(Shape {
-        outer,
-        holes: Vec::new(),
-    })
+    Some(Shape::simply_connected(outer))
 }
 
 #[cfg(test)]

@@ -31,10 +31,7 @@ pub fn star(spikes: usize, inner_radius: f64, outer_radius: f64) -> Option<Shape
             }
         },
     );
-    Some(Shape {
-        outer,
-        holes: Vec::new(),
-    })
+    Some(Shape::simply_connected(outer))
 }
 
 #[cfg(test)]

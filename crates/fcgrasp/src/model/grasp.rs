@@ -1,0 +1,56 @@
+//! A two-finger grasp: two independent regions of contact, in either dimension.
+
+use std::fmt::Debug;
+
+use crate::model::{GraspKind, GraspQuality, Reach};
+
+/// A region of contact of one dimension: [`planar::ContactRegion`](crate::planar::ContactRegion)
+/// (a segment of a polygon edge) or [`spatial::ContactRegion`](crate::spatial::ContactRegion) (a
+/// segment on a planar mesh face).
+pub trait Region {
+    /// A point of the object's space (`DVec2` or `DVec3`).
+    type Point: Copy + Debug + PartialEq;
+    /// What can block a finger on its way to the region.
+    type Obstacle: Copy + Debug + PartialEq;
+
+    /// How far the fingertip may slip within the region.
+    fn width(&self) -> f64;
+
+    /// The centre of the region: the contact point of the grasp the regions define.
+    fn midpoint(&self) -> Self::Point;
+}
+
+/// A two-finger force-closure grasp: two independent regions of contact, such that every
+/// choice of one point in each is force-closure. [`planar::Grasp`](crate::planar::Grasp) and
+/// [`spatial::Grasp`](crate::spatial::Grasp) are this type for their regions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grasp<R: Region> {
+    pub kind: GraspKind,
+    /// The regions, on the element (edge or convex face piece) with the lower index first.
+    pub contacts: [R; 2],
+    /// False when other region pairs with the same widths exist (parallel edges or segments,
+    /// footnote 2 of the paper); the reported pair is then the centred one.
+    pub unique: bool,
+    /// Quality measures of the centre grasp.
+    pub quality: GraspQuality,
+    /// Whether the fingers can reach the contacts (`planar::check_reach`, `spatial::check_reach`).
+    pub reach: Reach<R::Obstacle>,
+}
+
+impl<R: Region> Grasp<R> {
+    /// The smaller region width (first ranking key).
+    pub fn min_width(&self) -> f64 {
+        self.contacts[0].width().min(self.contacts[1].width())
+    }
+
+    /// The larger region width (second ranking key).
+    pub fn max_width(&self) -> f64 {
+        self.contacts[0].width().max(self.contacts[1].width())
+    }
+
+    /// The contact points of the grasp the regions define (their midpoints); the grasp axis
+    /// joins them.
+    pub fn points(&self) -> [R::Point; 2] {
+        [self.contacts[0].midpoint(), self.contacts[1].midpoint()]
+    }
+}
