@@ -24,6 +24,14 @@ pub trait Region {
 /// choice of one point in each is force-closure. [`planar::Grasp`](crate::planar::Grasp) and
 /// [`spatial::Grasp`](crate::spatial::Grasp) are this type for their regions.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(bound(
+        serialize = "R: serde::Serialize, R::Obstacle: serde::Serialize",
+        deserialize = "R: serde::Deserialize<'de>, R::Obstacle: serde::Deserialize<'de>"
+    ))
+)]
 pub struct Grasp<R: Region> {
     pub kind: GraspKind,
     /// The regions, on the element (edge or convex face piece) with the lower index first.
@@ -52,5 +60,31 @@ impl<R: Region> Grasp<R> {
     /// joins them.
     pub fn points(&self) -> [R::Point; 2] {
         [self.contacts[0].midpoint(), self.contacts[1].midpoint()]
+    }
+}
+
+#[cfg(all(test, feature = "serde"))]
+mod tests {
+    use crate::planar::{plan, PlanOptions, Polygon};
+
+    #[test]
+    fn grasps_round_trip_through_serde() {
+        let rect =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], &[], 0.5)
+                .unwrap();
+        let grasps = plan(&rect, &PlanOptions::default()).grasps;
+        assert!(!grasps.is_empty());
+        let text = serde_json::to_string(&grasps).unwrap();
+        let back: Vec<crate::planar::Grasp> = serde_json::from_str(&text).unwrap();
+        // serde_json's default float parser may be one ulp off: compare to 1e-15.
+        assert_eq!(back.len(), grasps.len());
+        for (b, g) in back.iter().zip(&grasps) {
+            assert_eq!((b.kind, b.unique, b.reach), (g.kind, g.unique, g.reach));
+            for (x, y) in b.contacts.iter().zip(&g.contacts) {
+                assert_eq!((x.ring, x.edge, x.input_edge), (y.ring, y.edge, y.input_edge));
+                assert!(x.start.distance(y.start) + x.end.distance(y.end) < 1e-15);
+            }
+            assert!((b.quality.epsilon - g.quality.epsilon).abs() < 1e-15);
+        }
     }
 }

@@ -2,6 +2,7 @@
 
 /// How the two fingers load the object (paper, Criterion 2 and Fig. 10).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum GraspKind {
     /// The contact segment lies in front of both edges and the fingers press towards each other.
     Squeeze,
@@ -28,6 +29,7 @@ impl std::fmt::Display for GraspKind {
 
 /// Which grasp kinds to report.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum KindFilter {
     #[default]
     All,

@@ -6,6 +6,7 @@ pub const MIN_WIDTH_REL: f64 = 1e-10;
 
 /// How edge pairs are enumerated. Both return the same ranked grasps.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum SearchMethod {
     /// Exact branch and bound over edge pairs.
     #[default]

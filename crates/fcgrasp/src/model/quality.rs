@@ -2,6 +2,7 @@
 
 /// Quality measures of the centre grasp.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct GraspQuality {
     /// Distance between the two contact points.
     pub aperture: f64,

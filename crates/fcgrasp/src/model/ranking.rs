@@ -8,6 +8,7 @@ use crate::model::GraspKind;
 /// width, edge indices, kind), and the top-K is exact under each, not a re-sort of another
 /// order's top-K.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Ranking {
     /// The paper's order: larger smaller-width first, then larger larger-width.
     #[default]

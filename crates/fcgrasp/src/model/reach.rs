@@ -4,6 +4,7 @@
 /// ([`planar::Obstacle`](crate::planar::Obstacle): an edge; [`spatial::Obstacle`](crate::spatial::Obstacle):
 /// a triangle).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Reach<O> {
     Reachable,
     Blocked(O),

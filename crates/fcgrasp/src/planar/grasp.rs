@@ -12,6 +12,7 @@ use crate::planar::Obstacle;
 /// lie on the boundary of the grasp generating cone, every interior point is strictly
 /// force-closure.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ContactRegion {
     /// Ring of the edge (0 = outer, r ≥ 1 = hole r − 1).
     pub ring: usize,

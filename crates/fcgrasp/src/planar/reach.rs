@@ -32,6 +32,7 @@ use crate::planar::Polygon;
 
 /// What first blocks a finger's approach.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Obstacle {
     /// Which finger (0 or 1, as in `Grasp::contacts`).
     pub finger: usize,

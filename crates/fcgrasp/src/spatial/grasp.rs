@@ -8,6 +8,7 @@ use crate::spatial::Obstacle;
 /// One independent region of contact on a mesh face: a segment such that, with any point of
 /// the partner region, the two soft-finger contacts are force-closure (Theorem 3).
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ContactRegion {
     pub shell: usize,
     /// Planar face index in [`FaceSet::faces`](crate::spatial::FaceSet::faces).
