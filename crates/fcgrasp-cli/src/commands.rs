@@ -9,18 +9,16 @@ use fcgrasp::spatial;
 use fcgrasp::spatial::{
     plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh, DEFAULT_TORSION,
 };
-use serde::Serialize;
+use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
+use fcgrasp_io::{
+    json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, write_scene_ply, MeshFormat,
+};
 
 use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
 use crate::demo;
-use crate::error::{CliError, InputError};
+use crate::error::CliError;
 use crate::gripper::resolve_gripper;
-use crate::input::parse_polygon;
-use crate::mesh_io::{load_mesh, write_scene_ply, MeshFormat};
-use crate::mesh_output::{mesh_plan_json, mesh_plan_text};
-use crate::mesh_svg::{render_mesh, MeshSvgOptions};
-use crate::output::{compact_number_lists, plan_json, plan_text};
-use crate::svg::{render, SvgOptions};
+use crate::report::{mesh_plan_text, plan_text};
 
 /// Runs one command.
 pub fn run(cli: Cli) -> Result<(), CliError> {
@@ -37,19 +35,16 @@ pub fn read_text(path: &Path) -> Result<String, CliError> {
         path: path.to_path_buf(),
         source,
     })?;
-    String::from_utf8(bytes).map_err(|e| CliError::Input {
+    String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
         path: path.to_path_buf(),
-        source: InputError::Shape(format!(
-            "not UTF-8 text (invalid byte at offset {})",
-            e.utf8_error().valid_up_to()
-        )),
+        offset: e.utf8_error().valid_up_to(),
     })
 }
 
 /// Reads and validates a polygon file, printing its notes to standard error.
 pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliError> {
     let text = read_text(path)?;
-    let input_error = |source: InputError| CliError::Input {
+    let input_error = |source| CliError::Polygon {
         path: path.to_path_buf(),
         source,
     };
@@ -285,15 +280,6 @@ fn report_mesh(
         FormatArg::Json => json_text(&mesh_plan_json(result, triangles, mesh.notes())),
     };
     stdout_text(&text)
-}
-
-/// Pretty JSON with number lists on one line, and a final newline.
-fn json_text(doc: &impl Serialize) -> String {
-    let pretty =
-        serde_json::to_string_pretty(doc).expect("plain structs of numbers and strings serialise");
-    let mut s = compact_number_lists(&pretty);
-    s.push('\n');
-    s
 }
 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {

@@ -10,7 +10,7 @@
 use fcgrasp::planar::{Edge, Friction, Grasp, Polygon};
 use fcgrasp::{DVec2, GraspKind};
 
-use crate::svg::{direction_cone, Label, Outline};
+use fcgrasp_draw::{direction_cone, Label, Outline};
 
 pub const TITLE: &str = "demo: Z-shaped plate with a hole";
 

@@ -9,43 +9,26 @@ use std::path::PathBuf;
 
 use fcgrasp::planar::PolygonError;
 use fcgrasp::spatial::FaceError;
+use fcgrasp_io::{GripperFileError, MeshReadError, PolygonFileError};
 use thiserror::Error;
-
-use crate::mesh_io::MeshReadError;
-
-/// What is wrong with the contents of a polygon file.
-#[derive(Debug, Error)]
-pub enum InputError {
-    /// The file holds nothing but white space.
-    #[error("the file is empty (expected a JSON object with an \"outer\" ring)")]
-    Empty,
-    /// The text is not JSON; serde_json's message carries the line and column.
-    #[error("invalid JSON: {message}")]
-    Json { message: String },
-    /// The JSON is well formed but does not have the shape of a polygon file.
-    #[error("{0}")]
-    Shape(String),
-    /// The polygon itself was rejected by the library (ring, vertex or edge in the message).
-    #[error("{0}")]
-    Polygon(#[from] PolygonError),
-}
-
-impl InputError {
-    /// Wraps a serde_json syntax error (its message ends with the line and column).
-    pub fn from_json(err: &serde_json::Error) -> InputError {
-        InputError::Json {
-            message: err.to_string(),
-        }
-    }
-}
 
 /// Any failure of a command; see [`CliError::exit_code`].
 #[derive(Debug, Error)]
 pub enum CliError {
     #[error("{}: {}", path.display(), describe_io(source))]
     Read { path: PathBuf, source: io::Error },
+    #[error("{}: not UTF-8 text (invalid byte at offset {offset})", path.display())]
+    NotUtf8 { path: PathBuf, offset: usize },
     #[error("{}: {source}", path.display())]
-    Input { path: PathBuf, source: InputError },
+    Polygon {
+        path: PathBuf,
+        source: PolygonFileError,
+    },
+    #[error("{}: {source}", path.display())]
+    GripperFile {
+        path: PathBuf,
+        source: GripperFileError,
+    },
     /// A mesh file that cannot be read or is not a valid mesh; the message starts with the file
     /// and names the line, vertex, triangle, face or edge.
     #[error("{0}")]
@@ -56,6 +39,9 @@ pub enum CliError {
     /// A file whose extension is neither a polygon's nor a mesh's.
     #[error("{}: unknown file type \"{extension}\" (expected .json for a polygon, or .obj, .stl, .off or .ply for a triangle mesh)", path.display())]
     UnknownExtension { path: PathBuf, extension: String },
+    /// `fcgrasp generate` made a polygon the library rejects (a bug).
+    #[error("{}: generated shape is invalid (a bug in the generator): {source}", path.display())]
+    Generated { path: PathBuf, source: PolygonError },
     #[error("{}: cannot write: {}", path.display(), describe_io(source))]
     Write { path: PathBuf, source: io::Error },
     #[error("cannot start a pool of {threads} threads: {message}")]
@@ -113,21 +99,16 @@ mod tests {
             source: io::Error::from(io::ErrorKind::NotFound),
         };
         assert_eq!(err.to_string(), "part.json: no such file");
-        let err = CliError::Input {
+        let err = CliError::Polygon {
             path: PathBuf::from("part.json"),
-            source: InputError::Polygon(PolygonError::NonFiniteCoordinate { ring: 1, vertex: 3 }),
+            source: PolygonFileError::Polygon(PolygonError::NonFiniteCoordinate {
+                ring: 1,
+                vertex: 3,
+            }),
         };
         assert_eq!(
             err.to_string(),
             "part.json: ring 1, vertex 3: coordinate is not finite"
         );
-    }
-
-    #[test]
-    fn json_errors_keep_line_and_column() {
-        let err = serde_json::from_str::<serde_json::Value>("{\n  \"outer\": [1,]\n}").unwrap_err();
-        let msg = InputError::from_json(&err).to_string();
-        assert!(msg.starts_with("invalid JSON: "), "{msg}");
-        assert!(msg.ends_with("at line 2 column 15"), "{msg}");
     }
 }

@@ -1,7 +1,7 @@
 //! `fcgrasp generate`: polygon files from the library's shape generators
 //! ([`fcgrasp::shapes`]), e.g. for benchmarks and stress tests.
 //!
-//! The file is in the input format of `fcgrasp plan` (see [`crate::input`]) with one extra
+//! The file is in the input format of `fcgrasp plan` (see [`fcgrasp_io::parse_polygon`]) with one extra
 //! top-level field, `"generator"`, recording the arguments; `plan` ignores it. Coordinates are
 //! written in shortest round-trip form, so reading the file back gives bit-identical values.
 
@@ -13,7 +13,7 @@ use fcgrasp::DVec2;
 use serde::Serialize;
 
 use crate::args::{GenerateArgs, ShapeKind};
-use crate::error::{CliError, InputError};
+use crate::error::CliError;
 
 /// Inner radius of generated stars (outer radius 1).
 const STAR_INNER: f64 = 0.4;
@@ -108,11 +108,9 @@ pub fn run_generate(args: &GenerateArgs) -> Result<(), CliError> {
     // The generators promise valid polygons; check, rather than write a file `plan` rejects.
     shape
         .to_polygon(args.friction.unwrap_or(0.5))
-        .map_err(|e| CliError::Input {
+        .map_err(|source| CliError::Generated {
             path: args.output.clone(),
-            source: InputError::Shape(format!(
-                "generated shape is invalid (a bug in the generator): {e}"
-            )),
+            source,
         })?;
     let doc = ShapeFile {
         generator: GeneratorInfo {
@@ -167,7 +165,7 @@ mod tests {
     use clap::Parser;
 
     use crate::args::{Cli, Command};
-    use crate::input::parse_polygon;
+    use fcgrasp_io::parse_polygon;
 
     fn args(cmd: &[&str]) -> GenerateArgs {
         let mut all = vec!["fcgrasp", "generate"];

@@ -21,13 +21,7 @@ mod demo;
 mod error;
 mod generate;
 mod gripper;
-mod input;
-mod mesh_io;
-mod mesh_output;
-mod mesh_svg;
-mod output;
-mod svg;
-mod table;
+mod report;
 
 use std::process::ExitCode;
 

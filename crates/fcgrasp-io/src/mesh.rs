@@ -15,7 +15,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{MeshError, MeshOptions, TriangleMesh};
-use glam::DVec3;
+use fcgrasp::DVec3;
 
 /// Mesh file formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,8 +60,9 @@ pub struct RawTriangles {
     pub source_face: Vec<usize>,
 }
 
-/// Why a mesh file could not be read.
+/// Why a mesh file could not be read. Every message starts with the file.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum MeshReadError {
     #[error("{path}: {source}")]
     Io {
@@ -314,39 +315,6 @@ pub(crate) fn triangulate_polygon(
         .into_iter()
         .map(|[a, b, c]| [poly[a], poly[b], poly[c]])
         .collect())
-}
-
-/// Writes a coloured scene (see [`fcgrasp::spatial::scene`]) as ASCII PLY with per-vertex
-/// colours, which MeshLab, Blender and CloudCompare display directly.
-pub fn write_scene_ply(
-    out: &mut impl std::io::Write,
-    scene: &fcgrasp::spatial::Scene,
-) -> std::io::Result<()> {
-    writeln!(
-        out,
-        "ply\nformat ascii 1.0\ncomment fcgrasp: mesh with grasps marked"
-    )?;
-    writeln!(out, "element vertex {}", scene.positions.len())?;
-    writeln!(
-        out,
-        "property double x\nproperty double y\nproperty double z"
-    )?;
-    writeln!(
-        out,
-        "property uchar red\nproperty uchar green\nproperty uchar blue"
-    )?;
-    writeln!(
-        out,
-        "element face {}\nproperty list uchar int vertex_indices\nend_header",
-        scene.triangles.len()
-    )?;
-    for (p, c) in scene.positions.iter().zip(&scene.colors) {
-        writeln!(out, "{} {} {} {} {} {}", p.x, p.y, p.z, c[0], c[1], c[2])?;
-    }
-    for t in &scene.triangles {
-        writeln!(out, "3 {} {} {}", t[0], t[1], t[2])?;
-    }
-    Ok(())
 }
 
 #[cfg(test)]

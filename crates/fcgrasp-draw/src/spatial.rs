@@ -30,11 +30,11 @@ use fcgrasp::spatial::{grasp_sweeps, Reach};
 use fcgrasp::spatial::{
     view_grasp, view_mesh, FaceSet, Grasp, OrthoView, PlanOptions, TriangleMesh, ViewTriangle,
 };
-use glam::{DVec2, DVec3};
+use fcgrasp::{DVec2, DVec3};
+use fcgrasp_io::fmt_num;
 
-use crate::mesh_output::aperture;
-use crate::output::{finger_name, fmt_num, gripper_summary, no_grasp_within, ranking_name};
-use crate::svg::{color, escape, wrap_words};
+use crate::planar::{color, escape, wrap_words};
+use crate::words::{finger_name, gripper_summary, no_grasp_within, ranking_name};
 
 /// What to write besides the mesh and its grasps.
 #[derive(Clone, Copy, Debug)]
@@ -694,7 +694,7 @@ fn write_legend(
 ) -> f64 {
     let mut y = 30.0;
     let line = 21.0;
-    let text = crate::svg::write_text;
+    let text = crate::planar::write_text;
     let _ = writeln!(s, r##"<g class="legend">"##);
     for part in wrap_words(options.title, 38) {
         text(s, x0, y, 16, "bold", "#111", &part);
@@ -774,7 +774,7 @@ fn write_legend(
                 "faces {} and {}, aperture {}, ε {}{}",
                 g.contacts[0].face,
                 g.contacts[1].face,
-                fmt_num(aperture(g)),
+                fmt_num(g.quality.aperture),
                 fmt_num(g.quality.epsilon),
                 if g.unique { "" } else { ", not unique" },
             );

@@ -1,5 +1,5 @@
 //! Readers on hand-written files of every format, error paths, and the polyhedra geomview
-//! ships (read from /usr/share/geomview when the Debian package is installed).
+//! ships (read from /usr/share/geomview: the Debian package `geomview` must be installed).
 
 use std::path::{Path, PathBuf};
 
@@ -10,6 +10,7 @@ use fcgrasp::spatial::{
 use fcgrasp::{KindFilter, SearchMethod};
 
 use super::*;
+use crate::write_scene_ply;
 
 const CUBE_V: [[f64; 3]; 8] = [
     [0.0, 0.0, 0.0],
@@ -374,10 +375,10 @@ fn off_files(dir: &Path, out: &mut Vec<PathBuf>) {
 #[test]
 fn geomview_polyhedra() {
     let root = Path::new("/usr/share/geomview");
-    if !root.exists() {
-        eprintln!("skipped: /usr/share/geomview is missing (apt-get install geomview)");
-        return;
-    }
+    assert!(
+        root.exists(),
+        "/usr/share/geomview is missing: apt-get install geomview (.ci/run installs it)"
+    );
     let mut files = Vec::new();
     off_files(root, &mut files);
     assert!(files.len() >= 10, "{files:?}");

@@ -24,7 +24,9 @@ use fcgrasp::planar::grasp_sweeps;
 use fcgrasp::planar::{Edge, Grasp, PlanOptions, Polygon, Reach};
 use fcgrasp::{DVec2, GraspKind, Ranking};
 
-use crate::output::{finger_name, fmt_num, gripper_summary, no_grasp_sentence};
+use fcgrasp_io::fmt_num;
+
+use crate::words::{finger_name, gripper_summary, no_grasp_sentence};
 
 /// A text placed at a world point (e.g. a vertex name).
 #[derive(Clone, Debug, PartialEq)]

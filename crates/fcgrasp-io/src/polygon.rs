@@ -13,17 +13,70 @@
 //!   `holes[r − 1]`; error messages use these ring numbers.
 //! * `friction` (optional): one coefficient μ ≥ 0 for every edge, or
 //!   `{"outer": [μ per edge], "holes": [[μ per edge], …]}` where edge k of a ring runs from its
-//!   vertex k to vertex k + 1 (wrapping around). Without it the command line's `--friction`
-//!   applies.
+//!   vertex k to vertex k + 1 (wrapping around). Without it the caller's default
+//!   ([`PolygonInput::into_polygon`]) applies.
 //!
 //! Other top-level fields are ignored, so files may carry names or comments. `null` counts as
 //! absent for the optional fields. Wrong types are reported with the field, ring and vertex.
 
-use fcgrasp::planar::{Friction, Polygon};
+use fcgrasp::planar::{Friction, Polygon, PolygonError};
 use fcgrasp::DVec2;
 use serde_json::Value;
 
-use crate::error::InputError;
+use crate::json::{as_number, describe, JsonSyntaxError};
+
+/// What is wrong with the contents of a polygon file. Rings are numbered as in the file
+/// format (0 is `outer`, r ≥ 1 is `holes[r − 1]`), vertices and edges from 0; `found`
+/// describes the JSON value found instead.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum PolygonFileError {
+    /// The file holds nothing but white space.
+    #[error("the file is empty (expected a JSON object with an \"outer\" ring)")]
+    Empty,
+    /// The text is not JSON.
+    #[error(transparent)]
+    Json(#[from] JsonSyntaxError),
+    #[error("expected a JSON object with an \"outer\" ring, found {found}")]
+    NotAnObject { found: String },
+    #[error("missing field \"outer\" (the outer ring, a list of [x, y] points)")]
+    MissingOuter,
+    #[error("\"holes\": expected a list of rings (each a list of [x, y] points), found {found}")]
+    Holes { found: String },
+    #[error("{}: expected a list of [x, y] points, found {found}", ring_name(*ring))]
+    Ring { ring: usize, found: String },
+    #[error("{}, vertex {vertex}: expected a point [x, y], found {found}", ring_name(*ring))]
+    Point {
+        ring: usize,
+        vertex: usize,
+        found: String,
+    },
+    /// `axis` is `"x"` or `"y"`.
+    #[error("{}, vertex {vertex}: {axis} coordinate must be a number, found {found}", ring_name(*ring))]
+    Coordinate {
+        ring: usize,
+        vertex: usize,
+        axis: &'static str,
+        found: String,
+    },
+    #[error("\"friction\": expected {FRICTION_FORMS}, found {found}")]
+    Friction { found: String },
+    #[error("\"friction\": the per-edge form needs \"outer\": [μ per edge] (expected {FRICTION_FORMS})")]
+    FrictionWithoutOuter,
+    #[error("\"friction\".\"holes\": expected a list with one list of μ per hole, found {found}")]
+    FrictionHoles { found: String },
+    #[error("{}: expected a list with one friction coefficient per edge of ring {ring}, found {found}", mu_list_name(*ring))]
+    FrictionList { ring: usize, found: String },
+    #[error("friction of ring {ring}, edge {edge}: expected a number, found {found}")]
+    FrictionValue {
+        ring: usize,
+        edge: usize,
+        found: String,
+    },
+    /// The polygon itself was rejected by the library (ring, vertex or edge in the message).
+    #[error("{0}")]
+    Polygon(#[from] PolygonError),
+}
 
 /// The contents of a polygon file, before validation by [`Polygon::try_new`].
 #[derive(Clone, Debug, PartialEq)]
@@ -36,7 +89,7 @@ pub struct PolygonInput {
 
 impl PolygonInput {
     /// Validates the polygon with `default_mu` where the file gives no friction.
-    pub fn into_polygon(self, default_mu: f64) -> Result<Polygon, InputError> {
+    pub fn into_polygon(self, default_mu: f64) -> Result<Polygon, PolygonFileError> {
         let friction = self.friction.unwrap_or(Friction::Uniform(default_mu));
         Ok(Polygon::try_new(self.outer, self.holes, friction)?)
     }
@@ -85,42 +138,26 @@ impl From<TypedInput> for PolygonInput {
 ///
 /// Well-formed files take a typed fast path; anything it rejects is parsed again as a JSON tree,
 /// which says exactly what is wrong and where.
-pub fn parse_polygon(text: &str) -> Result<PolygonInput, InputError> {
+pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
     if text.trim().is_empty() {
-        return Err(InputError::Empty);
+        return Err(PolygonFileError::Empty);
     }
     if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
         return Ok(typed.into());
     }
-    let value: Value = serde_json::from_str(text).map_err(|e| InputError::from_json(&e))?;
+    let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
     let Value::Object(fields) = &value else {
-        return Err(shape(format!(
-            "expected a JSON object with an \"outer\" ring, found {}",
-            describe(&value)
-        )));
+        return Err(PolygonFileError::NotAnObject {
+            found: describe(&value),
+        });
     };
     let outer = match fields.get("outer") {
-        None | Some(Value::Null) => {
-            return Err(shape(
-                "missing field \"outer\" (the outer ring, a list of [x, y] points)".into(),
-            ))
-        }
+        None | Some(Value::Null) => return Err(PolygonFileError::MissingOuter),
         Some(v) => parse_ring(v, 0)?,
     };
-    let holes = match fields.get("holes") {
-        None | Some(Value::Null) => Vec::new(),
-        Some(Value::Array(rings)) => rings
-            .iter()
-            .enumerate()
-            .map(|(h, ring)| parse_ring(ring, h + 1))
-            .collect::<Result<_, _>>()?,
-        Some(other) => {
-            return Err(shape(format!(
-                "\"holes\": expected a list of rings (each a list of [x, y] points), found {}",
-                describe(other)
-            )))
-        }
-    };
+    let holes = optional_list(fields.get("holes"), parse_ring, |found| {
+        PolygonFileError::Holes { found }
+    })?;
     let friction = match fields.get("friction") {
         None | Some(Value::Null) => None,
         Some(v) => Some(parse_friction(v)?),
@@ -132,8 +169,21 @@ pub fn parse_polygon(text: &str) -> Result<PolygonInput, InputError> {
     })
 }
 
-fn shape(message: String) -> InputError {
-    InputError::Shape(message)
+/// An optional list of per-hole items (absent or `null`: none), item h parsed as ring h + 1.
+fn optional_list<T>(
+    value: Option<&Value>,
+    item: impl Fn(&Value, usize) -> Result<T, PolygonFileError>,
+    not_a_list: impl Fn(String) -> PolygonFileError,
+) -> Result<Vec<T>, PolygonFileError> {
+    match value {
+        None | Some(Value::Null) => Ok(Vec::new()),
+        Some(Value::Array(items)) => items
+            .iter()
+            .enumerate()
+            .map(|(h, v)| item(v, h + 1))
+            .collect(),
+        Some(other) => Err(not_a_list(describe(other))),
+    }
 }
 
 /// `ring 0 ("outer")` or `ring 2 (holes[1])`.
@@ -145,13 +195,21 @@ fn ring_name(ring: usize) -> String {
     }
 }
 
-fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, InputError> {
+/// `"friction"."outer"` or `"friction"."holes"[1]`.
+fn mu_list_name(ring: usize) -> String {
+    if ring == 0 {
+        "\"friction\".\"outer\"".to_string()
+    } else {
+        format!("\"friction\".\"holes\"[{}]", ring - 1)
+    }
+}
+
+fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, PolygonFileError> {
     let Value::Array(points) = value else {
-        return Err(shape(format!(
-            "{}: expected a list of [x, y] points, found {}",
-            ring_name(ring),
-            describe(value)
-        )));
+        return Err(PolygonFileError::Ring {
+            ring,
+            found: describe(value),
+        });
     };
     points
         .iter()
@@ -160,21 +218,19 @@ fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, InputError> {
             let coords = match point {
                 Value::Array(c) if c.len() == 2 => c,
                 other => {
-                    return Err(shape(format!(
-                        "{}, vertex {vertex}: expected a point [x, y], found {}",
-                        ring_name(ring),
-                        describe(other)
-                    )))
+                    return Err(PolygonFileError::Point {
+                        ring,
+                        vertex,
+                        found: describe(other),
+                    })
                 }
             };
             let coord = |i: usize| {
-                as_number(&coords[i]).ok_or_else(|| {
-                    shape(format!(
-                        "{}, vertex {vertex}: {} coordinate must be a number, found {}",
-                        ring_name(ring),
-                        ["x", "y"][i],
-                        describe(&coords[i])
-                    ))
+                as_number(&coords[i]).ok_or_else(|| PolygonFileError::Coordinate {
+                    ring,
+                    vertex,
+                    axis: ["x", "y"][i],
+                    found: describe(&coords[i]),
                 })
             };
             Ok(DVec2::new(coord(0)?, coord(1)?))
@@ -185,101 +241,45 @@ fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, InputError> {
 const FRICTION_FORMS: &str =
     "a number or an object {\"outer\": [μ per edge], \"holes\": [[μ per edge], ...]}";
 
-fn parse_friction(value: &Value) -> Result<Friction, InputError> {
+fn parse_friction(value: &Value) -> Result<Friction, PolygonFileError> {
     match value {
         // The range is checked by `Polygon::try_new` (`PolygonError::InvalidUniformFriction`),
-        // with the same wording as for per-edge coefficients and `--friction`.
-        Value::Number(_) => Ok(Friction::Uniform(number(value, || {
-            "\"friction\"".to_string()
-        })?)),
+        // with the same wording as for per-edge coefficients.
+        Value::Number(_) => Ok(Friction::Uniform(as_number(value).unwrap_or(f64::NAN))),
         Value::Object(fields) => {
             let outer = match fields.get("outer") {
                 Some(v) => parse_mu_list(v, 0)?,
-                None => {
-                    return Err(shape(format!(
-                        "\"friction\": the per-edge form needs \"outer\": [μ per edge] (expected {FRICTION_FORMS})"
-                    )))
-                }
+                None => return Err(PolygonFileError::FrictionWithoutOuter),
             };
-            let holes = match fields.get("holes") {
-                None | Some(Value::Null) => Vec::new(),
-                Some(Value::Array(lists)) => lists
-                    .iter()
-                    .enumerate()
-                    .map(|(h, list)| parse_mu_list(list, h + 1))
-                    .collect::<Result<_, _>>()?,
-                Some(other) => {
-                    return Err(shape(format!(
-                    "\"friction\".\"holes\": expected a list with one list of μ per hole, found {}",
-                    describe(other)
-                )))
-                }
-            };
+            let holes = optional_list(fields.get("holes"), parse_mu_list, |found| {
+                PolygonFileError::FrictionHoles { found }
+            })?;
             Ok(Friction::PerEdge { outer, holes })
         }
-        other => Err(shape(format!(
-            "\"friction\": expected {FRICTION_FORMS}, found {}",
-            describe(other)
-        ))),
+        other => Err(PolygonFileError::Friction {
+            found: describe(other),
+        }),
     }
 }
 
-fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, InputError> {
-    let field = if ring == 0 {
-        "\"friction\".\"outer\"".to_string()
-    } else {
-        format!("\"friction\".\"holes\"[{}]", ring - 1)
-    };
+fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, PolygonFileError> {
     let Value::Array(items) = value else {
-        return Err(shape(format!(
-            "{field}: expected a list with one friction coefficient per edge of ring {ring}, found {}",
-            describe(value)
-        )));
+        return Err(PolygonFileError::FrictionList {
+            ring,
+            found: describe(value),
+        });
     };
     items
         .iter()
         .enumerate()
-        .map(|(edge, item)| number(item, || format!("friction of ring {ring}, edge {edge}")))
+        .map(|(edge, item)| {
+            as_number(item).ok_or_else(|| PolygonFileError::FrictionValue {
+                ring,
+                edge,
+                found: describe(item),
+            })
+        })
         .collect()
-}
-
-/// The value of a JSON number as an f64; numbers beyond the f64 range (e.g. `1e999`) become
-/// ±∞, which the polygon check then reports with its ring and vertex or edge.
-pub(crate) fn as_number(value: &Value) -> Option<f64> {
-    match value {
-        Value::Number(n) => Some(
-            n.as_f64()
-                .unwrap_or_else(|| n.to_string().parse().unwrap_or(f64::NAN)),
-        ),
-        _ => None,
-    }
-}
-
-fn number(value: &Value, what: impl Fn() -> String) -> Result<f64, InputError> {
-    as_number(value).ok_or_else(|| {
-        shape(format!(
-            "{}: expected a number, found {}",
-            what(),
-            describe(value)
-        ))
-    })
-}
-
-/// A short description of a JSON value for error messages.
-pub(crate) fn describe(value: &Value) -> String {
-    match value {
-        Value::Null => "null".to_string(),
-        Value::Bool(b) => format!("the boolean {b}"),
-        Value::Number(n) => format!("the number {n}"),
-        Value::String(s) if s.chars().count() <= 20 => format!("the string {s:?}"),
-        Value::String(_) => "a string".to_string(),
-        Value::Array(items) => match items.len() {
-            0 => "an empty list".to_string(),
-            1 => "a list of 1 value".to_string(),
-            n => format!("a list of {n} values"),
-        },
-        Value::Object(_) => "an object".to_string(),
-    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,599 @@
+//! The text reports of plans, for people: a title line (with the order and the gripper), a
+//! table with two rows per grasp (one per contact: the polygon's ring and input edge, or the
+//! mesh's shell and planar face, then the region), under them a line of the grasp's quality
+//! measures and reachability, a key to the columns and a stats line. The JSON documents for
+//! programs are [`fcgrasp_io::plan_json`] and [`fcgrasp_io::mesh_plan_json`].
+
+use std::fmt::Write as _;
+
+use fcgrasp::{planar, spatial};
+use fcgrasp::{DVec2, DVec3, GraspKind, GraspQuality, Gripper, Ranking};
+use fcgrasp_draw::{finger_name, gripper_summary, no_grasp_within, ranking_name};
+use fcgrasp_io::fmt_num;
+
+/// A coordinate for people: like [`fmt_num`], but shown as 0 when it is below 10⁻¹² of the
+/// object's size `scale` (rounding noise, e.g. −4.5e133 on an object 10¹⁵⁰ wide).
+fn fmt_coord(x: f64, scale: f64) -> String {
+    if x.abs() <= 1e-12 * scale {
+        "0".to_string()
+    } else {
+        fmt_num(x)
+    }
+}
+
+/// A point for people: `(x, y)` or `(x, y, z)`, coordinates by [`fmt_coord`].
+fn fmt_point(coords: &[f64], scale: f64) -> String {
+    let parts: Vec<String> = coords.iter().map(|&x| fmt_coord(x, scale)).collect();
+    format!("({})", parts.join(", "))
+}
+
+fn point2(p: DVec2, scale: f64) -> String {
+    fmt_point(&p.to_array(), scale)
+}
+
+fn point3(p: DVec3, scale: f64) -> String {
+    fmt_point(&p.to_array(), scale)
+}
+
+/// One table row: each cell padded to its column's width, text columns (`left[i]`) left-aligned,
+/// numeric ones right-aligned, trailing spaces trimmed.
+fn align_row(cells: &[String], widths: &[usize], left: &[bool]) -> String {
+    let mut s = String::new();
+    for (i, cell) in cells.iter().enumerate() {
+        let pad = widths[i].saturating_sub(cell.chars().count());
+        if i > 0 {
+            s.push_str("  ");
+        }
+        if left[i] {
+            s.push_str(cell);
+            s.extend(std::iter::repeat_n(' ', pad));
+        } else {
+            s.extend(std::iter::repeat_n(' ', pad));
+            s.push_str(cell);
+        }
+    }
+    s.trim_end().to_string()
+}
+
+/// The quality line of each grasp (aperture, μ required, ε, offset, reach), indented by
+/// `indent` spaces, its labelled values aligned across grasps.
+fn quality_lines(grasps: &[(GraspQuality, String)], indent: usize) -> Vec<String> {
+    let cells: Vec<Vec<String>> = grasps
+        .iter()
+        .map(|(q, reach)| {
+            vec![
+                fmt_num(q.aperture),
+                if q.mu_required.is_finite() {
+                    fmt_num(q.mu_required)
+                } else {
+                    "∞".to_string()
+                },
+                fmt_num(q.epsilon),
+                fmt_num(q.axis_offset),
+                reach.clone(),
+            ]
+        })
+        .collect();
+    let labels = ["aperture", "μ req", "ε", "offset", "reach"];
+    let widths = column_widths(&[0; 5], &cells);
+    cells
+        .iter()
+        .map(|row| {
+            let mut s = " ".repeat(indent);
+            for (i, cell) in row.iter().enumerate() {
+                if i > 0 {
+                    s.push_str("   ");
+                }
+                s.push_str(labels[i]);
+                s.push(' ');
+                s.push_str(cell);
+                s.extend(std::iter::repeat_n(' ', widths[i] - cell.chars().count()));
+            }
+            s.trim_end().to_string()
+        })
+        .collect()
+}
+
+/// The widths of the columns: the widest cell of each, at least `least`.
+fn column_widths(least: &[usize], rows: &[Vec<String>]) -> Vec<usize> {
+    let mut widths = least.to_vec();
+    for row in rows {
+        for (w, cell) in widths.iter_mut().zip(row) {
+            *w = (*w).max(cell.chars().count());
+        }
+    }
+    widths
+}
+
+/// The reach column: `yes`, or `no, ` and what the finger hits.
+fn reach_text(obstacle: Option<String>) -> String {
+    match obstacle {
+        None => "yes".to_string(),
+        Some(o) => format!("no, {o}"),
+    }
+}
+
+/// The first five cells of a grasp's first row (rank, kind, widths, unique); its second row
+/// leaves them empty.
+fn grasp_cells(rank: usize, kind: GraspKind, widths: [f64; 2], unique: bool) -> Vec<String> {
+    vec![
+        (rank + 1).to_string(),
+        kind.to_string(),
+        fmt_num(widths[0]),
+        fmt_num(widths[1]),
+        if unique { "yes" } else { "no" }.to_string(),
+    ]
+}
+
+/// The two rows of a grasp: its cells, then the cells of each contact.
+fn grasp_rows(first: Vec<String>, contacts: [Vec<String>; 2]) -> [Vec<String>; 2] {
+    let [c0, c1] = contacts;
+    let blank = vec![String::new(); first.len()];
+    [[first, c0].concat(), [blank, c1].concat()]
+}
+
+/// What the reports of polygons and meshes have in common.
+struct Report<'a> {
+    title: &'a str,
+    gripper: &'a Gripper,
+    reachable_only: bool,
+    rank: Ranking,
+    /// The gripper line's summary ([`gripper_summary`], worded for the object).
+    gripper_line: Option<String>,
+    header: &'a [&'a str],
+    /// Text columns, left-aligned (the others are numbers, right-aligned).
+    left: &'a [bool],
+    /// Two rows per grasp.
+    rows: Vec<[Vec<String>; 2]>,
+    /// Per grasp: its quality and its reach column.
+    quality: Vec<(GraspQuality, String)>,
+    /// Per grasp: a line under its quality line, if any.
+    extra: Vec<Option<String>>,
+    /// The key to the table, two lines.
+    key: [&'a str; 2],
+    stats: String,
+}
+
+impl Report<'_> {
+    fn text(self) -> String {
+        let mut out = String::new();
+        let title = self.title;
+        if self.rows.is_empty() {
+            let sentence = no_grasp_within(self.gripper, self.reachable_only);
+            let _ = writeln!(out, "{title}: {sentence}");
+        } else {
+            let n = self.rows.len();
+            let _ = writeln!(
+                out,
+                "{title}: {n} force-closure grasp{}, best first by {}",
+                if n == 1 { "" } else { "s" },
+                ranking_name(self.rank)
+            );
+            if let Some(g) = &self.gripper_line {
+                let _ = writeln!(out, "gripper: {g}");
+            }
+            let _ = writeln!(out);
+            let rows: Vec<Vec<String>> = self.rows.into_iter().flatten().collect();
+            let least: Vec<usize> = self.header.iter().map(|h| h.chars().count()).collect();
+            let widths = column_widths(&least, &rows);
+            let line = |cells: &[String]| align_row(cells, &widths, self.left);
+            let header: Vec<String> = self.header.iter().map(|h| h.to_string()).collect();
+            let rule: Vec<String> = widths.iter().map(|&w| "-".repeat(w)).collect();
+            let _ = writeln!(out, "{}", line(&header));
+            let _ = writeln!(out, "{}", line(&rule));
+            let quality = quality_lines(&self.quality, widths[0] + 2);
+            let indent = " ".repeat(widths[0] + 2);
+            for (k, row) in rows.iter().enumerate() {
+                let _ = writeln!(out, "{}", line(row));
+                if k % 2 == 1 {
+                    let _ = writeln!(out, "{}", quality[k / 2]);
+                    if let Some(extra) = &self.extra[k / 2] {
+                        let _ = writeln!(out, "{indent}{extra}");
+                    }
+                }
+            }
+            let _ = writeln!(out);
+            for key in self.key {
+                let _ = writeln!(out, "{key}");
+            }
+        }
+        let _ = writeln!(out, "{}", self.stats);
+        out
+    }
+}
+
+/// The last line of the key to both tables.
+const AT_THE_POINTS: &str = "At the points: aperture = finger opening, μ req = least friction that holds, \
+     ε = Ferrari-Canny quality{} (larger is better), offset = centroid to grasp axis, \
+     reach = whether the fingers get there without hitting the object.";
+
+/// Why a polygon's grasp is not reachable, for people: `second finger hits ring 0, edge 5 near
+/// (1, 3)` (first and second as the grasp's contact rows; JSON's `"finger"` 0 and 1).
+pub fn obstacle_text(o: &planar::Obstacle, scale: f64) -> String {
+    format!(
+        "{} finger hits ring {}, edge {} near {}",
+        finger_name(o.finger),
+        o.ring,
+        o.edge,
+        point2(o.point, scale)
+    )
+}
+
+/// Why a mesh's grasp is not reachable, for people: `second finger hits triangle 7 near (1, 3,
+/// 0)`.
+pub fn mesh_obstacle_text(o: &spatial::Obstacle, scale: f64) -> String {
+    format!(
+        "{} finger hits triangle {} near {}",
+        finger_name(o.finger),
+        o.triangle,
+        point3(o.point, scale)
+    )
+}
+
+/// The text report of a polygon's plan. `scale` is the object's size
+/// ([`fcgrasp::planar::Polygon::scale`]), for showing coordinates.
+pub fn plan_text(
+    title: &str,
+    plan: &planar::Plan,
+    scale: f64,
+    options: &planar::PlanOptions,
+) -> String {
+    let s = &plan.stats;
+    Report {
+        title,
+        gripper: &options.gripper,
+        reachable_only: options.reachable_only,
+        rank: options.rank,
+        gripper_line: gripper_summary(&options.gripper),
+        header: &[
+            "rank",
+            "kind",
+            "min width",
+            "max width",
+            "unique",
+            "ring",
+            "edge",
+            "region start",
+            "region end",
+            "point",
+            "width",
+            "μ",
+        ],
+        left: &[
+            false, true, false, false, true, false, false, true, true, true, false, false,
+        ],
+        rows: plan
+            .grasps
+            .iter()
+            .enumerate()
+            .map(|(rank, g)| {
+                let first = grasp_cells(rank, g.kind, [g.min_width(), g.max_width()], g.unique);
+                grasp_rows(
+                    first,
+                    g.contacts.each_ref().map(|c| {
+                        vec![
+                            c.ring.to_string(),
+                            c.input_edge.to_string(),
+                            point2(c.start, scale),
+                            point2(c.end, scale),
+                            point2(c.midpoint(), scale),
+                            fmt_num(c.width()),
+                            fmt_num(c.friction),
+                        ]
+                    }),
+                )
+            })
+            .collect(),
+        quality: plan
+            .grasps
+            .iter()
+            .map(|g| {
+                let blocked = match &g.reach {
+                    planar::Reach::Reachable => None,
+                    planar::Reach::Blocked(o) => Some(obstacle_text(o, scale)),
+                };
+                (g.quality, reach_text(blocked))
+            })
+            .collect(),
+        extra: vec![None; plan.grasps.len()],
+        key: [
+            "Each fingertip may be placed anywhere in its region (ring 0 = outer boundary, ring r = hole r-1; \
+             edge k runs from vertex k to k+1).",
+            &AT_THE_POINTS.replace("{}", ""),
+        ],
+        stats: format!(
+            "stats: {} planning edges, {} edge pairs, {} evaluated, {} ms",
+            s.edges,
+            s.edge_pairs,
+            s.pairs_evaluated,
+            fmt_num(s.elapsed.as_secs_f64() * 1e3)
+        ),
+    }
+    .text()
+}
+
+/// The text report of a mesh's plan; its table also has the faces' normals, and a line per
+/// grasp with the faces' input triangles. `scale` is the mesh's size (bounding-box diagonal),
+/// for showing coordinates; `triangles` its triangle count.
+pub fn mesh_plan_text(
+    title: &str,
+    plan: &spatial::Plan,
+    scale: f64,
+    triangles: usize,
+    options: &spatial::PlanOptions,
+) -> String {
+    let s = &plan.stats;
+    Report {
+        title,
+        gripper: &options.gripper,
+        reachable_only: options.reachable_only,
+        rank: options.rank,
+        gripper_line: gripper_summary(&options.gripper)
+            .map(|g| g.replace("finger radius", "sphere finger radius")),
+        header: &[
+            "rank",
+            "kind",
+            "min width",
+            "max width",
+            "unique",
+            "shell",
+            "face",
+            "region start",
+            "region end",
+            "point",
+            "normal",
+            "width",
+            "μ",
+        ],
+        left: &[
+            false, true, false, false, true, false, false, true, true, true, true, false, false,
+        ],
+        rows: plan
+            .grasps
+            .iter()
+            .enumerate()
+            .map(|(rank, g)| {
+                let first = grasp_cells(rank, g.kind, [g.min_width(), g.max_width()], g.unique);
+                grasp_rows(
+                    first,
+                    g.contacts.each_ref().map(|c| {
+                        vec![
+                            c.shell.to_string(),
+                            c.face.to_string(),
+                            point3(c.region[0], scale),
+                            point3(c.region[1], scale),
+                            point3(c.point(), scale),
+                            // A unit vector: its own scale.
+                            point3(c.normal, 1.0),
+                            fmt_num(c.width()),
+                            fmt_num(c.friction),
+                        ]
+                    }),
+                )
+            })
+            .collect(),
+        quality: plan
+            .grasps
+            .iter()
+            .map(|g| {
+                let blocked = match &g.reach {
+                    spatial::Reach::Reachable => None,
+                    spatial::Reach::Blocked(o) => Some(mesh_obstacle_text(o, scale)),
+                };
+                (g.quality, reach_text(blocked))
+            })
+            .collect(),
+        extra: plan
+            .grasps
+            .iter()
+            .map(|g| {
+                let [a, b] = g.contacts.each_ref().map(|c| triangle_list(&c.triangles));
+                Some(format!("triangles {a} | {b}"))
+            })
+            .collect(),
+        key: [
+            "Each fingertip may be placed anywhere on its region (a segment on the planar face; \
+             normal = outward unit normal of the face, triangles = its input triangles, from 0).",
+            &AT_THE_POINTS.replace("{}", " of two soft fingers"),
+        ],
+        stats: format!(
+            "stats: {triangles} triangles, {} shell{}, {} planar faces, {} convex pieces, {} piece pairs, {} evaluated, {} ms",
+            s.shells,
+            if s.shells == 1 { "" } else { "s" },
+            s.faces,
+            s.pieces,
+            s.piece_pairs,
+            s.pairs_evaluated,
+            fmt_num(s.elapsed.as_secs_f64() * 1e3)
+        ),
+    }
+    .text()
+}
+
+/// Triangle indices for people: `0 1`, or the first few and how many (`0 1 2 3 … (40 in all)`).
+fn triangle_list(triangles: &[usize]) -> String {
+    const SHOWN: usize = 4;
+    let mut s: Vec<String> = triangles
+        .iter()
+        .take(SHOWN)
+        .map(ToString::to_string)
+        .collect();
+    if triangles.len() > SHOWN {
+        s.push(format!("… ({} in all)", triangles.len()));
+    }
+    s.join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fcgrasp::planar::{plan, Obstacle, Plan, PlanOptions, Polygon, Reach};
+    use fcgrasp::spatial::{shapes, FaceOptions, FaceSet, MeshOptions, TriangleMesh};
+    use fcgrasp_draw::NO_GRASP;
+
+    #[test]
+    fn coordinates_below_the_noise_are_zero() {
+        assert_eq!(fmt_coord(-4.5e133, 2e150), "0");
+        assert_eq!(fmt_coord(0.25, 2.0), "0.25");
+        assert_eq!(point3(DVec3::new(0.5, -1e-20, 2.0), 1.0), "(0.5, 0, 2)");
+    }
+
+    #[test]
+    fn alignment() {
+        let cells = |c: &[&str]| c.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let row = align_row(&cells(&["1", "squeeze", "2.5"]), &[3, 8, 4], &[false, true, false]);
+        assert_eq!(row, "  1  squeeze    2.5");
+        assert_eq!(align_row(&cells(&["a", ""]), &[2, 3], &[true, true]), "a");
+    }
+
+    fn square_plan() -> Plan {
+        let square =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
+                .unwrap();
+        plan(&square, &PlanOptions::default())
+    }
+
+    #[test]
+    fn text_table_has_two_rows_per_grasp() {
+        let p = square_plan();
+        let text = plan_text("square.json", &p, 2.0, &PlanOptions::default());
+        assert!(
+            text.starts_with("square.json: 2 force-closure grasps, best first"),
+            "{text}"
+        );
+        let rows: Vec<&str> = text
+            .lines()
+            .filter(|l| l.contains("(0") || l.contains("(2"))
+            .collect();
+        assert_eq!(rows.len(), 4, "{text}");
+        assert!(rows[0].trim_start().starts_with("1  squeeze"), "{text}");
+        assert!(
+            text.contains("stats: 4 planning edges, 6 edge pairs"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn infinite_mu_and_obstacles_in_the_quality_line() {
+        let p = square_plan();
+        let mut blocked = p.clone();
+        let o = Obstacle {
+            finger: 1,
+            ring: 0,
+            edge: 3,
+            point: DVec2::new(0.0, 1.5),
+        };
+        blocked.grasps[0].quality.mu_required = f64::INFINITY;
+        blocked.grasps[0].reach = Reach::Blocked(o);
+        let text = plan_text("sq", &blocked, 2.0, &PlanOptions::default());
+        let quality: Vec<&str> = text
+            .lines()
+            .filter(|l| l.trim_start().starts_with("aperture "))
+            .collect();
+        assert_eq!(quality.len(), 2, "one quality line per grasp: {text}");
+        assert!(
+            quality[0].contains("μ req ∞")
+                && quality[0]
+                    .ends_with("reach no, second finger hits ring 0, edge 3 near (0, 1.5)"),
+            "{text}"
+        );
+        assert!(
+            quality[1].contains("μ req 0 ") && quality[1].ends_with("reach yes"),
+            "{text}"
+        );
+        // The labelled values line up across grasps (in characters).
+        let column = |line: &str, label: &str| line[..line.find(label).unwrap()].chars().count();
+        for label in ["μ req", "ε", "offset", "reach"] {
+            assert_eq!(
+                column(quality[0], label),
+                column(quality[1], label),
+                "{label}: {text}"
+            );
+        }
+    }
+
+    #[test]
+    fn gripper_and_ranking_in_the_title() {
+        let p = square_plan();
+        let options = PlanOptions {
+            rank: Ranking::Epsilon,
+            gripper: Gripper::try_new(Some(5.0), Some(0.5), Some(0.25)).unwrap(),
+            ..PlanOptions::default()
+        };
+        let text = plan_text("sq", &p, 2.0, &options);
+        assert!(
+            text.starts_with(
+                "sq: 2 force-closure grasps, best first by largest ε\n\
+                 gripper: finger radius 0.25, aperture 0.5 to 5\n"
+            ),
+            "{text}"
+        );
+        let empty = Plan {
+            grasps: vec![],
+            stats: p.stats,
+        };
+        assert!(plan_text("sq", &empty, 2.0, &options)
+            .starts_with(&format!("sq: {NO_GRASP} within the gripper's limits\n")));
+    }
+
+    #[test]
+    fn empty_plan_says_so() {
+        let tri =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], &[], 0.0).unwrap();
+        let p = plan(&tri, &PlanOptions::default());
+        assert!(p.grasps.is_empty());
+        assert!(plan_text("t", &p, 1.0, &PlanOptions::default())
+            .starts_with(&format!("t: {NO_GRASP}\n")));
+    }
+
+    fn cube_plan() -> spatial::Plan {
+        let (p, t) = shapes::cuboid(DVec3::ONE);
+        let mesh = TriangleMesh::try_new(p, t, MeshOptions::default()).unwrap();
+        let faces = FaceSet::build(&mesh, &FaceOptions::default()).unwrap();
+        spatial::plan(&faces, &spatial::PlanOptions::default())
+    }
+
+    #[test]
+    fn text_table_has_two_rows_and_a_line_per_grasp() {
+        let plan = cube_plan();
+        let text = mesh_plan_text("cube.obj", &plan, 3f64.sqrt(), 12, &spatial::PlanOptions::default());
+        assert!(
+            text.starts_with("cube.obj: 3 force-closure grasps, best first by region widths\n"),
+            "{text}"
+        );
+        let ranks: Vec<&str> = text.lines().filter(|l| l.contains("  squeeze  ")).collect();
+        assert_eq!(ranks.len(), 3, "{text}");
+        assert_eq!(
+            ranks[0].split_whitespace().take(5).collect::<Vec<_>>(),
+            ["1", "squeeze", "0.5", "0.5", "no"],
+            "{text}"
+        );
+        assert_eq!(
+            text.lines()
+                .filter(|l| l.trim_start().starts_with("aperture 1 "))
+                .count(),
+            3,
+            "{text}"
+        );
+        assert!(
+            text.contains(
+                "stats: 12 triangles, 1 shell, 6 planar faces, 6 convex pieces, 15 piece pairs"
+            ),
+            "{text}"
+        );
+        let empty = spatial::Plan {
+            grasps: vec![],
+            stats: plan.stats,
+        };
+        assert!(
+            mesh_plan_text("t.off", &empty, 1.0, 4, &spatial::PlanOptions::default())
+                .starts_with(&format!("t.off: {}\n", NO_GRASP))
+        );
+    }
+
+    #[test]
+    fn long_triangle_lists_are_cut() {
+        assert_eq!(triangle_list(&[3, 4]), "3 4");
+        assert_eq!(triangle_list(&[0, 1, 2, 3, 4, 5]), "0 1 2 3 … (6 in all)");
+    }
+}

@@ -1,0 +1,111 @@
+//! The JSON documents of a plan, for programs: [`plan_json`] of a polygon's plan
+//! ([`planar`]), [`mesh_plan_json`] of a mesh's ([`spatial`]). Their field names are a contract
+//! other tools read; both have the same shape:
+//!
+//! ```json
+//! {"grasps": [{"kind": "squeeze", "min_width": …, "max_width": …,
+//!              "aperture": …, "mu_required": …, "epsilon": …, "axis_offset": …,
+//!              "unique": false, "reachable": true, "obstacle": null,
+//!              "contacts": [{…}, {…}]}, …],
+//!  "stats": {…},
+//!  "notes": ["…"]}
+//! ```
+//!
+//! Write them with [`crate::json_text`] (pretty, number lists on one line).
+
+pub(crate) mod planar;
+pub(crate) mod spatial;
+
+use std::fmt::Display;
+use std::time::Duration;
+
+use fcgrasp::{GraspKind, GraspQuality};
+use serde::Serialize;
+
+pub use planar::plan_json;
+pub use spatial::mesh_plan_json;
+
+/// The document of a plan: its grasps `G`, best first, the search's stats `S` and the notes
+/// about the input.
+#[derive(Debug, Serialize)]
+pub struct PlanJson<G, S> {
+    pub grasps: Vec<G>,
+    pub stats: S,
+    pub notes: Vec<String>,
+}
+
+/// One grasp: its kind, the widths of its two regions, the quality of its centre grasp,
+/// whether the fingers reach it (else the obstacle `O`) and its two contact regions `C`.
+#[derive(Debug, Serialize)]
+pub struct GraspJson<O, C> {
+    pub kind: &'static str,
+    pub min_width: f64,
+    pub max_width: f64,
+    #[serde(flatten)]
+    pub quality: QualityJson,
+    pub unique: bool,
+    pub reachable: bool,
+    /// `None` (JSON `null`) when reachable.
+    pub obstacle: Option<O>,
+    pub contacts: [C; 2],
+}
+
+/// The quality measures of a grasp's centre contacts, polygon or mesh.
+#[derive(Debug, Serialize)]
+pub struct QualityJson {
+    pub aperture: f64,
+    /// `None` (JSON `null`) for +∞.
+    pub mu_required: Option<f64>,
+    pub epsilon: f64,
+    pub axis_offset: f64,
+}
+
+impl From<&GraspQuality> for QualityJson {
+    fn from(q: &GraspQuality) -> QualityJson {
+        QualityJson {
+            aperture: q.aperture,
+            mu_required: Some(q.mu_required).filter(|m| m.is_finite()),
+            epsilon: q.epsilon,
+            axis_offset: q.axis_offset,
+        }
+    }
+}
+
+/// What the grasp documents of both dimensions take from a library grasp.
+pub(crate) struct GraspParts<'a, O, C> {
+    pub kind: GraspKind,
+    pub widths: [f64; 2],
+    pub quality: &'a GraspQuality,
+    pub unique: bool,
+    pub obstacle: Option<O>,
+    pub contacts: [C; 2],
+}
+
+impl<O, C> From<GraspParts<'_, O, C>> for GraspJson<O, C> {
+    fn from(g: GraspParts<'_, O, C>) -> GraspJson<O, C> {
+        GraspJson {
+            kind: g.kind.as_str(),
+            min_width: g.widths[0],
+            max_width: g.widths[1],
+            quality: QualityJson::from(g.quality),
+            unique: g.unique,
+            reachable: g.obstacle.is_none(),
+            obstacle: g.obstacle,
+            contacts: g.contacts,
+        }
+    }
+}
+
+/// A plan document from its grasps, stats and notes.
+pub(crate) fn document<G, S>(grasps: Vec<G>, stats: S, notes: &[impl Display]) -> PlanJson<G, S> {
+    PlanJson {
+        grasps,
+        stats,
+        notes: notes.iter().map(ToString::to_string).collect(),
+    }
+}
+
+/// A duration in milliseconds.
+pub(crate) fn millis(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}

@@ -1,0 +1,197 @@
+//! The JSON document of a polygon's plan. Its field names are a contract other tools read:
+//!
+//! ```json
+//! {"grasps": [{"kind": "squeeze", "min_width": 0.5, "max_width": 0.5,
+//!              "aperture": 1, "mu_required": 0, "epsilon": 0.27735, "axis_offset": 0,
+//!              "unique": false, "reachable": true, "obstacle": null,
+//!              "contacts": [{"ring": 0, "edge": 0, "region": [[0.25, 0], [0.75, 0]],
+//!                            "point": [0.5, 0], "width": 0.5, "friction": 0.5}, …]}, …],
+//!  "stats": {"edges": 4, "edge_pairs": 6, "pairs_evaluated": 6, "elapsed_ms": 0.01},
+//!  "notes": ["ring 0 was reversed so that the material lies on the left of its edges"]}
+//! ```
+//!
+//! Ring 0 is the outer ring, ring r ≥ 1 is hole r − 1; `edge` is the input edge (of that ring)
+//! on which the region starts; `region` is [start, end] in the input ring's direction and
+//! `point` its midpoint. Grasps are sorted best first by the `--rank` order: `width` (default)
+//! larger smaller width, then larger larger width; `epsilon` larger ε; `mu` smaller
+//! `mu_required`; `offset` smaller `axis_offset` (ties by the widths).
+//!
+//! Quality measures of the centre grasp (both fingers at the `point`s, **p** and **q**):
+//! * `aperture` = |**q** − **p**|, the finger opening;
+//! * `mu_required`: the smallest friction coefficient, common to both contacts, at which the
+//!   centre pair is force-closure; `null` stands for +∞ (JSON has no infinity), which a reported
+//!   grasp does not have in practice;
+//! * `epsilon`: the Ferrari–Canny L1 measure of two hard fingers with friction: the radius of the
+//!   largest origin-centred ball in the convex hull of the four primitive wrenches
+//!   (f_x, f_y, τ/L), the forces **n** ± μ**u** (unit normal component, cone edges), torques
+//!   τ = (**c** − **o**) × **f** about the area centroid **o**, L the object's largest
+//!   centroid-to-vertex distance (`Polygon::max_radius`). 0 when not force-closure;
+//! * `axis_offset`: the distance from the area centroid to the grasp axis (line **p q**).
+//!
+//! Reachability (`fcgrasp::planar::reach`): fingers are disks of radius r (`--finger-radius`,
+//! 0 = points) centred at **c** − r**n** (outside the material). A squeeze grasp closes along
+//! its axis from the open gripper (`--max-aperture`, or twice the object's size, apart); an
+//! expand grasp opens from the midpoint of its contacts. The grasp is `"reachable": true` when
+//! the disks sweep to both contact points, and to every region end with the other finger at its
+//! point, without touching the object. Otherwise `"reachable": false` and `"obstacle"` names
+//! the first hit: `{"finger": 0 | 1 (index in "contacts"), "ring": r, "edge": k (input edge of
+//! that ring), "point": [x, y] (the point of that edge nearest the finger's path)}`;
+//! `"obstacle"` is `null` for a reachable grasp (always present, so the keys are the same for
+//! every grasp).
+//!
+//! With `--max-aperture` / `--min-aperture` every contact pair of the two regions is within the
+//! limits: the regions are shrunk about their centres by a common factor (conservative: a
+//! narrower but differently placed pair is not searched, and an edge pair whose centre grasp
+//! violates a limit is dropped; see `fcgrasp::planar::aperture`).
+
+use fcgrasp::planar::{ContactRegion, Grasp, Obstacle, Plan, PolygonNote, Reach};
+use fcgrasp::DVec2;
+use serde::Serialize;
+
+use super::{document, millis, GraspJson, GraspParts, PlanJson};
+
+/// The document of a polygon's plan.
+pub type PolygonPlanJson = PlanJson<PolygonGraspJson, StatsJson>;
+/// A grasp of a polygon.
+pub type PolygonGraspJson = GraspJson<ObstacleJson, ContactJson>;
+
+#[derive(Debug, Serialize)]
+pub struct ObstacleJson {
+    pub finger: usize,
+    pub ring: usize,
+    pub edge: usize,
+    pub point: [f64; 2],
+}
+
+#[derive(Debug, Serialize)]
+pub struct ContactJson {
+    pub ring: usize,
+    pub edge: usize,
+    pub region: [[f64; 2]; 2],
+    pub point: [f64; 2],
+    pub width: f64,
+    pub friction: f64,
+}
+
+#[derive(Debug, Serialize)]
+pub struct StatsJson {
+    pub edges: usize,
+    pub edge_pairs: u64,
+    pub pairs_evaluated: u64,
+    pub elapsed_ms: f64,
+}
+
+fn xy(p: DVec2) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+impl From<&Obstacle> for ObstacleJson {
+    fn from(o: &Obstacle) -> ObstacleJson {
+        ObstacleJson {
+            finger: o.finger,
+            ring: o.ring,
+            edge: o.edge,
+            point: xy(o.point),
+        }
+    }
+}
+
+impl From<&ContactRegion> for ContactJson {
+    fn from(c: &ContactRegion) -> ContactJson {
+        ContactJson {
+            ring: c.ring,
+            edge: c.input_edge,
+            region: [xy(c.start), xy(c.end)],
+            point: xy(c.midpoint()),
+            width: c.width(),
+            friction: c.friction,
+        }
+    }
+}
+
+impl From<&Grasp> for PolygonGraspJson {
+    fn from(g: &Grasp) -> PolygonGraspJson {
+        GraspJson::from(GraspParts {
+            kind: g.kind,
+            widths: [g.min_width(), g.max_width()],
+            quality: &g.quality,
+            unique: g.unique,
+            obstacle: match &g.reach {
+                Reach::Reachable => None,
+                Reach::Blocked(o) => Some(ObstacleJson::from(o)),
+            },
+            contacts: g.contacts.each_ref().map(ContactJson::from),
+        })
+    }
+}
+
+/// The JSON document of a polygon's plan, with the polygon's notes.
+pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
+    let s = &plan.stats;
+    let stats = StatsJson {
+        edges: s.edges,
+        edge_pairs: s.edge_pairs,
+        pairs_evaluated: s.pairs_evaluated,
+        elapsed_ms: millis(s.elapsed),
+    };
+    document(plan.grasps.iter().map(GraspJson::from).collect(), stats, notes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fcgrasp::planar::{plan, PlanOptions, Polygon};
+
+    fn square_plan() -> Plan {
+        let square =
+            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
+                .unwrap();
+        plan(&square, &PlanOptions::default())
+    }
+
+    #[test]
+    fn json_has_the_contract_names() {
+        let p = square_plan();
+        let doc =
+            serde_json::to_value(plan_json(&p, &[PolygonNote::Reoriented { ring: 0 }])).unwrap();
+        let g = &doc["grasps"][0];
+        assert_eq!(g["kind"], "squeeze");
+        assert!((g["min_width"].as_f64().unwrap() - 0.5).abs() < 1e-12);
+        let c = &g["contacts"][0];
+        for key in ["ring", "edge", "region", "point", "width", "friction"] {
+            assert!(!c[key].is_null(), "missing {key}");
+        }
+        assert_eq!(c["friction"], 0.25);
+        assert_eq!(doc["stats"]["edges"], 4);
+        assert_eq!(doc["stats"]["edge_pairs"], 6);
+        assert_eq!(
+            doc["notes"][0],
+            "ring 0 was reversed so that the material lies on the left of its edges"
+        );
+    }
+
+    #[test]
+    fn infinite_mu_is_null_and_obstacles_are_reported() {
+        let mut blocked = square_plan();
+        let o = Obstacle {
+            finger: 1,
+            ring: 0,
+            edge: 3,
+            point: DVec2::new(0.0, 1.5),
+        };
+        blocked.grasps[0].quality.mu_required = f64::INFINITY;
+        blocked.grasps[0].reach = Reach::Blocked(o);
+        let doc = serde_json::to_value(plan_json(&blocked, &[])).unwrap();
+        let (g, h) = (&doc["grasps"][0], &doc["grasps"][1]);
+        assert_eq!(g["mu_required"], serde_json::Value::Null);
+        assert_eq!(g["reachable"], false);
+        assert_eq!(
+            g["obstacle"],
+            serde_json::json!({"finger": 1, "ring": 0, "edge": 3, "point": [0.0, 1.5]})
+        );
+        assert_eq!(h["reachable"], true);
+        assert_eq!(h["obstacle"], serde_json::Value::Null);
+        assert_eq!(h["mu_required"], 0.0);
+        assert_eq!(h["aperture"], 2.0);
+    }
+}

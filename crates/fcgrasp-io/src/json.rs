@@ -1,0 +1,131 @@
+//! JSON helpers shared by the readers and the documents: numbers and descriptions of values
+//! for error messages, the syntax error with its place, and the pretty printing of documents.
+
+use serde::Serialize;
+use serde_json::Value;
+
+/// A JSON syntax error: serde_json's message (which ends with the line and column) and the place.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("invalid JSON: {message}")]
+pub struct JsonSyntaxError {
+    pub message: String,
+    /// 1-based line of the error.
+    pub line: usize,
+    /// 1-based column of the error.
+    pub column: usize,
+}
+
+impl From<serde_json::Error> for JsonSyntaxError {
+    fn from(err: serde_json::Error) -> JsonSyntaxError {
+        JsonSyntaxError {
+            message: err.to_string(),
+            line: err.line(),
+            column: err.column(),
+        }
+    }
+}
+
+/// The value of a JSON number as an f64; numbers beyond the f64 range (e.g. `1e999`) become
+/// ±∞, which the checks of the library then report with their place.
+pub(crate) fn as_number(value: &Value) -> Option<f64> {
+    match value {
+        Value::Number(n) => Some(
+            n.as_f64()
+                .unwrap_or_else(|| n.to_string().parse().unwrap_or(f64::NAN)),
+        ),
+        _ => None,
+    }
+}
+
+/// A short description of a JSON value for error messages.
+pub(crate) fn describe(value: &Value) -> String {
+    match value {
+        Value::Null => "null".to_string(),
+        Value::Bool(b) => format!("the boolean {b}"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) if s.chars().count() <= 20 => format!("the string {s:?}"),
+        Value::String(_) => "a string".to_string(),
+        Value::Array(items) => match items.len() {
+            0 => "an empty list".to_string(),
+            1 => "a list of 1 value".to_string(),
+            n => format!("a list of {n} values"),
+        },
+        Value::Object(_) => "an object".to_string(),
+    }
+}
+
+/// Puts every JSON list of plain numbers (such as a point `[x, y]`) of pretty-printed JSON on one
+/// line: `[\n    1.5,\n    2\n  ]` becomes `[1.5, 2]`. Text inside strings is left alone.
+pub fn compact_number_lists(pretty: &str) -> String {
+    let bytes = pretty.as_bytes();
+    let mut out = String::with_capacity(pretty.len());
+    let mut i = 0;
+    let mut in_string = false;
+    while i < bytes.len() {
+        let c = bytes[i];
+        if in_string {
+            if c == b'\\' {
+                out.push_str(&pretty[i..i + 2]);
+                i += 2;
+                continue;
+            }
+            in_string = c != b'"';
+        } else if c == b'"' {
+            in_string = true;
+        } else if c == b'[' {
+            // A list of numbers only: no nested list, object or string before its end.
+            if let Some(len) = pretty[i + 1..].find([']', '[', '{', '"']) {
+                let inner = &pretty[i + 1..i + 1 + len];
+                if bytes[i + 1 + len] == b']' && !inner.trim().is_empty() {
+                    let items: Vec<&str> = inner.split(',').map(str::trim).collect();
+                    out.push('[');
+                    out.push_str(&items.join(", "));
+                    out.push(']');
+                    i += len + 2;
+                    continue;
+                }
+            }
+        }
+        // Copy one whole UTF-8 character.
+        let width = pretty[i..].chars().next().map_or(1, char::len_utf8);
+        out.push_str(&pretty[i..i + width]);
+        i += width;
+    }
+    out
+}
+
+/// A document as fcgrasp writes it: pretty JSON with number lists on one line, and a final
+/// newline.
+pub fn json_text(doc: &impl Serialize) -> String {
+    let pretty =
+        serde_json::to_string_pretty(doc).expect("plain structs of numbers and strings serialise");
+    let mut s = compact_number_lists(&pretty);
+    s.push('\n');
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn number_lists_go_on_one_line() {
+        let doc = serde_json::json!({"point": [1.5, -2], "region": [[0, 0], [1, 1e-7]], "notes": ["a [1,\n 2] \"q\" μ"], "empty": []});
+        let pretty = serde_json::to_string_pretty(&doc).unwrap();
+        let compact = compact_number_lists(&pretty);
+        assert!(compact.contains("\"point\": [1.5, -2]"), "{compact}");
+        assert!(compact.contains("[0, 0],"), "{compact}");
+        let back: serde_json::Value = serde_json::from_str(&compact).unwrap();
+        assert_eq!(back, doc);
+    }
+
+    #[test]
+    fn json_errors_keep_line_and_column() {
+        let err = serde_json::from_str::<Value>("{\n  \"outer\": [1,]\n}").unwrap_err();
+        let err = JsonSyntaxError::from(err);
+        let msg = err.to_string();
+        assert!(msg.starts_with("invalid JSON: "), "{msg}");
+        assert!(msg.ends_with("at line 2 column 15"), "{msg}");
+        assert_eq!((err.line, err.column), (2, 15));
+    }
+}

@@ -1,0 +1,38 @@
+#![doc = include_str!("../README.md")]
+//!
+//! # Modules behind the re-exports
+//!
+//! * polygon files ([`parse_polygon`], [`PolygonInput`], [`PolygonFileError`]);
+//! * gripper files ([`parse_gripper_file`], [`GripperLimits`], [`GripperFileError`],
+//!   [`describe_gripper_error`]);
+//! * mesh files ([`read_triangles`], [`parse_triangles`], [`load_mesh`], [`MeshFormat`],
+//!   [`RawTriangles`], [`MeshReadError`]);
+//! * the plan documents ([`plan_json`], [`mesh_plan_json`], [`PlanJson`], [`GraspJson`], …),
+//!   written by [`json_text`];
+//! * [`write_scene_ply`]; [`fmt_num`], the numbers of every message.
+
+mod document;
+mod gripper;
+mod json;
+mod mesh;
+mod polygon;
+mod scene;
+mod text;
+
+pub use document::planar::{
+    ContactJson, ObstacleJson, PolygonGraspJson, PolygonPlanJson, StatsJson,
+};
+pub use document::spatial::{
+    MeshContactJson, MeshGraspJson, MeshObstacleJson, MeshPlanJson, MeshStatsJson,
+};
+pub use document::{mesh_plan_json, plan_json, GraspJson, PlanJson, QualityJson};
+pub use gripper::{
+    describe_gripper_error, parse_gripper_file, GripperFileError, GripperLimits, GRIPPER_FIELDS,
+};
+pub use json::{compact_number_lists, json_text, JsonSyntaxError};
+pub use mesh::{
+    load_mesh, parse_triangles, read_triangles, MeshFormat, MeshReadError, RawTriangles,
+};
+pub use polygon::{parse_polygon, PolygonFileError, PolygonInput};
+pub use scene::write_scene_ply;
+pub use text::fmt_num;
