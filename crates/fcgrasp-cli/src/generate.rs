@@ -1,5 +1,5 @@
 //! `fcgrasp generate`: polygon files from the library's shape generators
-//! ([`fcgrasp::shapes`]), e.g. for benchmarks and stress tests.
+//! ([`fcgrasp::planar::shapes`]), e.g. for benchmarks and stress tests.
 //!
 //! The file is in the input format of `fcgrasp plan` (see [`fcgrasp_io::parse_polygon`]) with one extra
 //! top-level field, `"generator"`, recording the arguments; `plan` ignores it. Coordinates are

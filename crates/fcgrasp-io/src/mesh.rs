@@ -207,7 +207,6 @@ fn read_obj(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
         single_index: false,
         ignore_points: true,
         ignore_lines: true,
-        ..Default::default()
     };
     let mut reader = std::io::BufReader::new(bytes);
     let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
@@ -295,7 +294,7 @@ pub(crate) fn triangulate_polygon(
             (a.x - b.x) * (a.y + b.y),
         );
     }
-    if !(n.length() > 0.0) {
+    if n.length().is_nan() || n.length() <= 0.0 {
         return Err("the polygon has no area".to_string());
     }
     let n = n.normalize();
