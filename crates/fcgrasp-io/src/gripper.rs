@@ -193,7 +193,7 @@ mod tests {
             "<1> 2 exceeds <0> 1 (the aperture range is empty)"
         );
         for (k, f) in GRIPPER_FIELDS.iter().enumerate() {
-            assert_eq!(field_index(&f.replace('_', "-")), k);
+            assert_eq!(field_index(f), k);
         }
     }
 }

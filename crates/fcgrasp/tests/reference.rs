@@ -113,7 +113,7 @@ fn compare_pair(
     let closed = solve_edge_pair(e1, e2, tol);
     let reference = reference_pair(e1, e2);
     let exists = |k: Option<KindOptimum>| k.filter(|k| k.min_width > tol);
-    // A non-crossing pair admits at most one kind (ERRATA §5).
+    // A non-crossing pair admits at most one kind (docs/DERIVATION.md §3.3).
     if let (false, Some(a), Some(b)) = (
         crossing,
         exists(reference.squeeze),

@@ -297,7 +297,10 @@ fn invalid_meshes_are_rejected_with_the_mesh_error() {
         "{e}"
     );
     assert!(
-        e.to_string().contains("open.off") && e.to_string().contains("--allow-open"),
+        // The library's message, without the command line's hint (the CLI adds `--allow-open`).
+        e.to_string().contains("open.off")
+            && e.to_string().contains("the mesh is open")
+            && !e.to_string().contains("--allow-open"),
         "{e}"
     );
     assert!(e.to_string().contains("file face"), "{e}");

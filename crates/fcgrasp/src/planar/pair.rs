@@ -1,5 +1,5 @@
 //! Optimal independent regions of contact for one pair of edges: the paper's Algorithm 1, in
-//! closed form, with the corrections of `ERRATA.md` (each confirmed by the LP reference solver in
+//! closed form, with the corrections of docs/DERIVATION.md §3 (each confirmed by the LP reference solver in
 //! `tests/reference.rs`).
 //!
 //! # Conventions
@@ -19,13 +19,13 @@
 //! 2. Criterion 2 and the standard configuration. O = **t**₁ + α**u**₁ = **t**₂ + β**u**₂ with
 //!    α = ((**t**₂ − **t**₁) × **u**₂)/(**u**₁ × **u**₂), β = ((**t**₂ − **t**₁) × **u**₁)/(**u**₁ × **u**₂).
 //!    α or β within 10⁻⁹·d of an end is snapped to that end. Criterion 2 fails when
-//!    (α ≤ 0 ∧ β ≤ 0) or (α ≥ d₁ ∧ β ≥ d₂). Labels (ERRATA §4): on an edge not containing O
+//!    (α ≤ 0 ∧ β ≤ 0) or (α ≥ d₁ ∧ β ≥ d₂). Labels (docs/DERIVATION.md §2.2): on an edge not containing O
 //!    strictly, **c** is the end nearer O and **f** the other; on an edge e_b containing O strictly,
 //!    **c**_b is the tail iff **c**_a is the head of the other edge. e_P = e₁ iff **u**₁ × **u**₂ > 0.
 //!    Then **u**_P = (**c**_P − **f**_P)/d_P, **u**_Q = (**f**_Q − **c**_Q)/d_Q, so **u**_P × **u**_Q ≥ 0,
 //!    e_P = **f**_P + α**u**_P, e_Q = **c**_Q + β**u**_Q. If both **u**_P, **u**_Q keep the original
 //!    directions the grasp is a squeeze, if both are reversed an expand; one reversed means that
-//!    Criterion 2 fails (ERRATA §5: the double cone −C_P ∩ C_Q = −(C_P ∩ −C_Q) has the same boundary
+//!    Criterion 2 fails (docs/DERIVATION.md §3.3: the double cone −C_P ∩ C_Q = −(C_P ∩ −C_Q) has the same boundary
 //!    lines, and every formula below only intersects lines).
 //! 3. Parallel edges (|**u**₁ × **u**₂| ≤ 10⁻¹²): **u**₂ = **u**₁ already failed Criterion 1. For
 //!    **u**₂ = −**u**₁, h = **n**₁·(**t**₂ − **t**₁) (zero up to 16 ε times the largest coordinate
@@ -40,7 +40,7 @@
 //!    α_r = ((**c**_Q − **f**_P) × **u**_r)/(**u**_P × **u**_r) (2).
 //!    * COND-1: α_r ≤ 0 ∧ α_l ≥ d_P → s_P = [0, d_P], s_Q = [0, d_Q].
 //!    * COND-3: min(d_P, α_l) − max(0, α_r) ≥ d_Q → s_P = [max(0, α_r), min(d_P, α_l)], s_Q = [0, d_Q].
-//!    * COND-4B, corrected (ERRATA E1, E2). If α_l ≤ d_P (**c**_P outside the cone, Fig. 15(a);
+//!    * COND-4B, corrected (Corrections 1 and 2, docs/DERIVATION.md §3.1). If α_l ≤ d_P (**c**_P outside the cone, Fig. 15(a);
 //!      the transcription's test α_r ≤ d_P is wrong): β_r1 = ((**f**_Q − **f**_P − α_l**u**_P) × **u**_r)/((**u**_P − **u**_Q) × **u**_r) (3);
 //!      valid iff α_l + β_r1 ≥ 0, then s_P = [α_l + β_r1, α_l], s_Q = [d_Q + β_r1, d_Q].
 //!      Otherwise (**c**_P inside, Fig. 15(b)): β_r2 = ((**f**_Q − **c**_P) × **u**_r)/((**u**_P − **u**_Q) × **u**_r) (4);
@@ -49,7 +49,7 @@
 //! 7. Algorithm 3 (**r**\* through **f**_P), when Algorithm 2 found nothing valid:
 //!    β_r = ((**f**_P − **c**_Q) × **u**_r)/(**u**_Q × **u**_r) (5), β_l = ((**c**_P − **c**_Q) × **u**_l)/(**u**_Q × **u**_l) (6).
 //!    * COND-2: min(d_Q, β_l) − max(0, β_r) ≥ d_P → s_P = [0, d_P], s_Q = [max(0, β_r), min(d_Q, β_l)].
-//!    * COND-4A-1: β_r ≥ 0 (**c**_Q outside the cone; ERRATA E4 swaps the prose):
+//!    * COND-4A-1: β_r ≥ 0 (**c**_Q outside the cone; Correction 4 swaps the prose):
 //!      α_l1 = ((**c**_Q − **f**_P + β_r**u**_Q) × **u**_l)/((**u**_P − **u**_Q) × **u**_l) (7),
 //!      s_P = [0, α_l1], s_Q = [β_r, β_r + α_l1].
 //!    * otherwise α_l2 = ((**c**_Q − **f**_P) × **u**_l)/((**u**_P − **u**_Q) × **u**_l) (8),
@@ -129,7 +129,7 @@ struct Standard {
 /// force-closure grasp with both widths above `min_width` exists on them.
 ///
 /// The two edges may come from any rings; they must not cross (if they do, both are split at the
-/// crossing and the best of the four half-edge pairs is returned, ERRATA §5).
+/// crossing and the best of the four half-edge pairs is returned, docs/DERIVATION.md §3.3).
 pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
     if !criterion_1(e1, e2) {
         return None;
@@ -387,7 +387,7 @@ fn clamp((a, b): Interval, d: f64) -> Interval {
 }
 
 /// Edges whose lines cross inside both (impossible in a simple polygon): split both at O and keep
-/// the best result (ERRATA §5).
+/// the best result (docs/DERIVATION.md §3.3).
 fn solve_crossing(
     e1: &Edge,
     e2: &Edge,

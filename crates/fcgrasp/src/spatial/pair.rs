@@ -54,7 +54,7 @@
 //! wedge: with **ν** the unit normal of Π, s = **m**·**ν**, and **v** the projection of **m** onto Π,
 //! C ∩ Π = { x**u** + y**v̂** : |x| ≤ μ′ y } with μ′ = √(μ²(1 − s²) − s²) (empty if μ²(1 − s²) ≤ s²),
 //! where **u** is the segment direction (it lies in the face, so **u** ⊥ **m**). The planar closed form
-//! ([`solve_edge_pair`], with the corrections of ERRATA.md) on the two segments in Π with μ′_A,
+//! ([`solve_edge_pair`], with the corrections of docs/DERIVATION.md §3) on the two segments in Π with μ′_A,
 //! μ′_B is therefore the **exact** optimum over sub-segments of these two segments — the
 //! "dot-product form" of the paper's step 4 is exactly this planar problem, and no
 //! approximation is involved once the segments are fixed ([`solve_segment_pair`]).

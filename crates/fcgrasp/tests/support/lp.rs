@@ -1,5 +1,5 @@
 //! Reference solver: the optimal independent regions of contact of one edge pair by linear
-//! programming (ERRATA.md, "The LP formulation"), independent of the paper's closed form.
+//! programming (docs/DERIVATION.md §7), independent of the paper's closed form.
 //!
 //! Edge k is **p**(a) = **t**_k + a **u**_k, 0 ≤ a ≤ d_k, material on its left, inward normal
 //! **n**_k = (−u_y, u_x). Its friction cone is C_k = { **w** : |**u**_k·**w**| ≤ μ_k (**n**_k·**w**) }
