@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 
+mod canvas;
 mod planar;
 mod spatial;
 mod words;

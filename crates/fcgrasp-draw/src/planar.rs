@@ -21,11 +21,15 @@ use std::f64::consts::PI;
 use std::fmt::Write as _;
 
 use fcgrasp::planar::grasp_sweeps;
-use fcgrasp::planar::{Edge, Grasp, PlanOptions, Polygon, Reach};
+use fcgrasp::planar::{Edge, Grasp, Obstacle, PlanOptions, Polygon, Reach};
 use fcgrasp::{DVec2, GraspKind, Ranking};
 
 use fcgrasp_io::fmt_num;
 
+use crate::canvas::{
+    approach, color, ends, escape, f, finger_circle, obstacle_cross, open_svg, pt, rank_number,
+    region_tick, wrap_words, Bounds, FingerStyle, Frame, Legend, BEST, UNREACHABLE,
+};
 use crate::words::{finger_name, gripper_summary, no_grasp_sentence};
 
 /// A text placed at a world point (e.g. a vertex name).
@@ -157,96 +161,24 @@ impl GraspCone {
     }
 }
 
-/// World to picture coordinates: uniform scale, y flipped.
-#[derive(Clone, Copy, Debug)]
-struct View {
-    lo: DVec2,
-    hi: DVec2,
-    scale: f64,
-    origin: DVec2,
-}
-
-impl View {
-    fn px(&self, p: DVec2) -> DVec2 {
-        DVec2::new(
-            self.origin.x + (p.x - self.lo.x) * self.scale,
-            self.origin.y + (self.hi.y - p.y) * self.scale,
-        )
-    }
-
-    /// A world direction as a picture direction (unit length kept).
-    fn dir(&self, d: DVec2) -> DVec2 {
-        DVec2::new(d.x, -d.y)
-    }
-}
-
 const DRAW_MAX: f64 = 660.0;
 const LEGEND_W: f64 = 360.0;
-const BEST: &str = "#d62728";
-const OTHERS: [&str; 9] = [
-    "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f",
-    "#bcbd22",
-];
 const MARGIN_PX: f64 = 72.0;
 const CONE_PX: f64 = 42.0;
 const ARROW_PX: f64 = 54.0;
 
-pub(crate) fn color(rank: usize) -> &'static str {
-    if rank == 0 {
-        BEST
-    } else {
-        OTHERS[(rank - 1) % OTHERS.len()]
-    }
-}
-
-pub(crate) fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-fn f(x: f64) -> String {
-    format!("{x:.2}")
-}
-
-fn pt(p: DVec2) -> String {
-    format!("{:.2},{:.2}", p.x, p.y)
-}
-
 /// The SVG document for `grasps` (best first) on `polygon`.
 pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> String {
-    let outer = polygon.rings()[0].points();
-    let (mut lo, mut hi) = (outer[0], outer[0]);
-    for p in outer {
-        lo = lo.min(*p);
-        hi = hi.max(*p);
-    }
-    // Room for the finger disks, up to the object's size on each side (larger fingers are
-    // clipped, so that the object stays visible).
+    // Room for the finger disks (see `Bounds::with_disks`).
     let radius = options.search.gripper.finger_radius;
-    let reach = DVec2::splat((hi - lo).max_element());
-    let (box_lo, box_hi) = (lo - reach, hi + reach);
-    for g in grasps {
-        for centre in finger_centres(polygon, g, radius).into_iter().flatten() {
-            lo = lo.min((centre - DVec2::splat(radius)).max(box_lo));
-            hi = hi.max((centre + DVec2::splat(radius)).min(box_hi));
-        }
-    }
+    let centres = grasps
+        .iter()
+        .flat_map(|g| finger_centres(polygon, g, radius).into_iter().flatten());
+    let bounds = Bounds::of(polygon.rings()[0].points().iter().copied()).with_disks(centres, radius);
     // A margin in picture units leaves room for the arrows and labels outside the object.
-    let size = (hi - lo).max(DVec2::splat((hi - lo).max_element() * 0.05));
-    let inner = DRAW_MAX - 2.0 * MARGIN_PX;
-    let scale = (inner / size.x).min(inner / size.y);
-    let margin = MARGIN_PX / scale;
-    let (lo, hi) = (lo - DVec2::splat(margin), hi + DVec2::splat(margin));
-    let span = hi - lo;
-    let view = View {
-        lo,
-        hi,
-        scale,
-        origin: DVec2::ZERO,
-    };
-    let (draw_w, draw_h) = (span.x * scale, span.y * scale);
+    let view = Frame::fit(bounds.lo, bounds.hi, DRAW_MAX, MARGIN_PX);
+    let scale = view.scale;
+    let (draw_w, draw_h) = (view.size().x, view.size().y);
 
     let mut legend = String::new();
     let dots = radius * scale < FINGER_DOT_PX;
@@ -255,19 +187,7 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
     let height = draw_h.max(legend_h);
 
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">"##,
-        w = f(width),
-        h = f(height)
-    );
-    let _ = writeln!(s, "<title>{}</title>", escape(options.title));
-    let _ = writeln!(
-        s,
-        r##"<rect x="0" y="0" width="{}" height="{}" fill="white"/>"##,
-        f(width),
-        f(height)
-    );
+    open_svg(&mut s, width, height, options.title);
     let _ = writeln!(
         s,
         r##"<defs><clipPath id="drawing"><rect x="0" y="0" width="{}" height="{}"/></clipPath></defs>"##,
@@ -362,7 +282,7 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
     s
 }
 
-fn write_grasp_cone(s: &mut String, view: &View, cone: &GraspCone, grasp: &Grasp, scale: f64) {
+fn write_grasp_cone(s: &mut String, view: &Frame, cone: &GraspCone, grasp: &Grasp, scale: f64) {
     let ends = [
         grasp.contacts[0].start,
         grasp.contacts[0].end,
@@ -416,7 +336,7 @@ fn wedge(apex: DVec2, axis: DVec2, half: f64, radius: f64) -> String {
 /// the finger's arrow (on the side of the edge direction the arrow does not lean to), moved
 /// along the edge when a better-ranked grasp's number is already there.
 fn rank_label_positions(
-    view: &View,
+    view: &Frame,
     polygon: &Polygon,
     grasp: &Grasp,
     best: bool,
@@ -466,7 +386,6 @@ fn finger_centres(polygon: &Polygon, grasp: &Grasp, radius: f64) -> [Option<DVec
     })
 }
 
-const UNREACHABLE: &str = "#8a8a8a";
 /// Finger disks smaller than this (in picture units) are drawn as dots in the contact markers.
 const FINGER_DOT_PX: f64 = 4.0;
 
@@ -474,7 +393,7 @@ const FINGER_DOT_PX: f64 = 4.0;
 /// the way there (see the module documentation).
 fn write_fingers(
     s: &mut String,
-    view: &View,
+    view: &Frame,
     polygon: &Polygon,
     grasp: &Grasp,
     rank: usize,
@@ -488,28 +407,12 @@ fn write_fingers(
     let _ = writeln!(s, r##"<g class="approach" id="approach-{}">"##, rank + 1);
     // The sweeps of the grasp at its points (the first two of grasp_sweeps).
     for sweep in grasp_sweeps(polygon, &search.gripper, grasp).iter().take(2) {
-        let (a, b) = (view.px(sweep.from), view.px(sweep.to));
-        if r_px >= 1.0 {
-            let _ = writeln!(
-                s,
-                r##"<line class="sweep" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="{}" stroke-linecap="round"/>"##,
-                f(a.x),
-                f(a.y),
-                f(b.x),
-                f(b.y),
-                if best && reachable { "0.14" } else { "0.06" },
-                f(2.0 * r_px)
-            );
-        }
-        let _ = writeln!(
-            s,
-            r##"<line class="sweep-centre" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
-            f(a.x),
-            f(a.y),
-            f(b.x),
-            f(b.y),
-            if best { "0.8" } else { "0.5" }
-        );
+        let opacity = [
+            if best && reachable { "0.14" } else { "0.06" },
+            if best { "0.8" } else { "0.5" },
+        ];
+        let ends = (view.px(sweep.from), view.px(sweep.to));
+        approach(s, ends, col, r_px, opacity);
     }
     // Point fingers (or disks smaller than a contact marker) are drawn as dots in the contact
     // markers, by `write_grasp`.
@@ -525,51 +428,30 @@ fn write_fingers(
             (true, false) => ("0.07", "0.7", ""),
             (false, _) => ("0", "0.9", r##" stroke-dasharray="4 3""##),
         };
-        let _ = writeln!(
-            s,
-            r##"<circle class="finger-disk" cx="{}" cy="{}" r="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="{}"{dash}/>"##,
-            f(c.x),
-            f(c.y),
-            f(r_px),
-            if best { "1.6" } else { "1" }
-        );
+        let style = FingerStyle {
+            class: "finger-disk",
+            col,
+            fill_opacity: fill_op,
+            stroke_opacity: stroke_op,
+            stroke_width: if best { "1.6" } else { "1" },
+            dash,
+        };
+        finger_circle(s, c, r_px, &style);
     }
     let _ = writeln!(s, "</g>");
 }
 
 /// A ✗ at the obstacle of an unreachable grasp.
-fn write_obstacle(s: &mut String, view: &View, grasp: &Grasp, rank: usize) {
+fn write_obstacle(s: &mut String, view: &Frame, grasp: &Grasp, rank: usize) {
     let Reach::Blocked(o) = grasp.reach else {
         return;
     };
-    let c = view.px(o.point);
-    let h = if rank == 0 { 7.0 } else { 5.5 };
-    let _ = writeln!(
-        s,
-        r##"<path class="obstacle-halo" d="M{} L{} M{} L{}" stroke="white" stroke-width="5.5" stroke-linecap="round"/>"##,
-        pt(c + DVec2::new(-h, -h)),
-        pt(c + DVec2::new(h, h)),
-        pt(c + DVec2::new(-h, h)),
-        pt(c + DVec2::new(h, -h))
-    );
-    let _ = writeln!(
-        s,
-        r##"<path class="obstacle" d="M{} L{} M{} L{}" stroke="{}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits ring {}, edge {}</title></path>"##,
-        pt(c + DVec2::new(-h, -h)),
-        pt(c + DVec2::new(h, h)),
-        pt(c + DVec2::new(-h, h)),
-        pt(c + DVec2::new(h, -h)),
-        color(rank),
-        rank + 1,
-        finger_name(o.finger),
-        o.ring,
-        o.edge
-    );
+    obstacle_cross(s, view.px(o.point), rank, color(rank), &blocked_why(&o));
 }
 
 fn write_grasp(
     s: &mut String,
-    view: &View,
+    view: &Frame,
     polygon: &Polygon,
     grasp: &Grasp,
     rank: usize,
@@ -651,15 +533,7 @@ fn write_grasp(
             let n = view.dir(edge.normal());
             let tick = if best { 9.0 } else { 6.0 };
             for e in [a, b] {
-                let (t0, t1) = (e - tick * n, e + tick * n);
-                let _ = writeln!(
-                    s,
-                    r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{region_col}" stroke-width="1.6"/>"##,
-                    f(t0.x),
-                    f(t0.y),
-                    f(t1.x),
-                    f(t1.y)
-                );
+                region_tick(s, e - tick * n, e + tick * n, region_col);
             }
         }
     }
@@ -742,44 +616,10 @@ fn write_grasp(
             );
         }
         if let Some(at) = labels.get(k).copied().flatten() {
-            let _ = writeln!(
-                s,
-                r##"<text class="rank" x="{}" y="{}" font-size="{}" font-weight="bold" fill="{col}" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
-                f(at.x),
-                f(at.y),
-                if best { 16 } else { 12 },
-                rank + 1
-            );
+            rank_number(s, at, if best { 16 } else { 12 }, col, rank);
         }
     }
     let _ = writeln!(s, "</g>");
-}
-
-/// Splits `text` into lines of at most `width` characters, at spaces where possible.
-pub(crate) fn wrap_words(text: &str, width: usize) -> Vec<String> {
-    let mut lines: Vec<String> = Vec::new();
-    let mut current = String::new();
-    for word in text.split(' ') {
-        let mut word: Vec<char> = word.chars().collect();
-        while word.len() > width {
-            if !current.is_empty() {
-                lines.push(std::mem::take(&mut current));
-            }
-            lines.push(word.drain(..width).collect());
-        }
-        let word: String = word.into_iter().collect();
-        if !current.is_empty() && current.chars().count() + 1 + word.chars().count() > width {
-            lines.push(std::mem::take(&mut current));
-        }
-        if !current.is_empty() {
-            current.push(' ');
-        }
-        current.push_str(&word);
-    }
-    if !current.is_empty() || lines.is_empty() {
-        lines.push(current);
-    }
-    lines
 }
 
 /// Friction summary: `μ = 0.5` or `μ = 0.2 to 0.8 (per edge)`.
@@ -811,23 +651,14 @@ fn rank_heading(rank: Ranking) -> &'static str {
     }
 }
 
-/// Writes one line of legend text at (x, y).
-pub(crate) fn write_text(
-    s: &mut String,
-    x: f64,
-    y: f64,
-    size: u32,
-    weight: &str,
-    fill: &str,
-    body: &str,
-) {
-    let _ = writeln!(
-        s,
-        r##"<text x="{}" y="{}" font-size="{size}" font-weight="{weight}" fill="{fill}">{}</text>"##,
-        f(x),
-        f(y),
-        escape(body)
-    );
+/// Why an unreachable grasp is: `first finger hits ring 0, edge 5`.
+fn blocked_why(o: &Obstacle) -> String {
+    format!(
+        "{} finger hits ring {}, edge {}",
+        finger_name(o.finger),
+        o.ring,
+        o.edge
+    )
 }
 
 /// Writes the legend at x = `x0`; returns its height.
@@ -839,52 +670,24 @@ fn write_legend(
     x0: f64,
     dots: bool,
 ) -> f64 {
-    let mut y = 30.0;
-    let line = 21.0;
-    let text = write_text;
-    let _ = writeln!(s, r##"<g class="legend">"##);
-    for part in wrap_words(options.title, 36) {
-        text(s, x0, y, 16, "bold", "#111", &part);
-        y += line;
-    }
-    text(s, x0, y, 13, "normal", "#333", &friction_summary(polygon));
-    y += line;
+    let mut lg = Legend::open(s, x0);
+    let line = lg.line;
+    lg.wrapped(options.title, 36, 16, "bold", "#111");
+    lg.line_of(13, "normal", "#333", &friction_summary(polygon));
     if let Some(g) = gripper_summary(&options.search.gripper) {
-        text(s, x0, y, 13, "normal", "#333", &format!("gripper: {g}"));
-        y += line;
+        lg.line_of(13, "normal", "#333", &format!("gripper: {g}"));
     }
     for part in options.notes.iter().flat_map(|note| wrap_words(note, 48)) {
-        text(s, x0, y, 12, "normal", "#333", &part);
-        y += line * 0.85;
+        lg.text_at(x0, 12, "normal", "#333", &part);
+        lg.y += line * 0.85;
     }
-    y += line * 0.4;
+    lg.y += line * 0.4;
     if grasps.is_empty() {
-        for part in wrap_words(&no_grasp_sentence(&options.search), 36) {
-            text(s, x0, y, 14, "bold", BEST, &part);
-            y += line;
-        }
+        lg.wrapped(&no_grasp_sentence(&options.search), 36, 14, "bold", BEST);
     } else {
-        text(
-            s,
-            x0,
-            y,
-            13,
-            "bold",
-            "#111",
-            &format!("grasps, best first ({})", rank_heading(options.search.rank)),
-        );
-        y += line;
+        let heading = format!("grasps, best first ({})", rank_heading(options.search.rank));
+        lg.line_of(13, "bold", "#111", &heading);
         for (rank, g) in grasps.iter().enumerate() {
-            let col = color(rank);
-            let _ = writeln!(
-                s,
-                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}"/>"##,
-                f(x0),
-                f(y - 5.0),
-                f(x0 + 22.0),
-                f(y - 5.0),
-                if rank == 0 { 8 } else { 5 }
-            );
             let key = match options.search.rank {
                 Ranking::Width => String::new(),
                 Ranking::Epsilon => format!("  ε {}", fmt_num(g.quality.epsilon)),
@@ -899,38 +702,19 @@ fn write_legend(
                 fmt_num(g.max_width()),
                 if g.unique { "" } else { "  (not unique)" }
             );
-            text(
-                s,
-                x0 + 30.0,
-                y,
-                13,
-                if rank == 0 { "bold" } else { "normal" },
-                "#111",
-                &body,
-            );
-            if let Reach::Blocked(o) = g.reach {
-                y += line * 0.8;
-                text(
-                    s,
-                    x0 + 44.0,
-                    y,
-                    12,
-                    "normal",
-                    "#555",
-                    &format!(
-                        "✗ unreachable: {} finger hits ring {}, edge {}",
-                        finger_name(o.finger),
-                        o.ring,
-                        o.edge
-                    ),
-                );
+            lg.grasp_entry(color(rank), rank, &body);
+            if let Reach::Blocked(o) = &g.reach {
+                lg.y += line * 0.8;
+                let why = format!("✗ unreachable: {}", blocked_why(o));
+                lg.text_at(x0 + 44.0, 12, "normal", "#555", &why);
             }
-            y += line;
+            lg.y += line;
         }
     }
-    y += line * 0.6;
+    lg.y += line * 0.6;
     if grasps.is_empty() {
-        let _ = writeln!(s, "</g>");
+        let y = lg.y;
+        lg.close();
         return y + 10.0;
     }
     let mut key: Vec<(&str, &str)> = vec![
@@ -959,117 +743,74 @@ fn write_legend(
         ("", "    shift together by the same amount"),
     ]);
     for (symbol, body) in key {
+        let y = lg.y;
         let (a, b) = (DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0));
-        match symbol {
-            "region" => {
-                let _ = writeln!(
-                    s,
-                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-width="8"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x),
-                    f(b.y)
-                );
-            }
-            "finger" => {
-                let _ = writeln!(
-                    s,
-                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#111" stroke-width="2.6"/><polygon points="{} {} {}" fill="#111"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x - 8.0),
-                    f(b.y),
-                    pt(b),
-                    pt(b + DVec2::new(-11.0, 5.0)),
-                    pt(b + DVec2::new(-11.0, -5.0))
-                );
-            }
-            "cone" => {
-                let _ = writeln!(
-                    s,
-                    r##"<polygon points="{}" fill="{BEST}" fill-opacity="0.32" stroke="{BEST}" stroke-width="1"/>"##,
-                    wedge(DVec2::new(x0 + 2.0, y - 5.0), DVec2::X, 0.45, 22.0)
-                );
-            }
-            "axis" => {
-                let _ = writeln!(
-                    s,
-                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-width="2.2"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x),
-                    f(b.y)
-                );
-            }
-            "ggc" => {
-                let _ = writeln!(
-                    s,
-                    r##"<polygon points="{} {} {} {} {} {}" fill="{BEST}" fill-opacity="0.12" stroke="{BEST}" stroke-opacity="0.55" stroke-dasharray="4 3"/>"##,
-                    pt(DVec2::new(x0, y - 12.0)),
-                    pt(DVec2::new(x0 + 22.0, y + 2.0)),
-                    pt(DVec2::new(x0 + 22.0, y - 12.0)),
-                    pt(DVec2::new(x0, y + 2.0)),
-                    pt(DVec2::new(x0, y - 12.0)),
-                    pt(DVec2::new(x0, y - 12.0)),
-                );
-            }
-            "disk" => {
-                let _ = writeln!(
-                    s,
-                    r##"<circle cx="{}" cy="{}" r="8" fill="{BEST}" fill-opacity="0.22" stroke="{BEST}" stroke-width="1.6"/>"##,
-                    f(x0 + 11.0),
-                    f(y - 5.0)
-                );
-            }
-            "dot" => {
-                let _ = writeln!(
-                    s,
-                    r##"<circle cx="{x}" cy="{y}" r="5" fill="white" stroke="{BEST}" stroke-width="2"/><circle cx="{x}" cy="{y}" r="2.5" fill="{BEST}"/>"##,
-                    x = f(x0 + 11.0),
-                    y = f(y - 5.0)
-                );
-            }
+        let symbol = match symbol {
+            "region" => format!(r##"<line {} stroke="{BEST}" stroke-width="8"/>"##, ends(a, b)),
+            "finger" => format!(
+                r##"<line {} stroke="#111" stroke-width="2.6"/><polygon points="{} {} {}" fill="#111"/>"##,
+                ends(a, b - DVec2::new(8.0, 0.0)),
+                pt(b),
+                pt(b + DVec2::new(-11.0, 5.0)),
+                pt(b + DVec2::new(-11.0, -5.0))
+            ),
+            "cone" => format!(
+                r##"<polygon points="{}" fill="{BEST}" fill-opacity="0.32" stroke="{BEST}" stroke-width="1"/>"##,
+                wedge(DVec2::new(x0 + 2.0, y - 5.0), DVec2::X, 0.45, 22.0)
+            ),
+            "axis" => format!(r##"<line {} stroke="{BEST}" stroke-width="2.2"/>"##, ends(a, b)),
+            "ggc" => format!(
+                r##"<polygon points="{} {} {} {} {} {}" fill="{BEST}" fill-opacity="0.12" stroke="{BEST}" stroke-opacity="0.55" stroke-dasharray="4 3"/>"##,
+                pt(DVec2::new(x0, y - 12.0)),
+                pt(DVec2::new(x0 + 22.0, y + 2.0)),
+                pt(DVec2::new(x0 + 22.0, y - 12.0)),
+                pt(DVec2::new(x0, y + 2.0)),
+                pt(DVec2::new(x0, y - 12.0)),
+                pt(DVec2::new(x0, y - 12.0)),
+            ),
+            "disk" => format!(
+                r##"<circle cx="{}" cy="{}" r="8" fill="{BEST}" fill-opacity="0.22" stroke="{BEST}" stroke-width="1.6"/>"##,
+                f(x0 + 11.0),
+                f(y - 5.0)
+            ),
+            "dot" => format!(
+                r##"<circle cx="{x}" cy="{y}" r="5" fill="white" stroke="{BEST}" stroke-width="2"/><circle cx="{x}" cy="{y}" r="2.5" fill="{BEST}"/>"##,
+                x = f(x0 + 11.0),
+                y = f(y - 5.0)
+            ),
             "sweep" | "band" => {
                 let band = if symbol == "band" {
+                    let inset = DVec2::new(6.0, 0.0);
                     format!(
-                        r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-opacity="0.16" stroke-width="12" stroke-linecap="round"/>"##,
-                        f(a.x + 6.0),
-                        f(a.y),
-                        f(b.x - 6.0),
-                        f(b.y)
+                        r##"<line {} stroke="{BEST}" stroke-opacity="0.16" stroke-width="12" stroke-linecap="round"/>"##,
+                        ends(a + inset, b - inset)
                     )
                 } else {
                     String::new()
                 };
-                let _ = writeln!(
-                    s,
-                    r##"{band}<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{BEST}" stroke-opacity="0.8" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x),
-                    f(b.y)
-                );
+                format!(
+                    r##"{band}<line {} stroke="{BEST}" stroke-opacity="0.8" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
+                    ends(a, b)
+                )
             }
-            "unreachable" => {
-                let _ = writeln!(
-                    s,
-                    r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{UNREACHABLE}" stroke-width="6" stroke-dasharray="6 4"/><path d="M{} L{} M{} L{}" stroke="{BEST}" stroke-width="2.6" stroke-linecap="round"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x),
-                    f(b.y),
-                    pt(DVec2::new(x0 + 5.0, y - 11.0)),
-                    pt(DVec2::new(x0 + 17.0, y + 1.0)),
-                    pt(DVec2::new(x0 + 5.0, y + 1.0)),
-                    pt(DVec2::new(x0 + 17.0, y - 11.0))
-                );
-            }
-            _ => {}
+            "unreachable" => format!(
+                r##"<line {} stroke="{UNREACHABLE}" stroke-width="6" stroke-dasharray="6 4"/><path d="M{} L{} M{} L{}" stroke="{BEST}" stroke-width="2.6" stroke-linecap="round"/>"##,
+                ends(a, b),
+                pt(DVec2::new(x0 + 5.0, y - 11.0)),
+                pt(DVec2::new(x0 + 17.0, y + 1.0)),
+                pt(DVec2::new(x0 + 5.0, y + 1.0)),
+                pt(DVec2::new(x0 + 17.0, y - 11.0))
+            ),
+            _ => String::new(),
+        };
+        if !symbol.is_empty() {
+            let _ = writeln!(lg.s, "{symbol}");
         }
-        text(s, x0 + 30.0, y, 12, "normal", "#333", body);
-        y += line;
+        lg.text_at(x0 + 30.0, 12, "normal", "#333", body);
+        lg.y += line;
     }
-    let _ = writeln!(s, "</g>");
+    let y = lg.y;
+    lg.close();
     y + 10.0
 }
 
@@ -1237,25 +978,4 @@ mod tests {
         assert!(!svg.contains("class=\"region\""));
     }
 
-    #[test]
-    fn legend_lines_wrap() {
-        assert_eq!(wrap_words("a bb ccc", 4), vec!["a bb", "ccc"]);
-        assert_eq!(wrap_words("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
-        assert_eq!(wrap_words("", 4), vec![""]);
-        assert_eq!(wrap_words("μμμ μ", 5), vec!["μμμ μ"]);
-    }
-
-    #[test]
-    fn y_axis_points_up() {
-        let sq = square();
-        let view = View {
-            lo: DVec2::ZERO,
-            hi: DVec2::new(2.0, 2.0),
-            scale: 10.0,
-            origin: DVec2::ZERO,
-        };
-        assert_eq!(view.px(DVec2::new(0.0, 2.0)), DVec2::new(0.0, 0.0));
-        assert_eq!(view.px(DVec2::new(2.0, 0.0)), DVec2::new(20.0, 20.0));
-        let _ = sq;
-    }
 }

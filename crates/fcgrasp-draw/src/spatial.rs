@@ -26,14 +26,17 @@
 
 use std::fmt::Write as _;
 
-use fcgrasp::spatial::{grasp_sweeps, Reach};
+use fcgrasp::spatial::{grasp_sweeps, Obstacle, Reach};
 use fcgrasp::spatial::{
     view_grasp, view_mesh, FaceSet, Grasp, OrthoView, PlanOptions, TriangleMesh, ViewTriangle,
 };
 use fcgrasp::{DVec2, DVec3};
 use fcgrasp_io::fmt_num;
 
-use crate::planar::{color, escape, wrap_words};
+use crate::canvas::{
+    approach, color, ends, f, finger_circle, obstacle_cross, open_svg, pt, rank_number,
+    region_tick, wrap_words, Bounds, FingerStyle, Frame, Legend, UNREACHABLE,
+};
 use crate::words::{finger_name, gripper_summary, no_grasp_within, ranking_name};
 
 /// What to write besides the mesh and its grasps.
@@ -46,8 +49,6 @@ pub struct MeshSvgOptions<'a> {
     pub search: PlanOptions,
 }
 
-/// The colour of an unreachable grasp.
-const UNREACHABLE: &str = "#8a8a8a";
 /// The colour of the ✗ at an obstacle.
 const OBSTACLE: &str = "#c62828";
 
@@ -64,31 +65,6 @@ fn crease_strength(cos: f64) -> f64 {
 }
 /// Height of the drawn friction cones, relative to the mesh scale (bounding-box diagonal).
 const CONE_REL: f64 = 0.14;
-
-/// World (projected, y up) to picture coordinates (y down).
-#[derive(Clone, Copy, Debug)]
-struct Frame {
-    lo: DVec2,
-    hi: DVec2,
-    scale: f64,
-}
-
-impl Frame {
-    fn px(&self, p: DVec2) -> DVec2 {
-        DVec2::new(
-            (p.x - self.lo.x) * self.scale,
-            (self.hi.y - p.y) * self.scale,
-        )
-    }
-}
-
-fn f(x: f64) -> String {
-    format!("{x:.2}")
-}
-
-fn pt(p: DVec2) -> String {
-    format!("{:.2},{:.2}", p.x, p.y)
-}
 
 /// A drawn triangle, with the depths of its corners for the visibility test.
 #[derive(Clone, Copy, Debug)]
@@ -256,13 +232,8 @@ pub fn render_mesh(
     let cone_h = CONE_REL * scale3;
     let mu = options.friction;
 
-    // Bounds: the whole mesh, and the best grasp's cones.
-    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
-    for p in mesh.positions() {
-        let q = view.project(*p);
-        lo = lo.min(q);
-        hi = hi.max(q);
-    }
+    // Bounds: the whole mesh, the best grasp's cones and the finger spheres (see
+    // `Bounds::with_disks`).
     let cones: Vec<[Vec<DVec2>; 2]> = grasps
         .iter()
         .take(1)
@@ -272,33 +243,16 @@ pub fn render_mesh(
                 .map(|c| cone_outline(&view, c.point(), c.normal, mu, cone_h))
         })
         .collect();
-    for p in cones.iter().flatten().flatten() {
-        lo = lo.min(*p);
-        hi = hi.max(*p);
-    }
-    // Room for the finger spheres, up to the mesh's projected size on each side (larger fingers
-    // are clipped, so that the mesh stays visible).
     let radius = options.search.gripper.finger_radius;
-    let room = DVec2::splat((hi - lo).max_element());
-    let (box_lo, box_hi) = (lo - room, hi + room);
-    for g in grasps {
-        for centre in finger_centres(g, radius) {
-            let c = view.project(centre);
-            lo = lo.min((c - DVec2::splat(radius)).max(box_lo));
-            hi = hi.max((c + DVec2::splat(radius)).min(box_hi));
-        }
-    }
-    let size = (hi - lo).max(DVec2::splat((hi - lo).max_element().max(1e-300) * 0.05));
-    let inner = DRAW_MAX - 2.0 * MARGIN_PX;
-    let scale = (inner / size.x).min(inner / size.y);
-    let margin = MARGIN_PX / scale;
-    let frame = Frame {
-        lo: lo - DVec2::splat(margin),
-        hi: hi + DVec2::splat(margin),
-        scale,
-    };
-    let draw = (frame.hi - frame.lo) * scale;
-    let (draw_w, draw_h) = (draw.x, draw.y);
+    let outline = mesh.positions().iter().map(|p| view.project(*p));
+    let centres = grasps
+        .iter()
+        .flat_map(|g| finger_centres(g, radius))
+        .map(|c| view.project(c));
+    let bounds = Bounds::of(outline.chain(cones.iter().flatten().flatten().copied()))
+        .with_disks(centres, radius);
+    let frame = Frame::fit(bounds.lo, bounds.hi, DRAW_MAX, MARGIN_PX);
+    let (draw_w, draw_h) = (frame.size().x, frame.size().y);
 
     let mut legend = String::new();
     let legend_h = write_legend(&mut legend, mesh, faces, grasps, options, draw_w + 16.0);
@@ -306,19 +260,7 @@ pub fn render_mesh(
     let height = draw_h.max(legend_h);
 
     let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="DejaVu Sans, Helvetica, Arial, sans-serif">"##,
-        w = f(width),
-        h = f(height)
-    );
-    let _ = writeln!(s, "<title>{}</title>", escape(options.title));
-    let _ = writeln!(
-        s,
-        r##"<rect x="0" y="0" width="{}" height="{}" fill="white"/>"##,
-        f(width),
-        f(height)
-    );
+    open_svg(&mut s, width, height, options.title);
 
     // The mesh, far to near; each crease drawn with the nearer of its triangles.
     let mut position = vec![usize::MAX; mesh.triangles().len()];
@@ -352,11 +294,8 @@ pub fn render_mesh(
                 );
                 let _ = writeln!(
                     s,
-                    r##"<line class="crease" x1="{}" y1="{}" x2="{}" y2="{}" stroke="#22303f" stroke-width="1.3"{} stroke-linecap="round"/>"##,
-                    f(a.x),
-                    f(a.y),
-                    f(b.x),
-                    f(b.y),
+                    r##"<line class="crease" {} stroke="#22303f" stroke-width="1.3"{} stroke-linecap="round"/>"##,
+                    ends(a, b),
                     if strength < 1.0 {
                         format!(r#" stroke-opacity="{strength:.2}""#)
                     } else {
@@ -445,31 +384,12 @@ fn write_fingers(
         .iter()
         .take(2)
     {
-        let (a, b) = (
+        let ends = (
             frame.px(view.project(sweep.from)),
             frame.px(view.project(sweep.to)),
         );
-        if r_px >= 1.0 {
-            let _ = writeln!(
-                s,
-                r##"<line class="sweep" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="{}" stroke-linecap="round"/>"##,
-                f(a.x),
-                f(a.y),
-                f(b.x),
-                f(b.y),
-                if best { "0.16" } else { "0.09" },
-                f(2.0 * r_px)
-            );
-        }
-        let _ = writeln!(
-            s,
-            r##"<line class="sweep-centre" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-opacity="{}" stroke-width="1.5" stroke-dasharray="0.5 4" stroke-linecap="round"/>"##,
-            f(a.x),
-            f(a.y),
-            f(b.x),
-            f(b.y),
-            if best { "0.9" } else { "0.6" }
-        );
+        let opacity = if best { ["0.16", "0.9"] } else { ["0.09", "0.6"] };
+        approach(s, ends, col, r_px, opacity);
     }
     if r_px < 1.0 {
         return;
@@ -484,16 +404,16 @@ fn write_fingers(
     } else {
         r##" stroke-dasharray="5 3""##
     };
+    let style = FingerStyle {
+        class: "finger-sphere",
+        col,
+        fill_opacity: fill_op,
+        stroke_opacity: stroke_op,
+        stroke_width: if best { "1.8" } else { "1.2" },
+        dash,
+    };
     for centre in finger_centres(g, radius) {
-        let c = frame.px(view.project(centre));
-        let _ = writeln!(
-            s,
-            r##"<circle class="finger-sphere" cx="{}" cy="{}" r="{}" fill="{col}" fill-opacity="{fill_op}" stroke="{col}" stroke-opacity="{stroke_op}" stroke-width="{}"{dash}/>"##,
-            f(c.x),
-            f(c.y),
-            f(r_px),
-            if best { 1.8 } else { 1.2 }
-        );
+        finger_circle(s, frame.px(view.project(centre)), r_px, &style);
     }
 }
 
@@ -503,25 +423,16 @@ fn write_obstacle(s: &mut String, frame: &Frame, view: &OrthoView, g: &Grasp, ra
         return;
     };
     let c = frame.px(view.project(o.point));
-    let h = if rank == 0 { 7.0 } else { 5.5 };
-    let d = format!(
-        "M{} L{} M{} L{}",
-        pt(c + DVec2::new(-h, -h)),
-        pt(c + DVec2::new(h, h)),
-        pt(c + DVec2::new(-h, h)),
-        pt(c + DVec2::new(h, -h))
-    );
-    let _ = writeln!(
-        s,
-        r##"<path class="obstacle-halo" d="{d}" stroke="white" stroke-width="5.5" stroke-linecap="round"/>"##
-    );
-    let _ = writeln!(
-        s,
-        r##"<path class="obstacle" d="{d}" stroke="{OBSTACLE}" stroke-width="2.6" stroke-linecap="round"><title>grasp {} unreachable: {} finger hits triangle {}</title></path>"##,
-        rank + 1,
+    obstacle_cross(s, c, rank, OBSTACLE, &blocked_why(&o));
+}
+
+/// Why an unreachable grasp is: `first finger hits triangle 7`.
+fn blocked_why(o: &Obstacle) -> String {
+    format!(
+        "{} finger hits triangle {}",
         finger_name(o.finger),
         o.triangle
-    );
+    )
 }
 
 fn write_grasp(
@@ -589,12 +500,9 @@ fn write_grasp(
             };
             let _ = writeln!(
                 s,
-                r##"<line class="{class}{}" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" {style} stroke-linecap="butt"/>"##,
+                r##"<line class="{class}{}" {} stroke="{col}" {style} stroke-linecap="butt"/>"##,
                 if hidden { " hidden" } else { "" },
-                f(p.x),
-                f(p.y),
-                f(q.x),
-                f(q.y)
+                ends(p, q)
             );
         }
     };
@@ -617,14 +525,7 @@ fn write_grasp(
         let dir = (b - a).try_normalize().unwrap_or(DVec2::X);
         let across = dir.perp() * (region_w * 0.5 + 3.0);
         for e in [a, b] {
-            let _ = writeln!(
-                s,
-                r##"<line class="region-end" x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="1.6"/>"##,
-                f((e - across).x),
-                f((e - across).y),
-                f((e + across).x),
-                f((e + across).y)
-            );
+            region_tick(s, e - across, e + across, col);
         }
     }
     // Contact points and rank numbers.
@@ -648,15 +549,7 @@ fn write_grasp(
             f(c.y),
             if hidden_point[k] { "0.5" } else { "1" }
         );
-        let at = c + normal_px * 16.0;
-        let _ = writeln!(
-            s,
-            r##"<text class="rank" x="{}" y="{}" font-size="{}" font-weight="bold" fill="{col}" text-anchor="middle" dominant-baseline="central" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"##,
-            f(at.x),
-            f(at.y),
-            if best { 16 } else { 13 },
-            rank + 1
-        );
+        rank_number(s, c + normal_px * 16.0, if best { 16 } else { 13 }, col, rank);
     }
     let _ = writeln!(s, "</g>");
 }
@@ -671,11 +564,8 @@ fn write_axes(s: &mut String, view: &OrthoView, draw_h: f64) {
         let label = origin + DVec2::new(d.x, -d.y) * 36.0;
         let _ = writeln!(
             s,
-            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#555" stroke-width="1.4"/><text x="{}" y="{}" text-anchor="middle" dominant-baseline="central">{name}</text>"##,
-            f(origin.x),
-            f(origin.y),
-            f(tip.x),
-            f(tip.y),
+            r##"<line {} stroke="#555" stroke-width="1.4"/><text x="{}" y="{}" text-anchor="middle" dominant-baseline="central">{name}</text>"##,
+            ends(origin, tip),
             f(label.x),
             f(label.y)
         );
@@ -692,14 +582,9 @@ fn write_legend(
     options: &MeshSvgOptions,
     x0: f64,
 ) -> f64 {
-    let mut y = 30.0;
-    let line = 21.0;
-    let text = crate::planar::write_text;
-    let _ = writeln!(s, r##"<g class="legend">"##);
-    for part in wrap_words(options.title, 38) {
-        text(s, x0, y, 16, "bold", "#111", &part);
-        y += line;
-    }
+    let mut lg = Legend::open(s, x0);
+    let line = lg.line;
+    lg.wrapped(options.title, 38, 16, "bold", "#111");
     let mu = options.friction;
     let summary = [
         format!(
@@ -721,195 +606,119 @@ fn write_legend(
         )
     });
     for body in summary.iter().chain(gripper.iter()) {
-        text(s, x0, y, 13, "normal", "#333", body);
-        y += line;
+        lg.line_of(13, "normal", "#333", body);
     }
-    y += line * 0.4;
+    lg.y += line * 0.4;
     if grasps.is_empty() {
         let sentence = no_grasp_within(&options.search.gripper, options.search.reachable_only);
-        for part in wrap_words(&sentence, 38) {
-            text(s, x0, y, 14, "bold", color(0), &part);
-            y += line;
+        lg.wrapped(&sentence, 38, 14, "bold", color(0));
+        let y = lg.y;
+        lg.close();
+        return y + line;
+    }
+    let heading = format!("grasps, best first ({})", ranking_name(options.search.rank));
+    lg.line_of(13, "bold", "#111", &heading);
+    let small = |lg: &mut Legend, body: &str| lg.text_at(x0 + 30.0, 11, "normal", "#555", body);
+    for (rank, g) in grasps.iter().enumerate() {
+        let body = format!(
+            "{}  {}  {} / {}",
+            rank + 1,
+            g.kind,
+            fmt_num(g.min_width()),
+            fmt_num(g.max_width()),
+        );
+        lg.grasp_entry(grasp_color(g, rank), rank, &body);
+        lg.y += line * 0.8;
+        let detail = format!(
+            "faces {} and {}, aperture {}, ε {}{}",
+            g.contacts[0].face,
+            g.contacts[1].face,
+            fmt_num(g.quality.aperture),
+            fmt_num(g.quality.epsilon),
+            if g.unique { "" } else { ", not unique" },
+        );
+        small(&mut lg, &detail);
+        if let Reach::Blocked(o) = &g.reach {
+            lg.y += line * 0.7;
+            small(&mut lg, &format!("✗ unreachable: {}", blocked_why(o)));
         }
-    } else {
-        text(
-            s,
-            x0,
-            y,
-            13,
-            "bold",
-            "#111",
-            &format!("grasps, best first ({})", ranking_name(options.search.rank)),
-        );
-        y += line;
-        for (rank, g) in grasps.iter().enumerate() {
-            let col = grasp_color(g, rank);
-            let _ = writeln!(
-                s,
-                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{col}" stroke-width="{}"/>"##,
-                f(x0),
-                f(y - 5.0),
-                f(x0 + 22.0),
-                f(y - 5.0),
-                if rank == 0 { 8 } else { 5 }
-            );
-            let body = format!(
-                "{}  {}  {} / {}",
-                rank + 1,
-                g.kind,
-                fmt_num(g.min_width()),
-                fmt_num(g.max_width()),
-            );
-            text(
-                s,
-                x0 + 30.0,
-                y,
-                13,
-                if rank == 0 { "bold" } else { "normal" },
-                "#111",
-                &body,
-            );
-            y += line * 0.8;
-            let detail = format!(
-                "faces {} and {}, aperture {}, ε {}{}",
-                g.contacts[0].face,
-                g.contacts[1].face,
-                fmt_num(g.quality.aperture),
-                fmt_num(g.quality.epsilon),
-                if g.unique { "" } else { ", not unique" },
-            );
-            text(s, x0 + 30.0, y, 11, "normal", "#555", &detail);
-            if let Reach::Blocked(o) = &g.reach {
-                y += line * 0.7;
-                let why = format!(
-                    "✗ unreachable: {} finger hits triangle {}",
-                    finger_name(o.finger),
-                    o.triangle
-                );
-                text(s, x0 + 30.0, y, 11, "normal", "#555", &why);
-            }
-            y += line;
-        }
-        y += line * 0.4;
-        // Key to the symbols.
-        let key_col = color(0);
-        let _ = writeln!(
-            s,
-            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="8"/>"##,
-            f(x0),
-            f(y - 5.0),
-            f(x0 + 22.0),
-            f(y - 5.0)
-        );
-        text(
-            s,
-            x0 + 30.0,
-            y,
-            12,
-            "normal",
-            "#333",
-            "contact region: any fingertip position holds",
-        );
-        y += line;
-        let _ = writeln!(
-            s,
-            r##"<circle cx="{}" cy="{}" r="5" fill="white" stroke="{key_col}" stroke-width="2"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="2.2"/>"##,
-            f(x0 + 5.0),
-            f(y - 5.0),
-            f(x0 + 10.0),
-            f(y - 5.0),
-            f(x0 + 22.0),
-            f(y - 5.0)
-        );
-        text(
-            s,
-            x0 + 30.0,
-            y,
-            12,
-            "normal",
-            "#333",
-            "contact point (region midpoint), grasp axis",
-        );
-        y += line;
-        let _ = writeln!(
-            s,
-            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{key_col}" stroke-width="4" stroke-opacity="0.75" stroke-dasharray="5 4"/>"##,
-            f(x0),
-            f(y - 5.0),
-            f(x0 + 22.0),
-            f(y - 5.0)
-        );
-        text(
-            s,
-            x0 + 30.0,
-            y,
-            12,
-            "normal",
-            "#333",
-            "dashed: hidden behind the mesh",
-        );
-        y += line;
-        let _ = writeln!(
-            s,
-            r##"<polygon points="{},{} {},{} {},{}" fill="{key_col}" fill-opacity="0.28" stroke="{key_col}" stroke-opacity="0.8"/>"##,
-            f(x0),
-            f(y - 5.0),
-            f(x0 + 22.0),
-            f(y - 12.0),
-            f(x0 + 22.0),
-            f(y + 2.0)
-        );
-        for part in wrap_words(
-            "friction cone of the best grasp, drawn outside: the directions a fingertip may push from",
-            46,
+        lg.y += line;
+    }
+    lg.y += line * 0.4;
+    // Key to the symbols: each a symbol at the left and its explanation, wrapped at 46
+    // characters (a single line advances by a whole line, wrapped ones by 0.8 and 0.2).
+    let key_col = color(0);
+    let radius = options.search.gripper.finger_radius;
+    let finger = if radius > 0.0 {
+        format!(
+            "finger sphere (radius {}) at each contact, its approach as a band",
+            fmt_num(radius)
         )
-        .iter()
-        .enumerate()
-        {
-            text(s, x0 + 30.0, y, 12, "normal", "#333", part.1);
-            y += line * 0.8;
-        }
-        y += line * 0.2;
-        let radius = options.search.gripper.finger_radius;
-        let _ = writeln!(
-            s,
-            r##"<circle cx="{}" cy="{}" r="7" fill="{key_col}" fill-opacity="0.22" stroke="{key_col}" stroke-width="1.5"/>"##,
-            f(x0 + 11.0),
-            f(y - 5.0)
-        );
-        let finger = if radius > 0.0 {
-            format!(
-                "finger sphere (radius {}) at each contact, its approach as a band",
-                fmt_num(radius)
-            )
-        } else {
-            "point fingers: their approach as a dotted line".to_string()
-        };
-        for part in wrap_words(&finger, 46) {
-            text(s, x0 + 30.0, y, 12, "normal", "#333", &part);
-            y += line * 0.8;
-        }
-        y += line * 0.2;
-        if grasps.iter().any(|g| !g.reach.is_reachable()) {
-            let _ = writeln!(
-                s,
-                r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="{UNREACHABLE}" stroke-width="5" stroke-dasharray="5 4"/>"##,
-                f(x0),
-                f(y - 5.0),
-                f(x0 + 22.0),
-                f(y - 5.0)
-            );
-            for part in wrap_words(
-                "grey, dashed: the fingers cannot reach it (a red ✗ where they hit the mesh)",
-                46,
-            ) {
-                text(s, x0 + 30.0, y, 12, "normal", "#333", &part);
-                y += line * 0.8;
+    } else {
+        "point fingers: their approach as a dotted line".to_string()
+    };
+    let mut key: Vec<(String, String, bool)> = vec![
+        (
+            r##"<line {ends} stroke="{c}" stroke-width="8"/>"##.to_string(),
+            "contact region: any fingertip position holds".to_string(),
+            false,
+        ),
+        (
+            r##"<circle cx="{x5}" cy="{y}" r="5" fill="white" stroke="{c}" stroke-width="2"/><line x1="{x10}" y1="{y}" x2="{x22}" y2="{y}" stroke="{c}" stroke-width="2.2"/>"##.to_string(),
+            "contact point (region midpoint), grasp axis".to_string(),
+            false,
+        ),
+        (
+            r##"<line {ends} stroke="{c}" stroke-width="4" stroke-opacity="0.75" stroke-dasharray="5 4"/>"##.to_string(),
+            "dashed: hidden behind the mesh".to_string(),
+            false,
+        ),
+        (
+            r##"<polygon points="{x0},{y} {x22},{y12} {x22},{y2}" fill="{c}" fill-opacity="0.28" stroke="{c}" stroke-opacity="0.8"/>"##.to_string(),
+            "friction cone of the best grasp, drawn outside: the directions a fingertip may push from".to_string(),
+            true,
+        ),
+        (
+            r##"<circle cx="{x11}" cy="{y}" r="7" fill="{c}" fill-opacity="0.22" stroke="{c}" stroke-width="1.5"/>"##.to_string(),
+            finger,
+            true,
+        ),
+    ];
+    if grasps.iter().any(|g| !g.reach.is_reachable()) {
+        key.push((
+            r##"<line {ends} stroke="{UNREACHABLE}" stroke-width="5" stroke-dasharray="5 4"/>"##.to_string(),
+            "grey, dashed: the fingers cannot reach it (a red ✗ where they hit the mesh)".to_string(),
+            true,
+        ));
+    }
+    for (symbol, body, wrapped) in key {
+        let y = lg.y;
+        let symbol = symbol
+            .replace("{ends}", &ends(DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0)))
+            .replace("{UNREACHABLE}", UNREACHABLE)
+            .replace("{c}", key_col)
+            .replace("{x0}", &f(x0))
+            .replace("{x5}", &f(x0 + 5.0))
+            .replace("{x10}", &f(x0 + 10.0))
+            .replace("{x11}", &f(x0 + 11.0))
+            .replace("{x22}", &f(x0 + 22.0))
+            .replace("{y}", &f(y - 5.0))
+            .replace("{y12}", &f(y - 12.0))
+            .replace("{y2}", &f(y + 2.0));
+        let _ = writeln!(lg.s, "{symbol}");
+        if wrapped {
+            for part in wrap_words(&body, 46) {
+                lg.text_at(x0 + 30.0, 12, "normal", "#333", &part);
+                lg.y += line * 0.8;
             }
-            y += line * 0.2;
+            lg.y += line * 0.2;
+        } else {
+            lg.text_at(x0 + 30.0, 12, "normal", "#333", &body);
+            lg.y += line;
         }
     }
-    let _ = writeln!(s, "</g>");
+    let y = lg.y;
+    lg.close();
     y + line
 }
 
