@@ -1,80 +1,19 @@
 //! The `fcgrasp` binary end to end: exit codes, messages, reports and pictures.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
+
+use std::process::Command;
 
 use serde_json::Value;
+use support::*;
 
 const NO_GRASP: &str = "no force-closure grasp exists for this object with the given friction";
 
-fn data(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-/// A scratch directory of its own for each test.
-fn scratch(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli")
-        .join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, contents: &[u8]) -> String {
-    let path = dir.join(name);
-    std::fs::write(&path, contents).unwrap();
-    path.display().to_string()
-}
-
-fn run_in(dir: Option<&Path>, args: &[&str]) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_fcgrasp"));
-    cmd.args(args);
-    if let Some(dir) = dir {
-        cmd.current_dir(dir);
-    }
-    cmd.output().expect("the binary runs")
-}
-
-fn run(args: &[&str]) -> Output {
-    run_in(None, args)
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).unwrap()
-}
-
-fn json(out: &Output) -> Value {
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", stderr(out));
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
-}
-
-/// Runs `plan` on a file with `contents` and returns the single error line, checking exit
-/// status 1, that nothing went to stdout and that the line names the file.
-fn plan_error(test: &str, contents: &str) -> String {
-    let dir = scratch(test);
-    let file = write(&dir, "part.json", contents.as_bytes());
-    let out = run(&["plan", &file]);
-    assert_eq!(
-        out.status.code(),
-        Some(1),
-        "{test}: stderr {}",
-        stderr(&out)
-    );
-    assert!(out.stdout.is_empty(), "{test}: stdout {}", stdout(&out));
-    let err = stderr(&out);
-    assert_eq!(err.lines().count(), 1, "{test}: one line expected: {err}");
-    let prefix = format!("fcgrasp: error: {file}: ");
-    assert!(err.starts_with(&prefix), "{test}: {err}");
-    err.trim_end()[prefix.len()..].to_string()
+/// Runs `plan` on a file with `contents` and returns the single error line (see
+/// [`support::plan_error`]).
+fn plan_error_of(test: &str, contents: &str) -> String {
+    let file = write(&scratch(test), "part.json", contents.as_bytes());
+    plan_error(&file, &[])
 }
 
 const TRIANGLE: &str = "[[0,0],[4,0],[0,4]]";
@@ -110,7 +49,7 @@ fn directory_instead_of_file() {
 #[test]
 fn empty_and_blank_files() {
     for (i, contents) in ["", "  \n\t\n"].iter().enumerate() {
-        let msg = plan_error(&format!("empty_{i}"), contents);
+        let msg = plan_error_of(&format!("empty_{i}"), contents);
         assert_eq!(
             msg,
             "the file is empty (expected a JSON object with an \"outer\" ring)"
@@ -120,10 +59,10 @@ fn empty_and_blank_files() {
 
 #[test]
 fn invalid_json_names_line_and_column() {
-    let msg = plan_error("invalid_json", "{\"outer\": [[0, 0],\n  [1, 0] [0, 1]]}");
+    let msg = plan_error_of("invalid_json", "{\"outer\": [[0, 0],\n  [1, 0] [0, 1]]}");
     assert!(msg.starts_with("invalid JSON: "), "{msg}");
     assert!(msg.ends_with("at line 2 column 10"), "{msg}");
-    let msg = plan_error("truncated_json", "{\"outer\": [[0, 0],");
+    let msg = plan_error_of("truncated_json", "{\"outer\": [[0, 0],");
     assert!(msg.starts_with("invalid JSON: EOF while parsing"), "{msg}");
     assert!(msg.contains("line 1 column"), "{msg}");
 }
@@ -182,7 +121,7 @@ fn wrong_shapes_say_where() {
         ),
     ];
     for (name, contents, want) in cases {
-        assert_eq!(plan_error(name, &contents), want, "case {name}");
+        assert_eq!(plan_error_of(name, &contents), want, "case {name}");
     }
 }
 
@@ -285,7 +224,7 @@ fn every_polygon_error_variant() {
         ),
     ];
     for (name, contents, want) in cases {
-        let msg = plan_error(name, &contents);
+        let msg = plan_error_of(name, &contents);
         if name == "rings_intersect" {
             assert!(
                 msg.starts_with("ring 0 edge ")
@@ -760,47 +699,21 @@ fn check_svg(svg: &str, regions: usize) {
 
 #[test]
 fn plan_writes_a_picture() {
-    let dir = scratch("plan_writes_a_picture");
-    let svg_path = dir.join("plate.svg").display().to_string();
-    let out = run(&[
-        "plan",
-        &data("plate_hole.json"),
-        "--top",
-        "5",
-        "--svg",
-        &svg_path,
-    ]);
-    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let plate = data("plate_hole.json");
+    let (_, svg) = plan_picture("plan_writes_a_picture", &plate, &["--top", "5"]);
     check_svg(&svg, 10);
     assert_eq!(svg.matches("class=\"grasp-cone\"").count(), 1);
     assert!(svg.contains("friction μ = 0.4"));
     // JSON on stdout stays clean when a picture is written.
-    let doc = json(&run(&[
-        "plan",
-        &data("plate_hole.json"),
-        "--format",
-        "json",
-        "--svg",
-        &svg_path,
-    ]));
+    let svg_path = scratch("plan_writes_a_picture_json").join("p.svg");
+    let doc = plan_json(&plate, &["--svg", &svg_path.display().to_string()]);
     assert!(doc["grasps"].is_array());
 }
 
 #[test]
 fn picture_of_no_grasp() {
-    let dir = scratch("picture_of_no_grasp");
-    let svg_path = dir.join("none.svg").display().to_string();
-    let out = run(&[
-        "plan",
-        &data("square.json"),
-        "--friction",
-        "0",
-        "--svg",
-        &svg_path,
-    ]);
-    assert_eq!(out.status.code(), Some(0));
-    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let square = data("square.json");
+    let (_, svg) = plan_picture("picture_of_no_grasp", &square, &["--friction", "0"]);
     check_svg(&svg, 0);
     assert!(svg.contains("no force-closure grasp exists"));
 }
@@ -1291,13 +1204,6 @@ fn point_segment(p: P, a: P, b: P) -> f64 {
     dist(p, [a[0] + t * ab[0], a[1] + t * ab[1]])
 }
 
-/// Runs `plan FILE --format json` with `extra` arguments.
-fn plan_json_with(file: &str, extra: &[&str]) -> Value {
-    let mut args = vec!["plan", file, "--format", "json"];
-    args.extend_from_slice(extra);
-    json(&run(&args))
-}
-
 /// The input edge numbers of a grasp's two contacts, sorted.
 fn edge_pair(g: &Value) -> [u64; 2] {
     let mut e = [0, 1].map(|k| g["contacts"][k]["edge"].as_u64().unwrap());
@@ -1314,19 +1220,19 @@ fn gripper_flags_and_file_give_the_same_plan() {
         "grip.json",
         br#"{"max_aperture": 5, "min_aperture": null, "finger_radius": 0.4}"#,
     );
-    let from_flags = plan_json_with(&bar, &["--max-aperture", "5", "--finger-radius", "0.4"]);
+    let from_flags = plan_json(&bar, &["--max-aperture", "5", "--finger-radius", "0.4"]);
     let out = run(&["plan", &bar, "--format", "json", "--gripper", &grip]);
     assert!(stderr(&out).is_empty(), "{}", stderr(&out));
     let from_file = json(&out);
     assert!(!grasps(&from_file).is_empty());
     assert_eq!(from_file["grasps"], from_flags["grasps"]);
     // The limits change the answer: without them the end-to-end grasp is first.
-    let free = plan_json_with(&bar, &[]);
+    let free = plan_json(&bar, &[]);
     assert_ne!(free["grasps"], from_flags["grasps"]);
     // An empty file is an unconstrained gripper.
     let none = write(&dir, "none.json", b"{}");
     assert_eq!(
-        plan_json_with(&bar, &["--gripper", &none])["grasps"],
+        plan_json(&bar, &["--gripper", &none])["grasps"],
         free["grasps"]
     );
     // The text report names the gripper.
@@ -1364,7 +1270,7 @@ fn flags_override_the_gripper_file_with_a_note() {
         )
     );
     let overridden = json(&out);
-    let flags = plan_json_with(&bar, &["--max-aperture", "3", "--finger-radius", "0.4"]);
+    let flags = plan_json(&bar, &["--max-aperture", "3", "--finger-radius", "0.4"]);
     assert_eq!(overridden["grasps"], flags["grasps"]);
     assert!(grasps(&overridden)
         .iter()
@@ -1476,14 +1382,14 @@ fn bad_gripper_flags_exit_2() {
 fn max_aperture_drops_the_end_to_end_grasp_of_a_long_bar() {
     let dir = scratch("max_aperture_bar");
     let bar = write(&dir, "bar.json", BAR.as_bytes());
-    let free = plan_json_with(&bar, &["--top", "50"]);
+    let free = plan_json(&bar, &["--top", "50"]);
     // Unconstrained, the best grasp is end to end (edges 1 and 3, 10 apart).
     assert_eq!(edge_pair(&grasps(&free)[0]), [1, 3]);
     assert!((num(&grasps(&free)[0]["aperture"]) - 10.0).abs() < 1e-12);
     for extra in [&[][..], &["--exhaustive"]] {
         let mut args = vec!["--top", "50", "--max-aperture", "5"];
         args.extend_from_slice(extra);
-        let doc = plan_json_with(&bar, &args);
+        let doc = plan_json(&bar, &args);
         let list = grasps(&doc);
         assert!(!list.is_empty());
         for g in list {
@@ -1506,7 +1412,7 @@ fn max_aperture_drops_the_end_to_end_grasp_of_a_long_bar() {
         assert!(recheck(&bar, &doc) > 0);
     }
     // The long sides' grasps (1 apart) are trimmed to a 5-wide opening, not dropped.
-    let doc = plan_json_with(&bar, &["--max-aperture", "5"]);
+    let doc = plan_json(&bar, &["--max-aperture", "5"]);
     assert_eq!(edge_pair(&grasps(&doc)[0]), [0, 2]);
 }
 
@@ -1514,7 +1420,7 @@ fn max_aperture_drops_the_end_to_end_grasp_of_a_long_bar() {
 fn min_aperture_keeps_every_contact_pair_apart() {
     let dir = scratch("min_aperture_bar");
     let bar = write(&dir, "bar.json", BAR.as_bytes());
-    let doc = plan_json_with(&bar, &["--top", "50", "--min-aperture", "2"]);
+    let doc = plan_json(&bar, &["--top", "50", "--min-aperture", "2"]);
     let list = grasps(&doc);
     assert!(!list.is_empty());
     for g in list {
@@ -1543,7 +1449,7 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
             .cloned()
             .collect()
     };
-    let thick = plan_json_with(&part, &["--top", "100", "--finger-radius", "1.2"]);
+    let thick = plan_json(&part, &["--top", "100", "--finger-radius", "1.2"]);
     let thick_slot = slot(&thick);
     assert!(!thick_slot.is_empty(), "{thick}");
     let outer: Vec<P> = serde_json::from_str::<Value>(C_SHAPE).unwrap()["outer"]
@@ -1565,7 +1471,7 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
         let (a, b) = (outer[k], outer[(k + 1) % outer.len()]);
         assert!(point_segment(xy(&o["point"]), a, b) < 1e-9, "{o}");
     }
-    let thin = plan_json_with(&part, &["--top", "100", "--finger-radius", "0.4"]);
+    let thin = plan_json(&part, &["--top", "100", "--finger-radius", "0.4"]);
     let thin_slot = slot(&thin);
     assert!(!thin_slot.is_empty());
     for g in &thin_slot {
@@ -1595,7 +1501,7 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
         for method in [&[][..], &["--exhaustive"]] {
             let mut args = vec!["--top", "100", "--finger-radius", r, "--reachable-only"];
             args.extend_from_slice(method);
-            let only = plan_json_with(&part, &args);
+            let only = plan_json(&part, &args);
             let want: Vec<Value> = grasps(full)
                 .iter()
                 .filter(|g| g["reachable"] == true)
@@ -1606,7 +1512,7 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
             assert_eq!(grasps(&only), &want, "r = {r} {method:?}");
         }
     }
-    let only = plan_json_with(
+    let only = plan_json(
         &part,
         &[
             "--finger-radius",
@@ -1678,9 +1584,9 @@ fn exhaustive_matches_pruned_under_every_rank_and_gripper() {
             for gripper in grippers {
                 let mut args = vec!["--top", "12", "--rank", rank];
                 args.extend_from_slice(gripper);
-                let pruned = plan_json_with(file, &args);
+                let pruned = plan_json(file, &args);
                 args.push("--exhaustive");
-                let exhaustive = plan_json_with(file, &args);
+                let exhaustive = plan_json(file, &args);
                 assert_eq!(
                     pruned["grasps"], exhaustive["grasps"],
                     "{file} --rank {rank} {gripper:?}"
@@ -1702,7 +1608,7 @@ fn rank_orders_by_the_chosen_measure() {
         &data("plate_hole.json"),
         &data("per_edge.json"),
     ] {
-        let all = plan_json_with(file, &["--top", "1000"]);
+        let all = plan_json(file, &["--top", "1000"]);
         let n = grasps(&all).len();
         assert!(n >= 2, "{file}");
         let canonical = |doc: &Value| {
@@ -1719,7 +1625,7 @@ fn rank_orders_by_the_chosen_measure() {
             ("mu", mu, false),
             ("offset", |g: &Value| num(&g["axis_offset"]), false),
         ] {
-            let doc = plan_json_with(file, &["--top", "1000", "--rank", rank]);
+            let doc = plan_json(file, &["--top", "1000", "--rank", rank]);
             // With every grasp reported, the ranking only reorders.
             assert_eq!(canonical(&doc), canonical(&all), "{file} --rank {rank}");
             for pair in grasps(&doc).windows(2) {
@@ -1739,7 +1645,7 @@ fn rank_orders_by_the_chosen_measure() {
                 }
             }
             // The top K is the first K of the full order.
-            let top = plan_json_with(file, &["--top", "2", "--rank", rank]);
+            let top = plan_json(file, &["--top", "2", "--rank", rank]);
             assert_eq!(grasps(&top)[..], grasps(&doc)[..2], "{file} --rank {rank}");
         }
     }
@@ -1852,7 +1758,7 @@ fn quality_measures_match_their_definitions() {
             );
         }
         let (o, length) = centroid_and_radius(&rings);
-        let report = plan_json_with(&file, &["--top", "60"]);
+        let report = plan_json(&file, &["--top", "60"]);
         for g in grasps(&report) {
             let squeeze = g["kind"] == "squeeze";
             let mut frames = Vec::new();
@@ -1922,7 +1828,7 @@ fn pictures_show_finger_disks_sweeps_and_obstacles() {
     };
     for (r, top) in [("1.2", "10"), ("0.4", "10"), ("0", "4")] {
         let svg_path = dir.join(format!("c{r}.svg")).display().to_string();
-        let doc = plan_json_with(
+        let doc = plan_json(
             &part,
             &["--finger-radius", r, "--top", top, "--svg", &svg_path],
         );
@@ -1991,7 +1897,7 @@ fn pictures_show_finger_disks_sweeps_and_obstacles() {
     // Fingers far larger than the object are clipped: the picture keeps its size and the
     // object in view.
     let svg_path = dir.join("huge_fingers.svg").display().to_string();
-    let doc = plan_json_with(&part, &["--finger-radius", "1e10", "--svg", &svg_path]);
+    let doc = plan_json(&part, &["--finger-radius", "1e10", "--svg", &svg_path]);
     let svg = std::fs::read_to_string(&svg_path).unwrap();
     check_svg(&svg, 2 * grasps(&doc).len());
     let first = svg.lines().next().unwrap();

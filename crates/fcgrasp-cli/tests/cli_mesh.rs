@@ -8,70 +8,14 @@
 //! between them strictly inside both friction cones (the angle between the finger force and
 //! the inward normal −`normal` below atan μ; paper, Theorem 3).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
+
+use std::path::Path;
 
 use serde_json::Value;
+use support::*;
 
 type V3 = [f64; 3];
-
-// ---------------------------------------------------------------- running the binary
-
-fn scratch(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli_mesh")
-        .join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn write(dir: &Path, name: &str, contents: &[u8]) -> String {
-    let path = dir.join(name);
-    std::fs::write(&path, contents).unwrap();
-    path.display().to_string()
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_fcgrasp"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).unwrap()
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).unwrap()
-}
-
-fn json(out: &Output) -> Value {
-    assert_eq!(out.status.code(), Some(0), "stderr: {}", stderr(out));
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
-}
-
-fn plan_json(file: &str, extra: &[&str]) -> Value {
-    let mut args = vec!["plan", file, "--format", "json"];
-    args.extend_from_slice(extra);
-    json(&run(&args))
-}
-
-/// Runs `plan` and returns the single error line after `fcgrasp: error: FILE: `, checking the
-/// exit status 1 and that nothing went to standard output.
-fn plan_error(file: &str, extra: &[&str]) -> String {
-    let mut args = vec!["plan", file];
-    args.extend_from_slice(extra);
-    let out = run(&args);
-    assert_eq!(out.status.code(), Some(1), "stderr {}", stderr(&out));
-    assert!(out.stdout.is_empty(), "stdout {}", stdout(&out));
-    let err = stderr(&out);
-    assert_eq!(err.lines().count(), 1, "one line expected: {err}");
-    let prefix = format!("fcgrasp: error: {file}: ");
-    assert!(err.starts_with(&prefix), "{err}");
-    err.trim_end()[prefix.len()..].to_string()
-}
 
 // ---------------------------------------------------------------- fixtures
 
@@ -686,19 +630,15 @@ fn exhaustive_and_threads_give_identical_grasps() {
             1e-9,
         ),
     ];
-    // Real shapes from geomview, when installed (.ci/run installs it).
-    let geomview = Path::new("/usr/share/geomview/geom");
-    if geomview.exists() {
-        for name in ["dodec.off", "icosa.off", "cube.off"] {
-            // Six-digit coordinates: faces planar to about 10⁻⁶.
-            files.push((
-                geomview.join(name).display().to_string(),
-                read_off(&geomview.join(name)),
-                1e-5,
-            ));
-        }
-    } else {
-        eprintln!("geomview shapes skipped: /usr/share/geomview is missing");
+    // Real shapes from geomview (the Debian package must be installed; .ci/run installs it).
+    let geomview = geomview_dir();
+    for name in ["dodec.off", "icosa.off", "cube.off"] {
+        // Six-digit coordinates: faces planar to about 10⁻⁶.
+        files.push((
+            geomview.join(name).display().to_string(),
+            read_off(&geomview.join(name)),
+            1e-5,
+        ));
     }
     for (file, m, tol) in &files {
         for mu in ["0.3", "0.5", "1"] {
