@@ -6,8 +6,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use fcgrasp::{planar, spatial};
 use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
 
-/// Two-finger force-closure grasps of polygons: for the best edge pairs, one region on each edge
-/// such that any fingertip placement within the two regions holds the object.
+/// Two-finger force-closure grasps of polygons and triangle meshes: for the best edge (face)
+/// pairs, one region on each edge (a segment on each face) such that any fingertip placement
+/// within the two regions holds the object.
 #[derive(Debug, Parser)]
 #[command(name = "fcgrasp", version)]
 pub struct Cli {
@@ -22,8 +23,8 @@ pub enum Command {
     /// A polygon file holds {"outer": [[x, y], ...], "holes": [[[x, y], ...], ...],
     /// "friction": μ} ("holes" and "friction" optional; friction may also be
     /// {"outer": [μ per edge], "holes": [[μ per edge], ...]}). A mesh must be closed and
-    /// manifold unless --allow-open is given; the gripper options, --rank other than width and
-    /// --reachable-only are not supported for meshes yet.
+    /// manifold unless --allow-open is given; the search, gripper and ranking options apply to
+    /// meshes as to polygons.
     Plan(PlanArgs),
     /// Plan a built-in non-convex object with a hole, print the table and write demo.svg.
     Demo(DemoArgs),
