@@ -19,7 +19,7 @@ pub(crate) mod spatial;
 use std::fmt::Display;
 use std::time::Duration;
 
-use fcgrasp::{GraspKind, GraspQuality};
+use fcgrasp::GraspQuality;
 use serde::Serialize;
 
 pub use planar::plan_json;
@@ -71,30 +71,31 @@ impl From<&GraspQuality> for QualityJson {
     }
 }
 
-/// What the grasp documents of both dimensions take from a library grasp.
-pub(crate) struct GraspParts<'a, O, C> {
-    pub kind: GraspKind,
-    pub widths: [f64; 2],
-    pub quality: &'a GraspQuality,
-    pub unique: bool,
-    pub obstacle: Option<O>,
-    pub contacts: [C; 2],
-}
-
-impl<O, C> From<GraspParts<'_, O, C>> for GraspJson<O, C> {
-    fn from(g: GraspParts<'_, O, C>) -> GraspJson<O, C> {
-        GraspJson {
-            kind: g.kind.as_str(),
-            min_width: g.widths[0],
-            max_width: g.widths[1],
-            quality: QualityJson::from(g.quality),
-            unique: g.unique,
-            reachable: g.obstacle.is_none(),
-            obstacle: g.obstacle,
-            contacts: g.contacts,
+/// `impl From<&fcgrasp::$dim::Grasp> for GraspJson<$obstacle, $contact>`: the grasps of both
+/// dimensions have the same fields and methods, of different types.
+macro_rules! grasp_json_from {
+    ($dim:ident, $obstacle:ty, $contact:ty) => {
+        impl From<&fcgrasp::$dim::Grasp> for $crate::GraspJson<$obstacle, $contact> {
+            fn from(g: &fcgrasp::$dim::Grasp) -> Self {
+                let obstacle = match &g.reach {
+                    fcgrasp::$dim::Reach::Reachable => None,
+                    fcgrasp::$dim::Reach::Blocked(o) => Some(<$obstacle>::from(o)),
+                };
+                $crate::GraspJson {
+                    kind: g.kind.as_str(),
+                    min_width: g.min_width(),
+                    max_width: g.max_width(),
+                    quality: $crate::QualityJson::from(&g.quality),
+                    unique: g.unique,
+                    reachable: obstacle.is_none(),
+                    obstacle,
+                    contacts: g.contacts.each_ref().map(<$contact>::from),
+                }
+            }
         }
-    }
+    };
 }
+pub(crate) use grasp_json_from;
 
 /// A plan document from its grasps, stats and notes.
 pub(crate) fn document<G, S>(grasps: Vec<G>, stats: S, notes: &[impl Display]) -> PlanJson<G, S> {

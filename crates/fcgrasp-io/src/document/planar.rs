@@ -44,11 +44,11 @@
 //! narrower but differently placed pair is not searched, and an edge pair whose centre grasp
 //! violates a limit is dropped; see `fcgrasp::planar::aperture`).
 
-use fcgrasp::planar::{ContactRegion, Grasp, Obstacle, Plan, PolygonNote, Reach};
+use fcgrasp::planar::{ContactRegion, Obstacle, Plan, PolygonNote};
 use fcgrasp::DVec2;
 use serde::Serialize;
 
-use super::{document, millis, GraspJson, GraspParts, PlanJson};
+use super::{document, grasp_json_from, millis, GraspJson, PlanJson};
 
 /// The document of a polygon's plan.
 pub type PolygonPlanJson = PlanJson<PolygonGraspJson, StatsJson>;
@@ -109,21 +109,7 @@ impl From<&ContactRegion> for ContactJson {
     }
 }
 
-impl From<&Grasp> for PolygonGraspJson {
-    fn from(g: &Grasp) -> PolygonGraspJson {
-        GraspJson::from(GraspParts {
-            kind: g.kind,
-            widths: [g.min_width(), g.max_width()],
-            quality: &g.quality,
-            unique: g.unique,
-            obstacle: match &g.reach {
-                Reach::Reachable => None,
-                Reach::Blocked(o) => Some(ObstacleJson::from(o)),
-            },
-            contacts: g.contacts.each_ref().map(ContactJson::from),
-        })
-    }
-}
+grasp_json_from!(planar, ObstacleJson, ContactJson);
 
 /// The JSON document of a polygon's plan, with the polygon's notes.
 pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
@@ -140,7 +126,7 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::planar::{plan, PlanOptions, Polygon};
+    use fcgrasp::planar::{plan, PlanOptions, Polygon, Reach};
 
     fn square_plan() -> Plan {
         let square =

@@ -45,11 +45,11 @@
 //! `--min-aperture` the regions are shrunk about their centres so that every contact pair is
 //! within the limits (conservative, see `fcgrasp::aperture`).
 
-use fcgrasp::spatial::{ContactRegion, Grasp, MeshNote, Obstacle, Plan, Reach};
+use fcgrasp::spatial::{ContactRegion, MeshNote, Obstacle, Plan};
 use glam::DVec3;
 use serde::Serialize;
 
-use super::{document, millis, GraspJson, GraspParts, PlanJson};
+use super::{document, grasp_json_from, millis, GraspJson, PlanJson};
 
 /// The document of a mesh's plan.
 pub type MeshPlanJson = PlanJson<MeshGraspJson, MeshStatsJson>;
@@ -115,21 +115,7 @@ impl From<&ContactRegion> for MeshContactJson {
     }
 }
 
-impl From<&Grasp> for MeshGraspJson {
-    fn from(g: &Grasp) -> MeshGraspJson {
-        GraspJson::from(GraspParts {
-            kind: g.kind,
-            widths: [g.min_width(), g.max_width()],
-            quality: &g.quality,
-            unique: g.unique,
-            obstacle: match &g.reach {
-                Reach::Reachable => None,
-                Reach::Blocked(o) => Some(MeshObstacleJson::from(o)),
-            },
-            contacts: g.contacts.each_ref().map(MeshContactJson::from),
-        })
-    }
-}
+grasp_json_from!(spatial, MeshObstacleJson, MeshContactJson);
 
 /// The JSON document of a mesh's plan; `triangles` is the mesh's triangle count, `notes` the
 /// mesh's notes.
