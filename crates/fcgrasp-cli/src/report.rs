@@ -203,7 +203,8 @@ impl Report<'_> {
 }
 
 /// The last line of the key to both tables.
-const AT_THE_POINTS: &str = "At the points: aperture = finger opening, μ req = least friction that holds, \
+const AT_THE_POINTS: &str =
+    "At the points: aperture = finger opening, μ req = least friction that holds, \
      ε = Ferrari-Canny quality{} (larger is better), offset = centroid to grasp axis, \
      reach = whether the fingers get there without hitting the object.";
 
@@ -441,7 +442,11 @@ mod tests {
     #[test]
     fn alignment() {
         let cells = |c: &[&str]| c.iter().map(|s| s.to_string()).collect::<Vec<_>>();
-        let row = align_row(&cells(&["1", "squeeze", "2.5"]), &[3, 8, 4], &[false, true, false]);
+        let row = align_row(
+            &cells(&["1", "squeeze", "2.5"]),
+            &[3, 8, 4],
+            &[false, true, false],
+        );
         assert_eq!(row, "  1  squeeze    2.5");
         assert_eq!(align_row(&cells(&["a", ""]), &[2, 3], &[true, true]), "a");
     }
@@ -556,7 +561,13 @@ mod tests {
     #[test]
     fn text_table_has_two_rows_and_a_line_per_grasp() {
         let plan = cube_plan();
-        let text = mesh_plan_text("cube.obj", &plan, 3f64.sqrt(), 12, &spatial::PlanOptions::default());
+        let text = mesh_plan_text(
+            "cube.obj",
+            &plan,
+            3f64.sqrt(),
+            12,
+            &spatial::PlanOptions::default(),
+        );
         assert!(
             text.starts_with("cube.obj: 3 force-closure grasps, best first by region widths\n"),
             "{text}"

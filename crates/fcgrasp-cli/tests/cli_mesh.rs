@@ -1234,7 +1234,10 @@ fn tolerances_follow_the_mesh_scale() {
 /// The mesh of a prism over a simple counter-clockwise ring (ear-clipped caps), from the
 /// library's shape builders.
 fn extruded(ring: &[[f64; 2]], h: f64) -> Mesh {
-    let ring: Vec<fcgrasp::DVec2> = ring.iter().map(|p| fcgrasp::DVec2::new(p[0], p[1])).collect();
+    let ring: Vec<fcgrasp::DVec2> = ring
+        .iter()
+        .map(|p| fcgrasp::DVec2::new(p[0], p[1]))
+        .collect();
     let (p, t) = fcgrasp::spatial::shapes::extrude(&ring, h);
     Mesh {
         positions: p.iter().map(|v| [v.x, v.y, v.z]).collect(),

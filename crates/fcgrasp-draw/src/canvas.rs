@@ -148,7 +148,13 @@ pub(crate) fn open_svg(s: &mut String, width: f64, height: f64, title: &str) {
 /// The approach of a finger from `a` to `b` (picture units): a translucent band of the finger's
 /// width `2 r_px` (when at least a unit wide) and a dotted line along the centre, with the
 /// opacities `[band, centre]`.
-pub(crate) fn approach(s: &mut String, (a, b): (DVec2, DVec2), col: &str, r_px: f64, opacity: [&str; 2]) {
+pub(crate) fn approach(
+    s: &mut String,
+    (a, b): (DVec2, DVec2),
+    col: &str,
+    r_px: f64,
+    opacity: [&str; 2],
+) {
     if r_px >= 1.0 {
         let _ = writeln!(
             s,

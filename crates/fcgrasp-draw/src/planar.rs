@@ -174,7 +174,8 @@ pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> Stri
     let centres = grasps
         .iter()
         .flat_map(|g| finger_centres(polygon, g, radius).into_iter().flatten());
-    let bounds = Bounds::of(polygon.rings()[0].points().iter().copied()).with_disks(centres, radius);
+    let bounds =
+        Bounds::of(polygon.rings()[0].points().iter().copied()).with_disks(centres, radius);
     // A margin in picture units leaves room for the arrows and labels outside the object.
     let view = Frame::fit(bounds.lo, bounds.hi, DRAW_MAX, MARGIN_PX);
     let scale = view.scale;
@@ -746,7 +747,10 @@ fn write_legend(
         let y = lg.y;
         let (a, b) = (DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0));
         let symbol = match symbol {
-            "region" => format!(r##"<line {} stroke="{BEST}" stroke-width="8"/>"##, ends(a, b)),
+            "region" => format!(
+                r##"<line {} stroke="{BEST}" stroke-width="8"/>"##,
+                ends(a, b)
+            ),
             "finger" => format!(
                 r##"<line {} stroke="#111" stroke-width="2.6"/><polygon points="{} {} {}" fill="#111"/>"##,
                 ends(a, b - DVec2::new(8.0, 0.0)),
@@ -758,7 +762,10 @@ fn write_legend(
                 r##"<polygon points="{}" fill="{BEST}" fill-opacity="0.32" stroke="{BEST}" stroke-width="1"/>"##,
                 wedge(DVec2::new(x0 + 2.0, y - 5.0), DVec2::X, 0.45, 22.0)
             ),
-            "axis" => format!(r##"<line {} stroke="{BEST}" stroke-width="2.2"/>"##, ends(a, b)),
+            "axis" => format!(
+                r##"<line {} stroke="{BEST}" stroke-width="2.2"/>"##,
+                ends(a, b)
+            ),
             "ggc" => format!(
                 r##"<polygon points="{} {} {} {} {} {}" fill="{BEST}" fill-opacity="0.12" stroke="{BEST}" stroke-opacity="0.55" stroke-dasharray="4 3"/>"##,
                 pt(DVec2::new(x0, y - 12.0)),
@@ -977,5 +984,4 @@ mod tests {
         assert!(svg.contains("no force-closure grasp exists"));
         assert!(!svg.contains("class=\"region\""));
     }
-
 }

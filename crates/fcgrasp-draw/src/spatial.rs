@@ -388,7 +388,11 @@ fn write_fingers(
             frame.px(view.project(sweep.from)),
             frame.px(view.project(sweep.to)),
         );
-        let opacity = if best { ["0.16", "0.9"] } else { ["0.09", "0.6"] };
+        let opacity = if best {
+            ["0.16", "0.9"]
+        } else {
+            ["0.09", "0.6"]
+        };
         approach(s, ends, col, r_px, opacity);
     }
     if r_px < 1.0 {
@@ -549,7 +553,13 @@ fn write_grasp(
             f(c.y),
             if hidden_point[k] { "0.5" } else { "1" }
         );
-        rank_number(s, c + normal_px * 16.0, if best { 16 } else { 13 }, col, rank);
+        rank_number(
+            s,
+            c + normal_px * 16.0,
+            if best { 16 } else { 13 },
+            col,
+            rank,
+        );
     }
     let _ = writeln!(s, "</g>");
 }
@@ -686,15 +696,20 @@ fn write_legend(
     ];
     if grasps.iter().any(|g| !g.reach.is_reachable()) {
         key.push((
-            r##"<line {ends} stroke="{UNREACHABLE}" stroke-width="5" stroke-dasharray="5 4"/>"##.to_string(),
-            "grey, dashed: the fingers cannot reach it (a red ✗ where they hit the mesh)".to_string(),
+            r##"<line {ends} stroke="{UNREACHABLE}" stroke-width="5" stroke-dasharray="5 4"/>"##
+                .to_string(),
+            "grey, dashed: the fingers cannot reach it (a red ✗ where they hit the mesh)"
+                .to_string(),
             true,
         ));
     }
     for (symbol, body, wrapped) in key {
         let y = lg.y;
         let symbol = symbol
-            .replace("{ends}", &ends(DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0)))
+            .replace(
+                "{ends}",
+                &ends(DVec2::new(x0, y - 5.0), DVec2::new(x0 + 22.0, y - 5.0)),
+            )
             .replace("{UNREACHABLE}", UNREACHABLE)
             .replace("{c}", key_col)
             .replace("{x0}", &f(x0))

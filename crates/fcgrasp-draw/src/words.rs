@@ -59,7 +59,6 @@ pub fn finger_name(finger: usize) -> &'static str {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,6 +76,9 @@ mod tests {
             gripper_summary(&g).as_deref(),
             Some("finger radius 0.25, aperture 0.5 to 5")
         );
-        assert_eq!(no_grasp_within(&g, false), format!("{NO_GRASP} within the gripper's limits"));
+        assert_eq!(
+            no_grasp_within(&g, false),
+            format!("{NO_GRASP} within the gripper's limits")
+        );
     }
 }

@@ -94,7 +94,11 @@ pub fn describe_gripper_error(err: &GripperError, name: impl Fn(usize) -> String
     match *err {
         GripperError::Invalid { field, value } => {
             let k = field_index(field);
-            format!("{} {} must be finite and non-negative", name(k), fmt_num(value))
+            format!(
+                "{} {} must be finite and non-negative",
+                name(k),
+                fmt_num(value)
+            )
         }
         GripperError::EmptyApertureRange { min, max } => format!(
             "{} {} exceeds {} {} (the aperture range is empty)",
@@ -125,10 +129,12 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
         };
         let number = match v {
             Value::Null => None,
-            other => Some(as_number(other).ok_or_else(|| GripperFileError::NotANumber {
-                field: GRIPPER_FIELDS[k],
-                found: describe(other),
-            })?),
+            other => Some(
+                as_number(other).ok_or_else(|| GripperFileError::NotANumber {
+                    field: GRIPPER_FIELDS[k],
+                    found: describe(other),
+                })?,
+            ),
         };
         limits.set(k, number);
     }

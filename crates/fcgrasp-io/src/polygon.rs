@@ -61,7 +61,9 @@ pub enum PolygonFileError {
     },
     #[error("\"friction\": expected {FRICTION_FORMS}, found {found}")]
     Friction { found: String },
-    #[error("\"friction\": the per-edge form needs \"outer\": [μ per edge] (expected {FRICTION_FORMS})")]
+    #[error(
+        "\"friction\": the per-edge form needs \"outer\": [μ per edge] (expected {FRICTION_FORMS})"
+    )]
     FrictionWithoutOuter,
     #[error("\"friction\".\"holes\": expected a list with one list of μ per hole, found {found}")]
     FrictionHoles { found: String },

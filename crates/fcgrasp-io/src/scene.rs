@@ -6,10 +6,7 @@ use fcgrasp::spatial::Scene;
 
 /// Writes a coloured scene (see [`fcgrasp::spatial::scene`]) as ASCII PLY with per-vertex
 /// colours, which MeshLab, Blender and CloudCompare display directly.
-pub fn write_scene_ply(
-    out: &mut impl Write,
-    scene: &Scene,
-) -> std::io::Result<()> {
+pub fn write_scene_ply(out: &mut impl Write, scene: &Scene) -> std::io::Result<()> {
     writeln!(
         out,
         "ply\nformat ascii 1.0\ncomment fcgrasp: mesh with grasps marked"
@@ -36,4 +33,3 @@ pub fn write_scene_ply(
     }
     Ok(())
 }
-

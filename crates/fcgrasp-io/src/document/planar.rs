@@ -120,7 +120,11 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
     };
-    document(plan.grasps.iter().map(GraspJson::from).collect(), stats, notes)
+    document(
+        plan.grasps.iter().map(GraspJson::from).collect(),
+        stats,
+        notes,
+    )
 }
 
 #[cfg(test)]

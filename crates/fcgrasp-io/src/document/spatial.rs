@@ -130,13 +130,19 @@ pub fn mesh_plan_json(plan: &Plan, triangles: usize, notes: &[MeshNote]) -> Mesh
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
     };
-    document(plan.grasps.iter().map(GraspJson::from).collect(), stats, notes)
+    document(
+        plan.grasps.iter().map(GraspJson::from).collect(),
+        stats,
+        notes,
+    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fcgrasp::spatial::{plan, shapes, FaceOptions, FaceSet, MeshOptions, PlanOptions, TriangleMesh};
+    use fcgrasp::spatial::{
+        plan, shapes, FaceOptions, FaceSet, MeshOptions, PlanOptions, TriangleMesh,
+    };
 
     fn cube_plan() -> Plan {
         let (p, t) = shapes::cuboid(DVec3::ONE);
@@ -188,5 +194,4 @@ mod tests {
             "shell 0: triangles faced inward (negative signed volume); flipped outward"
         );
     }
-
 }

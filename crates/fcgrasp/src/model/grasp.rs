@@ -81,7 +81,10 @@ mod tests {
         for (b, g) in back.iter().zip(&grasps) {
             assert_eq!((b.kind, b.unique, b.reach), (g.kind, g.unique, g.reach));
             for (x, y) in b.contacts.iter().zip(&g.contacts) {
-                assert_eq!((x.ring, x.edge, x.input_edge), (y.ring, y.edge, y.input_edge));
+                assert_eq!(
+                    (x.ring, x.edge, x.input_edge),
+                    (y.ring, y.edge, y.input_edge)
+                );
                 assert!(x.start.distance(y.start) + x.end.distance(y.end) < 1e-15);
             }
             assert!((b.quality.epsilon - g.quality.epsilon).abs() < 1e-15);
