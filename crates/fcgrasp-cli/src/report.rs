@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use fcgrasp::{planar, spatial};
-use fcgrasp::{DVec2, DVec3, GraspKind, GraspQuality, Gripper, Ranking};
+use fcgrasp::{DVec2, DVec3, Grasp, GraspQuality, Gripper, Ranking, Reach, Region};
 use fcgrasp_draw::{finger_name, gripper_summary, no_grasp_within, ranking_name};
 use fcgrasp_io::fmt_num;
 
@@ -113,23 +113,45 @@ fn reach_text(obstacle: Option<String>) -> String {
     }
 }
 
-/// The first five cells of a grasp's first row (rank, kind, widths, unique); its second row
-/// leaves them empty.
-fn grasp_cells(rank: usize, kind: GraspKind, widths: [f64; 2], unique: bool) -> Vec<String> {
-    vec![
-        (rank + 1).to_string(),
-        kind.to_string(),
-        fmt_num(widths[0]),
-        fmt_num(widths[1]),
-        if unique { "yes" } else { "no" }.to_string(),
-    ]
+/// The two table rows of each grasp: rank, kind, widths and uniqueness, then the cells of its
+/// first contact; blanks, then the cells of its second contact.
+fn grasp_rows<R: Region>(
+    grasps: &[Grasp<R>],
+    contact_cells: impl Fn(&R) -> Vec<String>,
+) -> Vec<[Vec<String>; 2]> {
+    grasps
+        .iter()
+        .enumerate()
+        .map(|(rank, g)| {
+            let first = vec![
+                (rank + 1).to_string(),
+                g.kind.to_string(),
+                fmt_num(g.min_width()),
+                fmt_num(g.max_width()),
+                if g.unique { "yes" } else { "no" }.to_string(),
+            ];
+            let blank = vec![String::new(); first.len()];
+            let [c0, c1] = g.contacts.each_ref().map(&contact_cells);
+            [[first, c0].concat(), [blank, c1].concat()]
+        })
+        .collect()
 }
 
-/// The two rows of a grasp: its cells, then the cells of each contact.
-fn grasp_rows(first: Vec<String>, contacts: [Vec<String>; 2]) -> [Vec<String>; 2] {
-    let [c0, c1] = contacts;
-    let blank = vec![String::new(); first.len()];
-    [[first, c0].concat(), [blank, c1].concat()]
+/// Each grasp's quality measures and its reach column, the obstacle worded by `obstacle`.
+fn grasp_quality<R: Region>(
+    grasps: &[Grasp<R>],
+    obstacle: impl Fn(&R::Obstacle) -> String,
+) -> Vec<(GraspQuality, String)> {
+    grasps
+        .iter()
+        .map(|g| {
+            let blocked = match &g.reach {
+                Reach::Reachable => None,
+                Reach::Blocked(o) => Some(obstacle(o)),
+            };
+            (g.quality, reach_text(blocked))
+        })
+        .collect()
 }
 
 /// What the reports of polygons and meshes have in common.
@@ -263,39 +285,18 @@ pub fn plan_text(
         left: &[
             false, true, false, false, true, false, false, true, true, true, false, false,
         ],
-        rows: plan
-            .grasps
-            .iter()
-            .enumerate()
-            .map(|(rank, g)| {
-                let first = grasp_cells(rank, g.kind, [g.min_width(), g.max_width()], g.unique);
-                grasp_rows(
-                    first,
-                    g.contacts.each_ref().map(|c| {
-                        vec![
-                            c.ring.to_string(),
-                            c.input_edge.to_string(),
-                            point2(c.start, scale),
-                            point2(c.end, scale),
-                            point2(c.midpoint(), scale),
-                            fmt_num(c.width()),
-                            fmt_num(c.friction),
-                        ]
-                    }),
-                )
-            })
-            .collect(),
-        quality: plan
-            .grasps
-            .iter()
-            .map(|g| {
-                let blocked = match &g.reach {
-                    planar::Reach::Reachable => None,
-                    planar::Reach::Blocked(o) => Some(obstacle_text(o, scale)),
-                };
-                (g.quality, reach_text(blocked))
-            })
-            .collect(),
+        rows: grasp_rows(&plan.grasps, |c| {
+            vec![
+                c.ring.to_string(),
+                c.input_edge.to_string(),
+                point2(c.start, scale),
+                point2(c.end, scale),
+                point2(c.midpoint(), scale),
+                fmt_num(c.width()),
+                fmt_num(c.friction),
+            ]
+        }),
+        quality: grasp_quality(&plan.grasps, |o| obstacle_text(o, scale)),
         extra: vec![None; plan.grasps.len()],
         key: [
             "Each fingertip may be placed anywhere in its region (ring 0 = outer boundary, ring r = hole r-1; \
@@ -349,41 +350,20 @@ pub fn mesh_plan_text(
         left: &[
             false, true, false, false, true, false, false, true, true, true, true, false, false,
         ],
-        rows: plan
-            .grasps
-            .iter()
-            .enumerate()
-            .map(|(rank, g)| {
-                let first = grasp_cells(rank, g.kind, [g.min_width(), g.max_width()], g.unique);
-                grasp_rows(
-                    first,
-                    g.contacts.each_ref().map(|c| {
-                        vec![
-                            c.shell.to_string(),
-                            c.face.to_string(),
-                            point3(c.region[0], scale),
-                            point3(c.region[1], scale),
-                            point3(c.point(), scale),
-                            // A unit vector: its own scale.
-                            point3(c.normal, 1.0),
-                            fmt_num(c.width()),
-                            fmt_num(c.friction),
-                        ]
-                    }),
-                )
-            })
-            .collect(),
-        quality: plan
-            .grasps
-            .iter()
-            .map(|g| {
-                let blocked = match &g.reach {
-                    spatial::Reach::Reachable => None,
-                    spatial::Reach::Blocked(o) => Some(mesh_obstacle_text(o, scale)),
-                };
-                (g.quality, reach_text(blocked))
-            })
-            .collect(),
+        rows: grasp_rows(&plan.grasps, |c| {
+            vec![
+                c.shell.to_string(),
+                c.face.to_string(),
+                point3(c.start, scale),
+                point3(c.end, scale),
+                point3(c.midpoint(), scale),
+                // A unit vector: its own scale.
+                point3(c.normal, 1.0),
+                fmt_num(c.width()),
+                fmt_num(c.friction),
+            ]
+        }),
+        quality: grasp_quality(&plan.grasps, |o| mesh_obstacle_text(o, scale)),
         extra: plan
             .grasps
             .iter()

@@ -240,7 +240,7 @@ pub fn render_mesh(
         .map(|g| {
             g.contacts
                 .clone()
-                .map(|c| cone_outline(&view, c.point(), c.normal, mu, cone_h))
+                .map(|c| cone_outline(&view, c.midpoint(), c.normal, mu, cone_h))
         })
         .collect();
     let radius = options.search.gripper.finger_radius;
@@ -518,7 +518,7 @@ fn write_grasp(
         segment(
             s,
             "region",
-            (c.region[0], c.region[1]),
+            (c.start, c.end),
             (region_w, region_w * 0.55),
             away,
         );

@@ -19,7 +19,7 @@ pub(crate) mod spatial;
 use std::fmt::Display;
 use std::time::Duration;
 
-use fcgrasp::GraspQuality;
+use fcgrasp::{Grasp, GraspQuality, Reach, Region};
 use serde::Serialize;
 
 pub use planar::plan_json;
@@ -71,31 +71,31 @@ impl From<&GraspQuality> for QualityJson {
     }
 }
 
-/// `impl From<&fcgrasp::$dim::Grasp> for GraspJson<$obstacle, $contact>`: the grasps of both
-/// dimensions have the same fields and methods, of different types.
-macro_rules! grasp_json_from {
-    ($dim:ident, $obstacle:ty, $contact:ty) => {
-        impl From<&fcgrasp::$dim::Grasp> for $crate::GraspJson<$obstacle, $contact> {
-            fn from(g: &fcgrasp::$dim::Grasp) -> Self {
-                let obstacle = match &g.reach {
-                    fcgrasp::$dim::Reach::Reachable => None,
-                    fcgrasp::$dim::Reach::Blocked(o) => Some(<$obstacle>::from(o)),
-                };
-                $crate::GraspJson {
-                    kind: g.kind.as_str(),
-                    min_width: g.min_width(),
-                    max_width: g.max_width(),
-                    quality: $crate::QualityJson::from(&g.quality),
-                    unique: g.unique,
-                    reachable: obstacle.is_none(),
-                    obstacle,
-                    contacts: g.contacts.each_ref().map(<$contact>::from),
-                }
-            }
+impl<'a, R, O, C> From<&'a Grasp<R>> for GraspJson<O, C>
+where
+    R: Region,
+    O: From<&'a R::Obstacle>,
+    C: From<&'a R>,
+{
+    /// The document of a grasp of either dimension, from the documents of its obstacle and its
+    /// contacts.
+    fn from(g: &'a Grasp<R>) -> Self {
+        let obstacle = match &g.reach {
+            Reach::Reachable => None,
+            Reach::Blocked(o) => Some(O::from(o)),
+        };
+        GraspJson {
+            kind: g.kind.as_str(),
+            min_width: g.min_width(),
+            max_width: g.max_width(),
+            quality: QualityJson::from(&g.quality),
+            unique: g.unique,
+            reachable: obstacle.is_none(),
+            obstacle,
+            contacts: g.contacts.each_ref().map(C::from),
         }
-    };
+    }
 }
-pub(crate) use grasp_json_from;
 
 /// A plan document from its grasps, stats and notes.
 pub(crate) fn document<G, S>(grasps: Vec<G>, stats: S, notes: &[impl Display]) -> PlanJson<G, S> {

@@ -10,39 +10,23 @@ use std::time::{Duration, Instant};
 use fcgrasp::spatial::quality::{epsilon_soft, SoftContact};
 use glam::DVec3;
 
-/// A small deterministic generator (xorshift64*), so that every run times the same pairs.
-struct Xorshift(u64);
-
-impl Xorshift {
-    fn unit(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn dir(&mut self) -> DVec3 {
-        loop {
-            let v = DVec3::new(self.unit(), self.unit(), self.unit()) * 2.0 - 1.0;
-            if let Some(u) = v.try_normalize() {
-                return u;
-            }
-        }
-    }
-}
+/// The project's deterministic test generator, so that every run times the same pairs.
+#[path = "../src/test_rng.rs"]
+mod test_rng;
+use test_rng::Rng;
 
 fn main() {
-    let mut rng = Xorshift(0x1234_5678_9abc_def1);
+    let mut rng = Rng(0x1234_5678_9abc_def1);
     // Squeeze pairs whose inward normals lie within a third of their friction cone of the axis:
     // force-closure, so that ε is positive and the full facet enumeration runs.
     let pairs: Vec<(SoftContact, SoftContact, DVec3)> = (0..200)
         .map(|_| {
-            let p = rng.dir() * 2.0;
-            let axis = rng.dir();
+            let p = rng.dir3() * 2.0;
+            let axis = rng.dir3();
             let q = p + axis * (0.3 + 2.7 * rng.unit());
             let mu = 0.15 + rng.unit();
             let tilt =
-                |rng: &mut Xorshift, v: DVec3| (v + 0.3 * mu * rng.dir().cross(v)).normalize();
+                |rng: &mut Rng, v: DVec3| (v + 0.3 * mu * rng.dir3().cross(v)).normalize();
             let contact = |point, inward: DVec3| SoftContact {
                 point,
                 normal: -inward,
@@ -50,7 +34,7 @@ fn main() {
                 torsion: 0.1,
             };
             let (na, nb) = (tilt(&mut rng, axis), tilt(&mut rng, -axis));
-            let centroid = (p + q) / 2.0 + rng.dir() * 0.3;
+            let centroid = (p + q) / 2.0 + rng.dir3() * 0.3;
             (contact(p, na), contact(q, nb), centroid)
         })
         .collect();

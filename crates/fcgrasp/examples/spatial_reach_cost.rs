@@ -82,7 +82,8 @@ fn run(noise: f64, jitter: f64) {
         face: 0,
         piece: 0,
         triangles: vec![],
-        region: [p, p + DVec3::new(0.0, 0.01, 0.0)],
+        start: p,
+        end: p + DVec3::new(0.0, 0.01, 0.0),
         normal: -p.normalize(),
         friction: 0.5,
     };

@@ -38,8 +38,8 @@ fn assert_holds_densely(g: &Grasp, n: usize) {
     };
     for i in 0..=n {
         for j in 0..=n {
-            let p = a.region[0].lerp(a.region[1], i as f64 / n as f64);
-            let q = b.region[0].lerp(b.region[1], j as f64 / n as f64);
+            let p = a.start.lerp(a.end, i as f64 / n as f64);
+            let q = b.start.lerp(b.end, j as f64 / n as f64);
             let w = sign * (q - p);
             let ang_a = (w.dot(-a.normal) / w.length()).clamp(-1.0, 1.0).acos();
             let ang_b = ((-w).dot(-b.normal) / w.length()).clamp(-1.0, 1.0).acos();
@@ -93,7 +93,7 @@ fn unit_cube_gives_mu_along_the_diagonal() {
             let [a, b] = &g.contacts;
             assert!((a.normal + b.normal).length() < 1e-12, "opposite faces");
             // Along a diagonal of the face: the region direction has two equal components.
-            let d = (a.region[1] - a.region[0]).normalize();
+            let d = (a.end - a.start).normalize();
             let tangential: Vec<f64> = [d.x, d.y, d.z]
                 .into_iter()
                 .filter(|c| c.abs() > 1e-9)

@@ -29,15 +29,15 @@ fn assert_every_pair_within(g: &Grasp, min: f64, max: f64, n: usize) {
     for i in 0..=n {
         for j in 0..=n {
             let t = |k: usize| (k as f64 / n as f64).clamp(1e-6, 1.0 - 1e-6);
-            let p = a.region[0].lerp(a.region[1], t(i));
-            let q = b.region[0].lerp(b.region[1], t(j));
+            let p = a.start.lerp(a.end, t(i));
+            let q = b.start.lerp(b.end, t(j));
             assert!(
                 is_force_closure(g.kind, p, a.normal, a.friction, q, b.normal, b.friction),
                 "pair ({i}, {j}) of {g:?}"
             );
             let (p, q) = (
-                a.region[0].lerp(a.region[1], i as f64 / n as f64),
-                b.region[0].lerp(b.region[1], j as f64 / n as f64),
+                a.start.lerp(a.end, i as f64 / n as f64),
+                b.start.lerp(b.end, j as f64 / n as f64),
             );
             let d = p.distance(q);
             assert!(
@@ -283,7 +283,7 @@ fn no_grasp_is_reported_twice() {
                     let same_faces = (0..2).all(|k| g.contacts[k].face == h.contacts[k].face);
                     let same_regions = (0..2).all(|k| {
                         (0..2).all(|e| {
-                            g.contacts[k].region[e].distance(h.contacts[k].region[e]) < 1e-9
+                            g.contacts[k].ends()[e].distance(h.contacts[k].ends()[e]) < 1e-9
                         })
                     });
                     assert!(

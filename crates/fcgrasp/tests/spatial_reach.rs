@@ -149,7 +149,7 @@ enum CFace {
 }
 
 fn c_face(c: &ContactRegion, h: f64) -> CFace {
-    let p = c.point();
+    let p = c.midpoint();
     let near = |a: f64, b: f64| (a - b).abs() < 1e-9;
     if (near(c.normal.y.abs(), 1.0) && (near(p.y, 1.0) || near(p.y, 2.0))) && p.x > 1.0 {
         CFace::SlotWall
@@ -191,7 +191,7 @@ fn c_prism_slot_grasps_need_a_finger_that_fits() {
                 // Closing across the slot from outside passes through the opposite arm.
                 slot_squeeze += 1;
                 let k = if faces[0] == CFace::SlotWall { 0 } else { 1 };
-                let wall_y = g.contacts[k].point().y;
+                let wall_y = g.contacts[k].midpoint().y;
                 for r in [0.0, 0.1, 0.3, 0.6] {
                     let Reach::Blocked(o) = reach(&obstacles, r, g) else {
                         panic!("r = {r}: squeeze across the slot reached {g:?}")
@@ -275,7 +275,7 @@ fn u_slot_expand_grasps_fit_fingers_narrower_than_the_slot() {
             .filter(|g| {
                 g.kind == GraspKind::Expand
                     && g.contacts.iter().all(|c| {
-                        let x = c.point().x;
+                        let x = c.midpoint().x;
                         c.normal.x.abs() > 0.999
                             && ((x - 1.0).abs() < 1e-9 || (x - 1.0 - w).abs() < 1e-9)
                     })
@@ -287,7 +287,7 @@ fn u_slot_expand_grasps_fit_fingers_narrower_than_the_slot() {
             let floor = g
                 .contacts
                 .iter()
-                .flat_map(|c| c.region)
+                .flat_map(|c| c.ends())
                 .map(|p| p.y - 1.0)
                 .fold(f64::INFINITY, f64::min);
             assert!(floor > 0.6 * w, "w = {w}: {g:?}");
@@ -337,12 +337,14 @@ fn cube_is_reachable_from_outside_also_at_a_corner() {
         face: 0,
         piece: 0,
         triangles: vec![0, 1],
-        region: [DVec3::ZERO, DVec3::new(0.5, 0.5, 0.0)],
+        start: DVec3::ZERO,
+        end: DVec3::new(0.5, 0.5, 0.0),
         normal: DVec3::NEG_Z,
         friction: 0.5,
     };
     let top = ContactRegion {
-        region: [DVec3::new(0.5, 0.5, 1.0), DVec3::ONE],
+        start: DVec3::new(0.5, 0.5, 1.0),
+        end: DVec3::ONE,
         normal: DVec3::Z,
         triangles: vec![2, 3],
         ..bottom.clone()
@@ -539,7 +541,10 @@ fn other_shells_are_obstacles_too() {
                 Reach::Blocked(o) => {
                     assert!(across_x, "r = {r}: {g:?} blocked by {o:?}");
                     assert!(o.triangle >= 12, "blocked by cube B, not {o:?}");
-                    assert!(g.contacts[o.finger].point().x > 0.5, "the finger on x = 1");
+                    assert!(
+                        g.contacts[o.finger].midpoint().x > 0.5,
+                        "the finger on x = 1"
+                    );
                 }
                 Reach::Reachable => assert!(!across_x, "r = {r}: {g:?} reached through B"),
             }

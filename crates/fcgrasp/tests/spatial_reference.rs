@@ -96,8 +96,8 @@ fn check_no_feasible_pair_is_missed(name: &str, faces: &FaceSet, margin: f64) ->
                         g.kind == kind
                             && g.contacts[0].face == pa.face
                             && g.contacts[1].face == pb.face
-                            && in_ball(a, g.contacts[0].point())
-                            && in_ball(b, g.contacts[1].point())
+                            && in_ball(a, g.contacts[0].midpoint())
+                            && in_ball(b, g.contacts[1].midpoint())
                     });
                     if !found.contains(&(a, b, kind)) && !covered {
                         missed += 1;

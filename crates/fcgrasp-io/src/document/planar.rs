@@ -48,7 +48,7 @@ use fcgrasp::planar::{ContactRegion, Obstacle, Plan, PolygonNote};
 use fcgrasp::DVec2;
 use serde::Serialize;
 
-use super::{document, grasp_json_from, millis, GraspJson, PlanJson};
+use super::{document, millis, GraspJson, PlanJson};
 
 /// The document of a polygon's plan.
 pub type PolygonPlanJson = PlanJson<PolygonGraspJson, StatsJson>;
@@ -101,15 +101,13 @@ impl From<&ContactRegion> for ContactJson {
         ContactJson {
             ring: c.ring,
             edge: c.input_edge,
-            region: [xy(c.start), xy(c.end)],
+            region: c.ends().map(xy),
             point: xy(c.midpoint()),
             width: c.width(),
             friction: c.friction,
         }
     }
 }
-
-grasp_json_from!(planar, ObstacleJson, ContactJson);
 
 /// The JSON document of a polygon's plan, with the polygon's notes.
 pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {

@@ -49,7 +49,7 @@ use fcgrasp::spatial::{ContactRegion, MeshNote, Obstacle, Plan};
 use glam::DVec3;
 use serde::Serialize;
 
-use super::{document, grasp_json_from, millis, GraspJson, PlanJson};
+use super::{document, millis, GraspJson, PlanJson};
 
 /// The document of a mesh's plan.
 pub type MeshPlanJson = PlanJson<MeshGraspJson, MeshStatsJson>;
@@ -106,16 +106,14 @@ impl From<&ContactRegion> for MeshContactJson {
             shell: c.shell,
             face: c.face,
             triangles: c.triangles.clone(),
-            region: c.region.map(xyz),
-            point: xyz(c.point()),
+            region: c.ends().map(xyz),
+            point: xyz(c.midpoint()),
             normal: xyz(c.normal),
             width: c.width(),
             friction: c.friction,
         }
     }
 }
-
-grasp_json_from!(spatial, MeshObstacleJson, MeshContactJson);
 
 /// The JSON document of a mesh's plan; `triangles` is the mesh's triangle count, `notes` the
 /// mesh's notes.

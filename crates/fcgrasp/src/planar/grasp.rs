@@ -38,6 +38,11 @@ impl ContactRegion {
     pub fn midpoint(&self) -> DVec2 {
         (self.start + self.end) * 0.5
     }
+
+    /// The two end points, `[start, end]`.
+    pub fn ends(&self) -> [DVec2; 2] {
+        [self.start, self.end]
+    }
 }
 
 impl Region for ContactRegion {

@@ -17,8 +17,10 @@ pub struct ContactRegion {
     pub piece: usize,
     /// Input triangle indices of the face.
     pub triangles: Vec<usize>,
-    /// End points of the region (on the face's fitted plane).
-    pub region: [DVec3; 2],
+    /// First end point of the region (on the face's fitted plane).
+    pub start: DVec3,
+    /// Second end point of the region.
+    pub end: DVec3,
     /// Outward unit normal of the face.
     pub normal: DVec3,
     pub friction: f64,
@@ -27,12 +29,17 @@ pub struct ContactRegion {
 impl ContactRegion {
     /// Length of the region: how far the fingertip may slip.
     pub fn width(&self) -> f64 {
-        self.region[0].distance(self.region[1])
+        self.start.distance(self.end)
     }
 
-    /// Midpoint: the contact point of the grasp the regions define.
-    pub fn point(&self) -> DVec3 {
-        0.5 * (self.region[0] + self.region[1])
+    /// Centre of the region: the contact point of the grasp the regions define.
+    pub fn midpoint(&self) -> DVec3 {
+        0.5 * (self.start + self.end)
+    }
+
+    /// The two end points, `[start, end]`.
+    pub fn ends(&self) -> [DVec3; 2] {
+        [self.start, self.end]
     }
 }
 
@@ -45,7 +52,7 @@ impl Region for ContactRegion {
     }
 
     fn midpoint(&self) -> DVec3 {
-        self.point()
+        ContactRegion::midpoint(self)
     }
 }
 

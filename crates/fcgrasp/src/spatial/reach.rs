@@ -258,7 +258,7 @@ impl Obstacles {
     /// planar face; at most the face merge's tolerance (`FaceOptions::coplanar_rel`·scale).
     /// Out-of-range indices are ignored.
     pub fn face_rise(&self, contact: &ContactRegion) -> f64 {
-        let origin = contact.point();
+        let origin = contact.midpoint();
         contact
             .triangles
             .iter()
@@ -396,7 +396,7 @@ fn lifted_sweeps(
     contacts: &[ContactRegion; 2],
     lift: [f64; 2],
 ) -> Vec<Sweep> {
-    let m = [contacts[0].point(), contacts[1].point()];
+    let m = [contacts[0].midpoint(), contacts[1].midpoint()];
     let sweep = |finger: usize, c: DVec3| {
         let n = contacts[finger].normal;
         finger_sweep(
@@ -411,7 +411,7 @@ fn lifted_sweeps(
     };
     let mut out = vec![sweep(0, m[0]), sweep(1, m[1])];
     for (finger, contact) in contacts.iter().enumerate() {
-        for c in contact.region {
+        for c in contact.ends() {
             out.push(sweep(finger, c));
         }
     }
@@ -481,13 +481,14 @@ mod tests {
         }
     }
 
-    fn contact(region: [DVec3; 2], normal: DVec3) -> ContactRegion {
+    fn contact([start, end]: [DVec3; 2], normal: DVec3) -> ContactRegion {
         ContactRegion {
             shell: 0,
             face: 0,
             piece: 0,
             triangles: vec![],
-            region,
+            start,
+            end,
             normal,
             friction: 0.5,
         }

@@ -87,8 +87,8 @@ pub fn scene(mesh: &TriangleMesh, grasps: &[Grasp]) -> Scene {
         for c in &g.contacts {
             // Lift the marker off the face a little so that it shows.
             let lift = c.normal * h;
-            s.push_box(c.region[0] + lift, c.region[1] + lift, h, color);
-            s.push_octahedron(c.point(), 3.0 * h, color);
+            s.push_box(c.start + lift, c.end + lift, h, color);
+            s.push_octahedron(c.midpoint(), 3.0 * h, color);
         }
         let [p, q] = g.points();
         s.push_box(p, q, 0.5 * h, color);

@@ -576,7 +576,7 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
 
 /// The world-space contact regions of a candidate.
 fn contacts(faces: &FaceSet, c: &Candidate) -> [ContactRegion; 2] {
-    let contact = |piece: usize, region: [glam::DVec3; 2]| {
+    let contact = |piece: usize, [start, end]: [glam::DVec3; 2]| {
         let p = &faces.pieces[piece];
         let f = &faces.faces[p.face];
         ContactRegion {
@@ -584,7 +584,8 @@ fn contacts(faces: &FaceSet, c: &Candidate) -> [ContactRegion; 2] {
             face: p.face,
             piece,
             triangles: f.triangles.clone(),
-            region,
+            start,
+            end,
             normal: f.frame.normal,
             friction: f.friction,
         }

@@ -76,7 +76,7 @@ pub fn verify_grasp(faces: &FaceSet, grasp: &Grasp) -> Result<(), VerificationFa
     for (c, contact) in grasp.contacts.iter().enumerate() {
         let piece = &faces.pieces[contact.piece];
         let frame = &faces.faces[piece.face].frame;
-        for p in contact.region {
+        for p in contact.ends() {
             let off = (frame.normal.dot(p) - frame.offset()).abs();
             if off > tol || !convex_contains(&piece.outline, frame.to_plane(p), tol) {
                 return Err(VerificationFailure::OffFace { contact: c });
@@ -84,8 +84,8 @@ pub fn verify_grasp(faces: &FaceSet, grasp: &Grasp) -> Result<(), VerificationFa
         }
     }
     let [a, b] = &grasp.contacts;
-    let sa = [a.region[0], a.point(), a.region[1]];
-    let sb = [b.region[0], b.point(), b.region[1]];
+    let sa = [a.start, a.midpoint(), a.end];
+    let sb = [b.start, b.midpoint(), b.end];
     let sign = match grasp.kind {
         GraspKind::Squeeze => 1.0,
         GraspKind::Expand => -1.0,

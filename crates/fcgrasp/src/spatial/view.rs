@@ -156,7 +156,7 @@ pub fn view_mesh(mesh: &TriangleMesh, faces: &FaceSet, view: &OrthoView) -> Mesh
 pub fn view_grasp(grasp: &Grasp, view: &OrthoView) -> GraspView {
     let points = grasp.points();
     GraspView {
-        regions: [0, 1].map(|k| grasp.contacts[k].region.map(|p| view.project(p))),
+        regions: [0, 1].map(|k| grasp.contacts[k].ends().map(|p| view.project(p))),
         points: points.map(|p| view.project(p)),
         depths: points.map(|p| view.depth(p)),
     }
