@@ -97,10 +97,19 @@ where
     }
 }
 
-/// A plan document from its grasps, stats and notes.
-pub(crate) fn document<G, S>(grasps: Vec<G>, stats: S, notes: &[impl Display]) -> PlanJson<G, S> {
+/// A plan document from the grasps of either dimension, the stats and the notes.
+pub(crate) fn document<'a, R, O, C, S>(
+    grasps: &'a [Grasp<R>],
+    stats: S,
+    notes: &[impl Display],
+) -> PlanJson<GraspJson<O, C>, S>
+where
+    R: Region,
+    O: From<&'a R::Obstacle>,
+    C: From<&'a R>,
+{
     PlanJson {
-        grasps,
+        grasps: grasps.iter().map(GraspJson::from).collect(),
         stats,
         notes: notes.iter().map(ToString::to_string).collect(),
     }

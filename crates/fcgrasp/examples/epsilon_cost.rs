@@ -25,8 +25,7 @@ fn main() {
             let axis = rng.dir3();
             let q = p + axis * (0.3 + 2.7 * rng.unit());
             let mu = 0.15 + rng.unit();
-            let tilt =
-                |rng: &mut Rng, v: DVec3| (v + 0.3 * mu * rng.dir3().cross(v)).normalize();
+            let tilt = |rng: &mut Rng, v: DVec3| (v + 0.3 * mu * rng.dir3().cross(v)).normalize();
             let contact = |point, inward: DVec3| SoftContact {
                 point,
                 normal: -inward,

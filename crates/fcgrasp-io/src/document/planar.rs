@@ -118,11 +118,7 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
     };
-    document(
-        plan.grasps.iter().map(GraspJson::from).collect(),
-        stats,
-        notes,
-    )
+    document(&plan.grasps, stats, notes)
 }
 
 #[cfg(test)]

@@ -128,11 +128,7 @@ pub fn mesh_plan_json(plan: &Plan, triangles: usize, notes: &[MeshNote]) -> Mesh
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
     };
-    document(
-        plan.grasps.iter().map(GraspJson::from).collect(),
-        stats,
-        notes,
-    )
+    document(&plan.grasps, stats, notes)
 }
 
 #[cfg(test)]

@@ -31,6 +31,12 @@ pub struct Edge {
 }
 
 impl Edge {
+    /// The unit tests' edge from `t` to `h` with friction `mu` (the points must differ).
+    #[cfg(test)]
+    pub(crate) fn between(t: (f64, f64), h: (f64, f64), mu: f64) -> Edge {
+        Edge::try_from_points(DVec2::new(t.0, t.1), DVec2::new(h.0, h.1), mu).unwrap()
+    }
+
     /// An edge from `tail` to `head` with friction `mu`, outside any polygon (ring 0, index 0),
     /// or `None` when the two points coincide or are not finite.
     pub fn try_from_points(tail: DVec2, head: DVec2, mu: f64) -> Option<Edge> {

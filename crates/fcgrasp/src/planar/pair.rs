@@ -435,16 +435,12 @@ fn solve_crossing(
 mod tests {
     use super::*;
 
-    fn edge(t: (f64, f64), h: (f64, f64), mu: f64) -> Edge {
-        Edge::try_from_points(DVec2::new(t.0, t.1), DVec2::new(h.0, h.1), mu).unwrap()
-    }
-
     #[test]
     fn square_opposite_sides_give_mu_times_side() {
         // Counter-clockwise square of side 2: bottom (0,0)->(2,0), top (2,2)->(0,2).
         for mu in [0.1, 0.3, 0.5, 0.9] {
-            let bottom = edge((0.0, 0.0), (2.0, 0.0), mu);
-            let top = edge((2.0, 2.0), (0.0, 2.0), mu);
+            let bottom = Edge::between((0.0, 0.0), (2.0, 0.0), mu);
+            let top = Edge::between((2.0, 2.0), (0.0, 2.0), mu);
             let sol = solve_edge_pair(&bottom, &top, 1e-12).unwrap();
             assert_eq!(sol.kind, GraspKind::Squeeze);
             assert!((sol.min_width() - 2.0 * mu).abs() < 1e-12, "{sol:?}");
@@ -458,8 +454,8 @@ mod tests {
 
     #[test]
     fn frictionless_edges_have_no_grasp() {
-        let bottom = edge((0.0, 0.0), (2.0, 0.0), 0.0);
-        let top = edge((2.0, 2.0), (0.0, 2.0), 0.0);
+        let bottom = Edge::between((0.0, 0.0), (2.0, 0.0), 0.0);
+        let top = Edge::between((2.0, 2.0), (0.0, 2.0), 0.0);
         assert_eq!(solve_edge_pair(&bottom, &top, 1e-12), None);
     }
 
@@ -467,8 +463,8 @@ mod tests {
     fn hole_walls_give_expand() {
         // Clockwise hole: left wall runs up (0,0)->(0,2) (material on its left, x < 0), right wall
         // runs down (1,2)->(1,0) (material x > 1).
-        let left = edge((0.0, 0.0), (0.0, 2.0), 0.5);
-        let right = edge((1.0, 2.0), (1.0, 0.0), 0.5);
+        let left = Edge::between((0.0, 0.0), (0.0, 2.0), 0.5);
+        let right = Edge::between((1.0, 2.0), (1.0, 0.0), 0.5);
         let sol = solve_edge_pair(&left, &right, 1e-12).unwrap();
         assert_eq!(sol.kind, GraspKind::Expand);
         assert!((sol.min_width() - 0.5).abs() < 1e-12);
@@ -477,8 +473,8 @@ mod tests {
     #[test]
     fn adjacent_edges_of_a_wedge_grasp_iff_the_wedge_is_narrower_than_twice_phi() {
         // 45° wedge at (1, 0): pinchable iff 2·atan μ > 45°, i.e. μ > tan 22.5° ≈ 0.4142.
-        let a = |mu| edge((0.0, 0.0), (1.0, 0.0), mu);
-        let b = |mu| edge((1.0, 0.0), (0.0, 1.0), mu);
+        let a = |mu| Edge::between((0.0, 0.0), (1.0, 0.0), mu);
+        let b = |mu| Edge::between((1.0, 0.0), (0.0, 1.0), mu);
         assert_eq!(solve_edge_pair(&a(0.40), &b(0.40), 1e-12), None);
         let sol = solve_edge_pair(&a(0.45), &b(0.45), 1e-12).unwrap();
         assert_eq!(sol.kind, GraspKind::Squeeze);

@@ -95,10 +95,6 @@ fn tetrahedron_inradius_about_origin(w: [DVec3; 4]) -> f64 {
 mod tests {
     use super::*;
 
-    fn edge(t: (f64, f64), h: (f64, f64), mu: f64) -> Edge {
-        Edge::try_from_points(DVec2::new(t.0, t.1), DVec2::new(h.0, h.1), mu).unwrap()
-    }
-
     #[test]
     fn tetrahedron_about_origin() {
         // Regular simplex with the origin at its centre: inradius 1/3 of the vertex radius.
@@ -115,8 +111,8 @@ mod tests {
 
     #[test]
     fn mu_required_of_an_oblique_pair() {
-        let bottom = edge((0.0, 0.0), (4.0, 0.0), 0.5);
-        let top = edge((4.0, 2.0), (0.0, 2.0), 0.5);
+        let bottom = Edge::between((0.0, 0.0), (4.0, 0.0), 0.5);
+        let top = Edge::between((4.0, 2.0), (0.0, 2.0), 0.5);
         let m = mu_required(
             GraspKind::Squeeze,
             DVec2::new(1.0, 0.0),

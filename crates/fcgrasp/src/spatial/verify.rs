@@ -116,34 +116,12 @@ mod tests {
     fn cube_opposite_faces() {
         let (nb, nt) = (DVec3::new(0.0, 0.0, -1.0), DVec3::new(0.0, 0.0, 1.0));
         let p = DVec3::new(0.5, 0.5, 0.0);
-        assert!(is_force_closure(
-            GraspKind::Squeeze,
-            p,
-            nb,
-            0.5,
-            DVec3::new(0.7, 0.5, 1.0),
-            nt,
-            0.5
-        ));
-        assert!(!is_force_closure(
-            GraspKind::Expand,
-            p,
-            nb,
-            0.5,
-            DVec3::new(0.7, 0.5, 1.0),
-            nt,
-            0.5
-        ));
+        // Bottom contact at p, top contact at q, μ = 0.5 on both.
+        let holds = |kind, q| is_force_closure(kind, p, nb, 0.5, q, nt, 0.5);
+        assert!(holds(GraspKind::Squeeze, DVec3::new(0.7, 0.5, 1.0)));
+        assert!(!holds(GraspKind::Expand, DVec3::new(0.7, 0.5, 1.0)));
         // On the boundary (tangential offset exactly μ·h): not strictly.
-        assert!(!is_force_closure(
-            GraspKind::Squeeze,
-            p,
-            nb,
-            0.5,
-            DVec3::new(0.8, 0.9, 1.0),
-            nt,
-            0.5
-        ));
+        assert!(!holds(GraspKind::Squeeze, DVec3::new(0.8, 0.9, 1.0)));
         assert!(in_cone(
             DVec3::new(0.3, 0.4, 1.0),
             DVec3::Z,
