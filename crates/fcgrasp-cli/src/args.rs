@@ -1,10 +1,10 @@
 //! Command-line arguments.
 
+use std::num::NonZeroUsize;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fcgrasp::{planar, spatial};
-use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
+use fcgrasp::{Gripper, KindFilter, PlanOptions, Ranking, SearchMethod, Torsion};
 
 /// Two-finger force-closure grasps of polygons and triangle meshes: for the best edge (face)
 /// pairs, one region on each edge (a segment on each face) such that any fingertip placement
@@ -82,42 +82,22 @@ pub struct GripperArgs {
 }
 
 impl SearchArgs {
-    /// The spatial planner's options, reporting the best `top` grasps with the given gripper
-    /// and torsional friction κ.
-    pub fn spatial_options(
-        &self,
-        top: u32,
-        gripper: Gripper,
-        torsion: f64,
-    ) -> spatial::PlanOptions {
-        spatial::PlanOptions {
+    /// The library's options (either dimension), reporting the best `top` grasps with the given
+    /// gripper and soft-finger torsion (meshes only).
+    pub fn plan_options(&self, top: u32, gripper: Gripper, torsion: Torsion) -> PlanOptions {
+        PlanOptions {
             top_k: top as usize,
             kinds: self.kind.filter(),
-            method: self.method(),
+            method: if self.exhaustive {
+                SearchMethod::Exhaustive
+            } else {
+                SearchMethod::Pruned
+            },
             rank: self.rank.ranking(),
             gripper,
             reachable_only: self.reachable_only,
             torsion,
-        }
-    }
-
-    fn method(&self) -> SearchMethod {
-        if self.exhaustive {
-            SearchMethod::Exhaustive
-        } else {
-            SearchMethod::Pruned
-        }
-    }
-
-    /// The library's options, reporting the best `top` grasps with the given gripper.
-    pub fn plan_options(&self, top: u32, gripper: Gripper) -> planar::PlanOptions {
-        planar::PlanOptions {
-            top_k: top as usize,
-            rank: self.rank.ranking(),
-            gripper,
-            reachable_only: self.reachable_only,
-            kinds: self.kind.filter(),
-            method: self.method(),
+            threads: self.threads.and_then(|n| NonZeroUsize::new(n as usize)),
         }
     }
 }
@@ -311,7 +291,9 @@ mod tests {
         let Command::Plan(args) = cli.command else {
             panic!("plan expected")
         };
-        let opts = args.search.plan_options(args.top, Gripper::default());
+        let opts = args
+            .search
+            .plan_options(args.top, Gripper::default(), Torsion::DEFAULT);
         assert_eq!(opts.top_k, 3);
         assert_eq!(opts.kinds, KindFilter::Expand);
         assert_eq!(opts.method, SearchMethod::Exhaustive);
@@ -335,12 +317,12 @@ mod tests {
         assert!(!plain.allow_open && plain.scene.is_none() && plain.torsion.is_none());
         let opts = plain
             .search
-            .spatial_options(plain.top, Gripper::default(), 0.1);
+            .plan_options(plain.top, Gripper::default(), Torsion::DEFAULT);
         assert_eq!(opts.top_k, 4);
         assert_eq!(opts.kinds, KindFilter::Squeeze);
         assert_eq!(opts.method, SearchMethod::Exhaustive);
         assert_eq!(opts.rank, Ranking::Width);
-        assert_eq!(opts.torsion, 0.1);
+        assert_eq!(opts.torsion.get(), 0.1);
         let mesh = parse(&[
             "--allow-open",
             "--scene",
@@ -354,9 +336,10 @@ mod tests {
         assert!(mesh.allow_open);
         assert_eq!(mesh.scene.as_deref(), Some(std::path::Path::new("s.ply")));
         assert_eq!(mesh.torsion, Some(0.3));
-        let opts = mesh
-            .search
-            .spatial_options(mesh.top, Gripper::default(), 0.3);
+        let opts =
+            mesh.search
+                .plan_options(mesh.top, Gripper::default(), Torsion::try_new(0.3).unwrap());
+        assert_eq!(opts.torsion.get(), 0.3);
         assert_eq!(opts.rank, Ranking::Epsilon);
         assert!(opts.reachable_only);
     }
@@ -391,7 +374,9 @@ mod tests {
             g.gripper_file.as_deref(),
             Some(std::path::Path::new("g.json"))
         );
-        let opts = args.search.plan_options(6, Gripper::default());
+        let opts = args
+            .search
+            .plan_options(6, Gripper::default(), Torsion::DEFAULT);
         assert_eq!(opts.rank, Ranking::MuRequired);
         assert!(opts.reachable_only);
         for (name, ranking) in [

@@ -4,11 +4,10 @@ use std::fs;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use fcgrasp::planar::{plan, Plan, PlanOptions, Polygon};
+use fcgrasp::planar::{plan, Plan, Polygon};
 use fcgrasp::spatial;
-use fcgrasp::spatial::{
-    plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh, DEFAULT_TORSION,
-};
+use fcgrasp::spatial::{plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh};
+use fcgrasp::{PlanOptions, Torsion};
 use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
 use fcgrasp_io::{
     json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, write_scene_ply, MeshFormat,
@@ -85,27 +84,6 @@ pub fn note(path: &Path, message: &str) {
     stderr_line(&format!("fcgrasp: note: {}: {message}", path.display()));
 }
 
-/// Runs `search` in a pool of `threads` threads if given, else in rayon's global pool.
-fn in_pool<T: Send>(
-    threads: Option<u32>,
-    search: impl FnOnce() -> T + Send,
-) -> Result<T, CliError> {
-    match threads {
-        None => Ok(search()),
-        Some(n) => {
-            let threads = n as usize;
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .map_err(|e| CliError::ThreadPool {
-                    threads,
-                    message: e.to_string(),
-                })?;
-            Ok(pool.install(search))
-        }
-    }
-}
-
 /// Warns about grasps the library's own independent check dropped (never expected).
 fn warn_rejected(rejected: usize) {
     if rejected > 0 {
@@ -115,15 +93,11 @@ fn warn_rejected(rejected: usize) {
     }
 }
 
-/// Plans with the library, in a pool of `threads` threads if given.
-pub fn run_search(
-    polygon: &Polygon,
-    options: &PlanOptions,
-    threads: Option<u32>,
-) -> Result<Plan, CliError> {
-    let result = in_pool(threads, || plan(polygon, options))?;
+/// Plans with the library and warns about rejected grasps.
+pub fn run_search(polygon: &Polygon, options: &PlanOptions) -> Plan {
+    let result = plan(polygon, options);
     warn_rejected(result.stats.rejected_by_verification);
-    Ok(result)
+    result
 }
 
 /// What `fcgrasp plan` reads, by the file's extension.
@@ -176,7 +150,7 @@ fn plan_polygon_file(args: &PlanArgs) -> Result<(), CliError> {
     }
     let options = search_options(&args.search, args.top)?;
     let polygon = load_polygon(&args.file, args.friction)?;
-    let result = run_search(&polygon, &options, args.search.threads)?;
+    let result = run_search(&polygon, &options);
     let title = args.file.display().to_string();
     report(&title, &polygon, &result, &options, args.search.format)?;
     if let Some(svg) = &args.svg {
@@ -206,14 +180,14 @@ fn options_phrase<S: AsRef<str>>(names: &[S]) -> String {
 
 /// `fcgrasp plan` on a triangle mesh.
 fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
-    let torsion = args.torsion.unwrap_or(DEFAULT_TORSION);
-    if !(torsion.is_finite() && torsion >= 0.0) {
-        return Err(CliError::Usage(format!(
-            "--torsion {torsion} must be finite and non-negative"
-        )));
-    }
+    let torsion = match args.torsion {
+        None => Torsion::DEFAULT,
+        Some(kappa) => Torsion::try_new(kappa).map_err(|_| {
+            CliError::Usage(format!("--torsion {kappa} must be finite and non-negative"))
+        })?,
+    };
     let gripper = resolve_gripper(&args.search.gripper)?;
-    let options = args.search.spatial_options(args.top, gripper, torsion);
+    let options = args.search.plan_options(args.top, gripper, torsion);
     let mesh = load_mesh(
         &args.file,
         MeshOptions {
@@ -229,13 +203,11 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
         friction: MeshFriction::Uniform(mu),
         ..FaceOptions::default()
     };
-    let (faces, result) = in_pool(args.search.threads, || {
-        plan_mesh(&mesh, &face_options, &options)
-    })?
-    .map_err(|source| CliError::MeshFaces {
-        path: args.file.clone(),
-        source,
-    })?;
+    let (faces, result) =
+        plan_mesh(&mesh, &face_options, &options).map_err(|source| CliError::MeshFaces {
+            path: args.file.clone(),
+            source,
+        })?;
     warn_rejected(result.stats.rejected_by_verification);
     let title = args.file.display().to_string();
     report_mesh(&title, &mesh, &result, &options, args.search.format)?;
@@ -271,7 +243,7 @@ fn report_mesh(
     title: &str,
     mesh: &TriangleMesh,
     result: &spatial::Plan,
-    options: &spatial::PlanOptions,
+    options: &PlanOptions,
     format: FormatArg,
 ) -> Result<(), CliError> {
     let triangles = mesh.triangles().len();
@@ -285,7 +257,7 @@ fn report_mesh(
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
     let options = search_options(&args.search, args.top)?;
     let polygon = demo::polygon();
-    let result = run_search(&polygon, &options, args.search.threads)?;
+    let result = run_search(&polygon, &options);
     let title = demo::TITLE;
     report(title, &polygon, &result, &options, args.search.format)?;
     let labels = demo::labels();
@@ -313,7 +285,7 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
 /// gripper file, the best `top` grasps.
 fn search_options(search: &SearchArgs, top: u32) -> Result<PlanOptions, CliError> {
     let gripper = resolve_gripper(&search.gripper)?;
-    Ok(search.plan_options(top, gripper))
+    Ok(search.plan_options(top, gripper, Torsion::DEFAULT))
 }
 
 fn report(

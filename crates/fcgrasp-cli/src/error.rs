@@ -45,8 +45,6 @@ pub enum CliError {
     Generated { path: PathBuf, source: PolygonError },
     #[error("{}: cannot write: {}", path.display(), describe_io(source))]
     Write { path: PathBuf, source: io::Error },
-    #[error("cannot start a pool of {threads} threads: {message}")]
-    ThreadPool { threads: usize, message: String },
     #[error("cannot write to standard output: {0}")]
     Stdout(io::Error),
     /// Arguments that parse but do not fit together (exit status 2, like clap's usage errors).

@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use fcgrasp::{planar, spatial};
-use fcgrasp::{DVec2, DVec3, Grasp, GraspQuality, Gripper, Ranking, Reach, Region};
+use fcgrasp::{Grasp, GraspQuality, PlanOptions, Point, Reach, Region};
 use fcgrasp_draw::{finger_name, gripper_summary, no_grasp_within, ranking_name};
 use fcgrasp_io::fmt_num;
 
@@ -22,17 +22,9 @@ fn fmt_coord(x: f64, scale: f64) -> String {
 }
 
 /// A point for people: `(x, y)` or `(x, y, z)`, coordinates by [`fmt_coord`].
-fn fmt_point(coords: &[f64], scale: f64) -> String {
-    let parts: Vec<String> = coords.iter().map(|&x| fmt_coord(x, scale)).collect();
+fn fmt_point(p: impl Point, scale: f64) -> String {
+    let parts: Vec<String> = p.coordinates().iter().map(|&x| fmt_coord(x, scale)).collect();
     format!("({})", parts.join(", "))
-}
-
-fn point2(p: DVec2, scale: f64) -> String {
-    fmt_point(&p.to_array(), scale)
-}
-
-fn point3(p: DVec3, scale: f64) -> String {
-    fmt_point(&p.to_array(), scale)
 }
 
 /// One table row: each cell padded to its column's width, text columns (`left[i]`) left-aligned,
@@ -114,11 +106,23 @@ fn reach_text(obstacle: Option<String>) -> String {
 }
 
 /// The two table rows of each grasp: rank, kind, widths and uniqueness, then the cells of its
-/// first contact; blanks, then the cells of its second contact.
+/// first contact; blanks, then the cells of its second contact. A contact's cells are its two
+/// `element` cells (ring and edge, or shell and face), its region's start, end and midpoint,
+/// its `extra` cells, its width and friction.
 fn grasp_rows<R: Region>(
     grasps: &[Grasp<R>],
-    contact_cells: impl Fn(&R) -> Vec<String>,
+    scale: f64,
+    element: impl Fn(&R) -> [usize; 2],
+    extra: impl Fn(&R) -> Vec<String>,
 ) -> Vec<[Vec<String>; 2]> {
+    let contact_cells = |c: &R| {
+        let [start, end] = c.ends();
+        let mut cells: Vec<String> = element(c).iter().map(ToString::to_string).collect();
+        cells.extend([start, end, c.midpoint()].map(|p| fmt_point(p, scale)));
+        cells.extend(extra(c));
+        cells.extend([fmt_num(c.width()), fmt_num(c.friction())]);
+        cells
+    };
     grasps
         .iter()
         .enumerate()
@@ -157,14 +161,12 @@ fn grasp_quality<R: Region>(
 /// What the reports of polygons and meshes have in common.
 struct Report<'a> {
     title: &'a str,
-    gripper: &'a Gripper,
-    reachable_only: bool,
-    rank: Ranking,
-    /// The gripper line's summary ([`gripper_summary`], worded for the object).
-    gripper_line: Option<String>,
-    header: &'a [&'a str],
-    /// Text columns, left-aligned (the others are numbers, right-aligned).
-    left: &'a [bool],
+    options: &'a PlanOptions,
+    /// What the fingertips are called in the gripper line: `finger` or `sphere finger`.
+    finger: &'a str,
+    /// The columns of a contact (after the grasp's five), each with whether it is text,
+    /// left-aligned (the others are numbers, right-aligned).
+    contact_columns: &'a [(&'a str, bool)],
     /// Two rows per grasp.
     rows: Vec<[Vec<String>; 2]>,
     /// Per grasp: its quality and its reach column.
@@ -180,8 +182,9 @@ impl Report<'_> {
     fn text(self) -> String {
         let mut out = String::new();
         let title = self.title;
+        let options = self.options;
         if self.rows.is_empty() {
-            let sentence = no_grasp_within(self.gripper, self.reachable_only);
+            let sentence = no_grasp_within(&options.gripper, options.reachable_only);
             let _ = writeln!(out, "{title}: {sentence}");
         } else {
             let n = self.rows.len();
@@ -189,17 +192,22 @@ impl Report<'_> {
                 out,
                 "{title}: {n} force-closure grasp{}, best first by {}",
                 if n == 1 { "" } else { "s" },
-                ranking_name(self.rank)
+                ranking_name(options.rank)
             );
-            if let Some(g) = &self.gripper_line {
+            if let Some(g) = gripper_summary(&options.gripper) {
+                let g = g.replace("finger radius", &format!("{} radius", self.finger));
                 let _ = writeln!(out, "gripper: {g}");
             }
             let _ = writeln!(out);
             let rows: Vec<Vec<String>> = self.rows.into_iter().flatten().collect();
-            let least: Vec<usize> = self.header.iter().map(|h| h.chars().count()).collect();
+            let (header, left): (Vec<String>, Vec<bool>) = GRASP_COLUMNS
+                .iter()
+                .chain(self.contact_columns)
+                .map(|&(name, left)| (name.to_string(), left))
+                .unzip();
+            let least: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
             let widths = column_widths(&least, &rows);
-            let line = |cells: &[String]| align_row(cells, &widths, self.left);
-            let header: Vec<String> = self.header.iter().map(|h| h.to_string()).collect();
+            let line = |cells: &[String]| align_row(cells, &widths, &left);
             let rule: Vec<String> = widths.iter().map(|&w| "-".repeat(w)).collect();
             let _ = writeln!(out, "{}", line(&header));
             let _ = writeln!(out, "{}", line(&rule));
@@ -224,6 +232,16 @@ impl Report<'_> {
     }
 }
 
+/// The grasp's columns, first in both tables (name, left-aligned): the cells of
+/// [`grasp_rows`].
+const GRASP_COLUMNS: [(&str, bool); 5] = [
+    ("rank", false),
+    ("kind", true),
+    ("min width", false),
+    ("max width", false),
+    ("unique", true),
+];
+
 /// The last line of the key to both tables.
 const AT_THE_POINTS: &str =
     "At the points: aperture = finger opening, μ req = least friction that holds, \
@@ -238,7 +256,7 @@ pub fn obstacle_text(o: &planar::Obstacle, scale: f64) -> String {
         finger_name(o.finger),
         o.ring,
         o.edge,
-        point2(o.point, scale)
+        fmt_point(o.point, scale)
     )
 }
 
@@ -249,7 +267,7 @@ pub fn mesh_obstacle_text(o: &spatial::Obstacle, scale: f64) -> String {
         "{} finger hits triangle {} near {}",
         finger_name(o.finger),
         o.triangle,
-        point3(o.point, scale)
+        fmt_point(o.point, scale)
     )
 }
 
@@ -259,43 +277,23 @@ pub fn plan_text(
     title: &str,
     plan: &planar::Plan,
     scale: f64,
-    options: &planar::PlanOptions,
+    options: &PlanOptions,
 ) -> String {
     let s = &plan.stats;
     Report {
         title,
-        gripper: &options.gripper,
-        reachable_only: options.reachable_only,
-        rank: options.rank,
-        gripper_line: gripper_summary(&options.gripper),
-        header: &[
-            "rank",
-            "kind",
-            "min width",
-            "max width",
-            "unique",
-            "ring",
-            "edge",
-            "region start",
-            "region end",
-            "point",
-            "width",
-            "μ",
+        options,
+        finger: "finger",
+        contact_columns: &[
+            ("ring", false),
+            ("edge", false),
+            ("region start", true),
+            ("region end", true),
+            ("point", true),
+            ("width", false),
+            ("μ", false),
         ],
-        left: &[
-            false, true, false, false, true, false, false, true, true, true, false, false,
-        ],
-        rows: grasp_rows(&plan.grasps, |c| {
-            vec![
-                c.ring.to_string(),
-                c.input_edge.to_string(),
-                point2(c.start, scale),
-                point2(c.end, scale),
-                point2(c.midpoint(), scale),
-                fmt_num(c.width()),
-                fmt_num(c.friction),
-            ]
-        }),
+        rows: grasp_rows(&plan.grasps, scale, |c| [c.ring, c.input_edge], |_| vec![]),
         quality: grasp_quality(&plan.grasps, |o| obstacle_text(o, scale)),
         extra: vec![None; plan.grasps.len()],
         key: [
@@ -322,46 +320,26 @@ pub fn mesh_plan_text(
     plan: &spatial::Plan,
     scale: f64,
     triangles: usize,
-    options: &spatial::PlanOptions,
+    options: &PlanOptions,
 ) -> String {
     let s = &plan.stats;
     Report {
         title,
-        gripper: &options.gripper,
-        reachable_only: options.reachable_only,
-        rank: options.rank,
-        gripper_line: gripper_summary(&options.gripper)
-            .map(|g| g.replace("finger radius", "sphere finger radius")),
-        header: &[
-            "rank",
-            "kind",
-            "min width",
-            "max width",
-            "unique",
-            "shell",
-            "face",
-            "region start",
-            "region end",
-            "point",
-            "normal",
-            "width",
-            "μ",
+        options,
+        finger: "sphere finger",
+        contact_columns: &[
+            ("shell", false),
+            ("face", false),
+            ("region start", true),
+            ("region end", true),
+            ("point", true),
+            ("normal", true),
+            ("width", false),
+            ("μ", false),
         ],
-        left: &[
-            false, true, false, false, true, false, false, true, true, true, true, false, false,
-        ],
-        rows: grasp_rows(&plan.grasps, |c| {
-            vec![
-                c.shell.to_string(),
-                c.face.to_string(),
-                point3(c.start, scale),
-                point3(c.end, scale),
-                point3(c.midpoint(), scale),
-                // A unit vector: its own scale.
-                point3(c.normal, 1.0),
-                fmt_num(c.width()),
-                fmt_num(c.friction),
-            ]
+        // The normal is a unit vector: its own scale.
+        rows: grasp_rows(&plan.grasps, scale, |c| [c.shell, c.face], |c| {
+            vec![fmt_point(c.normal, 1.0)]
         }),
         quality: grasp_quality(&plan.grasps, |o| mesh_obstacle_text(o, scale)),
         extra: plan
@@ -407,8 +385,10 @@ fn triangle_list(triangles: &[usize]) -> String {
 
 #[cfg(test)]
 mod tests {
+    use fcgrasp::planar::shapes::rectangle;
     use super::*;
     use fcgrasp::planar::{plan, Obstacle, Plan, PlanOptions, Polygon, Reach};
+    use fcgrasp::{DVec2, DVec3, Gripper, Ranking};
     use fcgrasp::spatial::{shapes, FaceOptions, FaceSet, MeshOptions, TriangleMesh};
     use fcgrasp_draw::NO_GRASP;
 
@@ -416,7 +396,7 @@ mod tests {
     fn coordinates_below_the_noise_are_zero() {
         assert_eq!(fmt_coord(-4.5e133, 2e150), "0");
         assert_eq!(fmt_coord(0.25, 2.0), "0.25");
-        assert_eq!(point3(DVec3::new(0.5, -1e-20, 2.0), 1.0), "(0.5, 0, 2)");
+        assert_eq!(fmt_point(DVec3::new(0.5, -1e-20, 2.0), 1.0), "(0.5, 0, 2)");
     }
 
     #[test]
@@ -432,9 +412,7 @@ mod tests {
     }
 
     fn square_plan() -> Plan {
-        let square =
-            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
-                .unwrap();
+        let square = rectangle(2.0, 2.0).unwrap().to_polygon(0.25).unwrap();
         plan(&square, &PlanOptions::default())
     }
 

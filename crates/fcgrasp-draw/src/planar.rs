@@ -17,6 +17,7 @@
 //! * unreachable grasps with grey dashed regions and fingers and a ✗ at the obstacle point;
 //! * a legend with μ, the gripper, the kinds and widths of all grasps and a key to the symbols.
 
+use fcgrasp::Region;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 
@@ -170,7 +171,7 @@ const ARROW_PX: f64 = 54.0;
 /// The SVG document for `grasps` (best first) on `polygon`.
 pub fn render(polygon: &Polygon, grasps: &[Grasp], options: &SvgOptions) -> String {
     // Room for the finger disks (see `Bounds::with_disks`).
-    let radius = options.search.gripper.finger_radius;
+    let radius = options.search.gripper.finger_radius();
     let centres = grasps
         .iter()
         .flat_map(|g| finger_centres(polygon, g, radius).into_iter().flatten());
@@ -403,7 +404,7 @@ fn write_fingers(
     let best = rank == 0;
     let reachable = grasp.reach.is_reachable();
     let col = if reachable { color(rank) } else { UNREACHABLE };
-    let radius = search.gripper.finger_radius;
+    let radius = search.gripper.finger_radius();
     let r_px = radius * view.scale;
     let _ = writeln!(s, r##"<g class="approach" id="approach-{}">"##, rank + 1);
     // The sweeps of the grasp at its points (the first two of grasp_sweeps).
@@ -823,13 +824,13 @@ fn write_legend(
 
 #[cfg(test)]
 mod tests {
+    use fcgrasp::planar::shapes::rectangle;
     use super::*;
     use fcgrasp::planar::is_force_closure_closed;
     use fcgrasp::planar::{plan, PlanOptions};
 
     fn square() -> Polygon {
-        Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
-            .unwrap()
+        rectangle(2.0, 2.0).unwrap().to_polygon(0.25).unwrap()
     }
 
     fn frame() -> Polygon {

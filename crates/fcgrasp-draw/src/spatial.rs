@@ -24,6 +24,7 @@
 //! width 2r clipped to the drawing (a dotted line for r = 0). Unreachable grasps are drawn in
 //! grey with dashed regions and fingers, and a ✗ at the obstacle point.
 
+use fcgrasp::Region;
 use std::fmt::Write as _;
 
 use fcgrasp::spatial::{grasp_sweeps, Obstacle, Reach};
@@ -243,7 +244,7 @@ pub fn render_mesh(
                 .map(|c| cone_outline(&view, c.midpoint(), c.normal, mu, cone_h))
         })
         .collect();
-    let radius = options.search.gripper.finger_radius;
+    let radius = options.search.gripper.finger_radius();
     let outline = mesh.positions().iter().map(|p| view.project(*p));
     let centres = grasps
         .iter()
@@ -377,7 +378,7 @@ fn write_fingers(
 ) {
     let col = grasp_color(g, rank);
     let best = rank == 0;
-    let radius = search.gripper.finger_radius;
+    let radius = search.gripper.finger_radius();
     let r_px = radius * frame.scale;
     let reachable = g.reach.is_reachable();
     for sweep in grasp_sweeps(scale3, &search.gripper, g.kind, &g.contacts)
@@ -658,7 +659,7 @@ fn write_legend(
     // Key to the symbols: each a symbol at the left and its explanation, wrapped at 46
     // characters (a single line advances by a whole line, wrapped ones by 0.8 and 0.2).
     let key_col = color(0);
-    let radius = options.search.gripper.finger_radius;
+    let radius = options.search.gripper.finger_radius();
     let finger = if radius > 0.0 {
         format!(
             "finger sphere (radius {}) at each contact, its approach as a band",

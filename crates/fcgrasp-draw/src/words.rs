@@ -36,12 +36,12 @@ pub fn ranking_name(rank: Ranking) -> &'static str {
 /// The gripper, for people: `finger radius 0.4, aperture ≤ 5`; `None` for the default.
 pub fn gripper_summary(g: &Gripper) -> Option<String> {
     let mut parts = Vec::new();
-    if g.finger_radius > 0.0 {
-        parts.push(format!("finger radius {}", fmt_num(g.finger_radius)));
+    if g.finger_radius() > 0.0 {
+        parts.push(format!("finger radius {}", fmt_num(g.finger_radius())));
     } else {
         parts.push("point fingers".to_string());
     }
-    match (g.min_aperture.filter(|&w| w > 0.0), g.max_aperture) {
+    match (g.min_aperture().filter(|&w| w > 0.0), g.max_aperture()) {
         (Some(w), Some(big)) => parts.push(format!("aperture {} to {}", fmt_num(w), fmt_num(big))),
         (Some(w), None) => parts.push(format!("aperture ≥ {}", fmt_num(w))),
         (None, Some(big)) => parts.push(format!("aperture ≤ {}", fmt_num(big))),

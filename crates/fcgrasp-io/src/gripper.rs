@@ -165,8 +165,8 @@ mod tests {
             }
         );
         let g = limits.check().unwrap();
-        assert_eq!(g.max_aperture, Some(5.0));
-        assert_eq!(g.finger_radius, 0.4);
+        assert_eq!(g.max_aperture(), Some(5.0));
+        assert_eq!(g.finger_radius(), 0.4);
     }
 
     #[test]

@@ -53,11 +53,7 @@ fn run(noise: f64, jitter: f64) {
     let reps = 200;
     for (label, aperture) in [("default opening", None), ("opening 2.2", Some(2.2))] {
         for r in [0.0, 0.01, 0.05] {
-            let gripper = Gripper {
-                finger_radius: r,
-                max_aperture: aperture,
-                ..Gripper::default()
-            };
+            let gripper = Gripper::try_new(aperture, None, Some(r)).unwrap();
             let mut reachable = 0;
             let t = Instant::now();
             for _ in 0..reps {
@@ -91,10 +87,7 @@ fn run(noise: f64, jitter: f64) {
         contact(DVec3::new(0.99, 0.0, 0.05)),
         contact(DVec3::new(-0.99, 0.0, -0.05)),
     ];
-    let gripper = Gripper {
-        finger_radius: 0.01,
-        ..Gripper::default()
-    };
+    let gripper = Gripper::try_with_finger_radius(0.01).unwrap();
     let t = Instant::now();
     let mut reachable = 0;
     for _ in 0..reps * 10 {

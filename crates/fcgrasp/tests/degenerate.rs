@@ -6,6 +6,7 @@
 
 mod support;
 
+use fcgrasp::Region;
 use fcgrasp::planar::solve_edge_pair;
 use fcgrasp::planar::{plan, Edge, Friction, Grasp, Plan, PlanOptions, Polygon};
 use fcgrasp::MIN_WIDTH_REL;

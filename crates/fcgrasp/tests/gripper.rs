@@ -154,7 +154,7 @@ fn sweep_collides(p: &Polygon, from: DVec2, to: DVec2, r: f64, slack: f64) -> bo
 
 /// The approach paths as the docs define them, re-derived here.
 fn reference_reachable(p: &Polygon, g: &Grasp, gripper: &Gripper) -> bool {
-    let r = gripper.finger_radius;
+    let r = gripper.finger_radius();
     let [m0, m1] = g.points();
     let path = |edge: usize, c: DVec2, partner: DVec2| {
         let e = &p.edges()[edge];
@@ -162,7 +162,7 @@ fn reference_reachable(p: &Polygon, g: &Grasp, gripper: &Gripper) -> bool {
         let start = match g.kind {
             GraspKind::Expand => (c + partner) * 0.5,
             GraspKind::Squeeze => {
-                let open = gripper.max_aperture.unwrap_or(2.0 * p.scale());
+                let open = gripper.max_aperture().unwrap_or(2.0 * p.scale());
                 let travel = (0.5 * open - 0.5 * (partner - c).length()).max(0.0);
                 end - travel * (partner - c).normalize()
             }

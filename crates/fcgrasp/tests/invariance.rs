@@ -5,6 +5,7 @@
 
 mod support;
 
+use fcgrasp::Region;
 use std::f64::consts::PI;
 
 use fcgrasp::planar::{plan, Grasp, Plan, PlanOptions, Polygon};

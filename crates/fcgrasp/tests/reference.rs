@@ -5,6 +5,7 @@
 
 mod support;
 
+use fcgrasp::Region;
 use fcgrasp::geom::Orientation;
 use fcgrasp::planar::solve_edge_pair;
 use fcgrasp::planar::{plan, Edge, PlanOptions, Polygon};

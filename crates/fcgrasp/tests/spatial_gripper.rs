@@ -3,6 +3,7 @@
 
 mod support;
 
+use fcgrasp::Region;
 use support::mesh::{faces_of, random_hull};
 
 use fcgrasp::spatial::is_force_closure;

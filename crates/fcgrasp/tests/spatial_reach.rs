@@ -3,6 +3,7 @@
 //! (dense points along the centre path, point–triangle distances to every triangle, computed
 //! by projection onto the plane here, not by the library's Voronoi-region code).
 
+use fcgrasp::Region;
 use fcgrasp::spatial::shapes::{
     convex_hull, cuboid, extrude, extrude_frame, noisy_sphere, transform, RawMesh,
 };
@@ -40,10 +41,7 @@ fn mesh_and_grasps(raw: &RawMesh, mu: f64, top_k: usize) -> (TriangleMesh, Vec<G
 }
 
 fn fingers(r: f64) -> Gripper {
-    Gripper {
-        finger_radius: r,
-        ..Gripper::default()
-    }
+    Gripper::try_with_finger_radius(r).unwrap()
 }
 
 /// `check_reach`, and for a blocked verdict the brute-force check that the reported

@@ -7,6 +7,7 @@
 //!   solver: it must never beat the closed form, and the closed form must be within the grid
 //!   step of it.
 
+use fcgrasp::Region;
 use fcgrasp::spatial::shapes::{convex_hull, extrude, extrude_frame, l_outline};
 use fcgrasp::spatial::{
     plan, solve_segment_pair, FaceSet, FrictionCone, MeshFriction, PlanOptions,

@@ -46,6 +46,7 @@
 
 use fcgrasp::planar::{ContactRegion, Obstacle, Plan, PolygonNote};
 use fcgrasp::DVec2;
+use fcgrasp::Region;
 use serde::Serialize;
 
 use super::{document, millis, GraspJson, PlanJson};
@@ -123,13 +124,12 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
 
 #[cfg(test)]
 mod tests {
+    use fcgrasp::planar::shapes::rectangle;
     use super::*;
-    use fcgrasp::planar::{plan, PlanOptions, Polygon, Reach};
+    use fcgrasp::planar::{plan, PlanOptions, Reach};
 
     fn square_plan() -> Plan {
-        let square =
-            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], &[], 0.25)
-                .unwrap();
+        let square = rectangle(2.0, 2.0).unwrap().to_polygon(0.25).unwrap();
         plan(&square, &PlanOptions::default())
     }
 

@@ -47,6 +47,7 @@
 
 use fcgrasp::spatial::{ContactRegion, MeshNote, Obstacle, Plan};
 use glam::DVec3;
+use fcgrasp::Region;
 use serde::Serialize;
 
 use super::{document, millis, GraspJson, PlanJson};

@@ -2,22 +2,85 @@
 
 use std::fmt::Debug;
 
+use glam::{DVec2, DVec3};
+
 use crate::model::{GraspKind, GraspQuality, Reach};
+
+/// A point of the object's space: [`DVec2`] for polygons, [`DVec3`] for meshes.
+pub trait Point: Copy + Debug + PartialEq {
+    /// Euclidean distance.
+    fn distance(self, other: Self) -> f64;
+    /// The point halfway to `other`.
+    fn midpoint(self, other: Self) -> Self;
+    /// The coordinates, x first.
+    fn coordinates(self) -> Vec<f64>;
+}
+
+/// `Point` for glam's vectors, whose operations are the same in both dimensions.
+macro_rules! impl_point {
+    ($($vector:ty),*) => {$(
+        impl Point for $vector {
+            fn distance(self, other: $vector) -> f64 {
+                (other - self).length()
+            }
+            fn midpoint(self, other: $vector) -> $vector {
+                (self + other) * 0.5
+            }
+            fn coordinates(self) -> Vec<f64> {
+                self.to_array().to_vec()
+            }
+        }
+    )*};
+}
+
+impl_point!(DVec2, DVec3);
+
+/// `Region` for a contact-region struct with fields `start`, `end` (of type `$point`) and
+/// `friction`, whose obstacles are `$obstacle`.
+macro_rules! impl_region {
+    ($region:ty, $point:ty, $obstacle:ty) => {
+        impl $crate::model::Region for $region {
+            type Point = $point;
+            type Obstacle = $obstacle;
+
+            fn ends(&self) -> [$point; 2] {
+                [self.start, self.end]
+            }
+
+            fn friction(&self) -> f64 {
+                self.friction
+            }
+        }
+    };
+}
+pub(crate) use impl_region;
 
 /// A region of contact of one dimension: [`planar::ContactRegion`](crate::planar::ContactRegion)
 /// (a segment of a polygon edge) or [`spatial::ContactRegion`](crate::spatial::ContactRegion) (a
-/// segment on a planar mesh face).
+/// segment on a planar mesh face). Both are segments, `[start, end]`.
 pub trait Region {
     /// A point of the object's space (`DVec2` or `DVec3`).
-    type Point: Copy + Debug + PartialEq;
+    type Point: Point;
     /// What can block a finger on its way to the region.
     type Obstacle: Copy + Debug + PartialEq;
 
-    /// How far the fingertip may slip within the region.
-    fn width(&self) -> f64;
+    /// The two end points of the region, `[start, end]`.
+    fn ends(&self) -> [Self::Point; 2];
+
+    /// The friction coefficient of the region's edge or face.
+    fn friction(&self) -> f64;
+
+    /// How far the fingertip may slip within the region: its length.
+    fn width(&self) -> f64 {
+        let [a, b] = self.ends();
+        a.distance(b)
+    }
 
     /// The centre of the region: the contact point of the grasp the regions define.
-    fn midpoint(&self) -> Self::Point;
+    fn midpoint(&self) -> Self::Point {
+        let [a, b] = self.ends();
+        a.midpoint(b)
+    }
 }
 
 /// A two-finger force-closure grasp: two independent regions of contact, such that every
@@ -65,13 +128,12 @@ impl<R: Region> Grasp<R> {
 
 #[cfg(all(test, feature = "serde"))]
 mod tests {
+    use crate::planar::shapes::rectangle;
     use crate::planar::{plan, PlanOptions, Polygon};
 
     #[test]
     fn grasps_round_trip_through_serde() {
-        let rect =
-            Polygon::try_from_arrays(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], &[], 0.5)
-                .unwrap();
+        let rect = rectangle(2.0, 1.0).unwrap().to_polygon(0.5).unwrap();
         let grasps = plan(&rect, &PlanOptions::default()).grasps;
         assert!(!grasps.is_empty());
         let text = serde_json::to_string(&grasps).unwrap();

@@ -2,15 +2,32 @@
 
 use thiserror::Error;
 
-/// Limits of a two-finger gripper. `None` means unconstrained.
+/// Limits of a two-finger gripper, valid by construction ([`Gripper::try_new`]). `None` means
+/// unconstrained; the default is point fingers with no aperture limit.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "GripperFields"))]
 pub struct Gripper {
-    /// Largest distance between the two contact points.
-    pub max_aperture: Option<f64>,
-    /// Smallest distance between the two contact points.
-    pub min_aperture: Option<f64>,
-    /// Radius of the disk (2-D) or sphere (3-D) fingertips; 0 models point fingers.
-    pub finger_radius: f64,
+    max_aperture: Option<f64>,
+    min_aperture: Option<f64>,
+    finger_radius: f64,
+}
+
+/// The unchecked fields of a [`Gripper`], as serialized.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct GripperFields {
+    max_aperture: Option<f64>,
+    min_aperture: Option<f64>,
+    finger_radius: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<GripperFields> for Gripper {
+    type Error = GripperError;
+    fn try_from(f: GripperFields) -> Result<Gripper, GripperError> {
+        Gripper::try_new(f.max_aperture, f.min_aperture, Some(f.finger_radius))
+    }
 }
 
 /// Why gripper limits were rejected.
@@ -51,6 +68,26 @@ impl Gripper {
             min_aperture,
             finger_radius: finger_radius.unwrap_or(0.0),
         })
+    }
+
+    /// Point fingers, or disk / sphere fingertips of radius `r` with no aperture limit.
+    pub fn try_with_finger_radius(r: f64) -> Result<Gripper, GripperError> {
+        Gripper::try_new(None, None, Some(r))
+    }
+
+    /// Largest distance between the two contact points.
+    pub fn max_aperture(&self) -> Option<f64> {
+        self.max_aperture
+    }
+
+    /// Smallest distance between the two contact points.
+    pub fn min_aperture(&self) -> Option<f64> {
+        self.min_aperture
+    }
+
+    /// Radius of the disk (2-D) or sphere (3-D) fingertips; 0 models point fingers.
+    pub fn finger_radius(&self) -> f64 {
+        self.finger_radius
     }
 
     /// Whether the aperture limits constrain anything.

@@ -13,14 +13,15 @@ mod ranking;
 mod reach;
 mod top_k;
 
-pub use grasp::{Grasp, Region};
+pub use grasp::{Grasp, Point, Region};
 pub use gripper::{Gripper, GripperError};
 pub use kind::{GraspKind, KindFilter};
-pub use options::{SearchMethod, MIN_WIDTH_REL};
+pub use options::{OptionError, PlanOptions, SearchMethod, Torsion, MIN_WIDTH_REL};
 pub use quality::GraspQuality;
 pub use ranking::Ranking;
 pub use reach::Reach;
 
+pub(crate) use grasp::impl_region;
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
 pub(crate) use ranking::{RankKey, Ranked};
 pub(crate) use top_k::TopK;

@@ -1,5 +1,11 @@
 //! Options shared by the planar and spatial searches.
 
+use std::num::NonZeroUsize;
+
+use thiserror::Error;
+
+use crate::model::{Gripper, KindFilter, Ranking};
+
 /// Regions narrower than this fraction of the object's scale are not reported: such a grasp
 /// exists only in exact arithmetic (e.g. at a single vertex).
 pub const MIN_WIDTH_REL: f64 = 1e-10;
@@ -13,4 +19,179 @@ pub enum SearchMethod {
     Pruned,
     /// Every edge pair (the reference).
     Exhaustive,
+}
+
+/// Torsional friction κ ≥ 0 of a soft finger, relative to the friction and the object's size:
+/// each fingertip resists a moment about its contact normal up to |τₙ| ≤ γ·fₙ with
+/// γ = κ·μ·L (μ the face's friction, L the shell's maximum radius).
+///
+/// Only the spatial ε measure depends on it; force closure itself holds for any γ > 0 (the
+/// paper's Theorem 3), and point contacts on polygons have no torsion.
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "f64", into = "f64"))]
+pub struct Torsion(f64);
+
+impl Torsion {
+    /// The default, κ = 0.1.
+    pub const DEFAULT: Torsion = Torsion(0.1);
+
+    /// A validated κ: finite and non-negative.
+    pub fn try_new(kappa: f64) -> Result<Torsion, OptionError> {
+        if kappa.is_finite() && kappa >= 0.0 {
+            Ok(Torsion(kappa))
+        } else {
+            Err(OptionError::Torsion { value: kappa })
+        }
+    }
+
+    /// κ.
+    pub fn get(self) -> f64 {
+        self.0
+    }
+}
+
+impl Default for Torsion {
+    fn default() -> Self {
+        Torsion::DEFAULT
+    }
+}
+
+impl TryFrom<f64> for Torsion {
+    type Error = OptionError;
+    fn try_from(kappa: f64) -> Result<Torsion, OptionError> {
+        Torsion::try_new(kappa)
+    }
+}
+
+impl From<Torsion> for f64 {
+    fn from(t: Torsion) -> f64 {
+        t.0
+    }
+}
+
+/// Why a search option was rejected.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
+pub enum OptionError {
+    /// The torsional friction κ is negative, NaN or infinite.
+    #[error("torsion {value} must be finite and non-negative")]
+    Torsion { value: f64 },
+}
+
+/// Options of both planners, [`planar::plan`](crate::planar::plan) and
+/// [`spatial::plan`](crate::spatial::plan) / [`spatial::plan_mesh`](crate::spatial::plan_mesh).
+/// Each field is valid by construction ([`Gripper::try_new`], [`Torsion::try_new`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PlanOptions {
+    /// How many grasps to return, best first (on a mesh: over all shells together).
+    pub top_k: usize,
+    /// Which grasp kinds to report.
+    pub kinds: KindFilter,
+    /// Branch and bound, or every pair; both return the same ranked grasps.
+    pub method: SearchMethod,
+    /// The order of the grasps; the top-K is exact under each.
+    pub rank: Ranking,
+    /// Aperture limits (regions are trimmed to them) and the fingertips' radius (disks on
+    /// polygons, spheres on meshes), for reachability.
+    pub gripper: Gripper,
+    /// Keep only grasps the fingers can reach.
+    pub reachable_only: bool,
+    /// Soft-finger torsional friction (meshes only; see [`Torsion`]).
+    pub torsion: Torsion,
+    /// Threads of the search: `None` runs in rayon's current pool (by default one thread a
+    /// core). Results never depend on it. If the operating system refuses a pool of that size,
+    /// the search runs in the current pool and [`PlanOptions::threads`] is only a request.
+    pub threads: Option<NonZeroUsize>,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            top_k: 10,
+            kinds: KindFilter::All,
+            method: SearchMethod::Pruned,
+            rank: Ranking::Width,
+            gripper: Gripper::default(),
+            reachable_only: false,
+            torsion: Torsion::DEFAULT,
+            threads: None,
+        }
+    }
+}
+
+impl PlanOptions {
+    /// Runs `search` in a pool of [`PlanOptions::threads`] threads if set (falling back to the
+    /// current pool if one cannot be built), else in the current pool.
+    pub(crate) fn install<T: Send>(&self, search: impl FnOnce() -> T + Send) -> T {
+        let pool = self.threads.and_then(|n| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n.get())
+                .build()
+                .ok()
+        });
+        match pool {
+            Some(pool) => pool.install(search),
+            None => search(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn torsion_is_validated() {
+        assert_eq!(Torsion::try_new(0.3).map(Torsion::get), Ok(0.3));
+        assert_eq!(Torsion::try_new(0.0).map(Torsion::get), Ok(0.0));
+        for bad in [-0.1, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                Torsion::try_new(bad),
+                Err(OptionError::Torsion { .. })
+            ));
+        }
+        assert_eq!(Torsion::default().get(), 0.1);
+    }
+
+    #[test]
+    fn threads_never_change_the_answer() {
+        let options = PlanOptions {
+            threads: NonZeroUsize::new(3),
+            ..PlanOptions::default()
+        };
+        let inside = options.install(rayon::current_num_threads);
+        assert_eq!(inside, 3);
+        let default = PlanOptions::default().install(rayon::current_num_threads);
+        assert_eq!(default, rayon::current_num_threads());
+    }
+}
+
+#[cfg(all(test, feature = "serde"))]
+mod serde_tests {
+    use super::*;
+
+    #[test]
+    fn options_round_trip_through_serde_and_stay_valid() {
+        let options = PlanOptions {
+            top_k: 3,
+            gripper: Gripper::try_new(Some(2.0), Some(0.5), Some(0.1)).unwrap(),
+            torsion: Torsion::try_new(0.25).unwrap(),
+            threads: NonZeroUsize::new(2),
+            ..PlanOptions::default()
+        };
+        let text = serde_json::to_string(&options).unwrap();
+        let back: PlanOptions = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, options);
+        // Deserializing cannot bypass the validation of the gripper or the torsion.
+        let bad_gripper = text.replace("\"min_aperture\":0.5", "\"min_aperture\":5.0");
+        assert_ne!(bad_gripper, text);
+        let err = serde_json::from_str::<PlanOptions>(&bad_gripper).unwrap_err();
+        assert!(err.to_string().contains("exceeds"), "{err}");
+        let bad_torsion = text.replace("\"torsion\":0.25", "\"torsion\":-1.0");
+        assert_ne!(bad_torsion, text);
+        let err = serde_json::from_str::<PlanOptions>(&bad_torsion).unwrap_err();
+        assert!(err.to_string().contains("torsion"), "{err}");
+    }
 }

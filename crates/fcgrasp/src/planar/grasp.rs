@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use crate::model::Region;
+use crate::model::impl_region;
 use crate::planar::Obstacle;
 
 /// One independent region of contact: a segment of one planning edge such that, together with
@@ -28,35 +28,7 @@ pub struct ContactRegion {
     pub friction: f64,
 }
 
-impl ContactRegion {
-    /// Width of the region: how far the fingertip may slip along the edge.
-    pub fn width(&self) -> f64 {
-        (self.end - self.start).length()
-    }
-
-    /// Centre of the region: the contact point of the grasp the regions define.
-    pub fn midpoint(&self) -> DVec2 {
-        (self.start + self.end) * 0.5
-    }
-
-    /// The two end points, `[start, end]`.
-    pub fn ends(&self) -> [DVec2; 2] {
-        [self.start, self.end]
-    }
-}
-
-impl Region for ContactRegion {
-    type Point = DVec2;
-    type Obstacle = Obstacle;
-
-    fn width(&self) -> f64 {
-        ContactRegion::width(self)
-    }
-
-    fn midpoint(&self) -> DVec2 {
-        ContactRegion::midpoint(self)
-    }
-}
+impl_region!(ContactRegion, DVec2, Obstacle);
 
 /// A two-finger force-closure grasp on a polygon: two independent regions of contact, on the
 /// edge with the smaller planning index first.

@@ -48,6 +48,8 @@ pub mod shapes;
 mod validate;
 mod verify;
 
+/// The options of [`plan`], shared with the spatial search.
+pub use crate::model::PlanOptions;
 pub use cone::FrictionCone;
 pub use edge::Edge;
 pub use error::PolygonError;
@@ -55,7 +57,7 @@ pub use grasp::{ContactRegion, Grasp};
 pub use pair::{criterion_1, solve_edge_pair, PairSolution};
 pub use polygon::{Friction, Polygon, PolygonNote, Ring, MAX_COORDINATE, MIN_SCALE};
 pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Reach, Sweep};
-pub use search::{plan, Plan, PlanOptions, SearchStats};
+pub use search::{plan, Plan, SearchStats};
 pub use verify::{
     is_force_closure, is_force_closure_closed, verify_grasp, VerificationFailure, BOUNDARY_REL_TOL,
 };

@@ -68,7 +68,7 @@ pub fn finger_sweep(
 ) -> Sweep {
     let e = &polygon.edges()[edge];
     let lift = 1e-9 * polygon.scale();
-    let end = c - gripper.finger_radius * e.normal();
+    let end = c - gripper.finger_radius() * e.normal();
     let mid = (c + partner) * 0.5;
     let (from, dir) = match kind {
         // With E = m (the contacts exactly 2r apart) the path is empty: it still points the way
@@ -77,7 +77,7 @@ pub fn finger_sweep(
         GraspKind::Squeeze => {
             let axis = partner - c;
             let a = axis.try_normalize().unwrap_or(e.normal());
-            let open = gripper.max_aperture.unwrap_or(2.0 * polygon.scale());
+            let open = gripper.max_aperture().unwrap_or(2.0 * polygon.scale());
             let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
             (end - (travel + lift) * a, a)
         }
@@ -117,7 +117,7 @@ pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<
 /// the edges with bounding-box rejection. Reports the obstacle met first along the first blocked
 /// sweep (in the order of [`grasp_sweeps`]; ties by edge index).
 pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach {
-    let r = gripper.finger_radius;
+    let r = gripper.finger_radius();
     let sweeps = grasp_sweeps(polygon, gripper, grasp);
     let boxes: Vec<(DVec2, DVec2)> = sweeps
         .iter()
@@ -174,20 +174,16 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
 
 #[cfg(test)]
 mod tests {
+    use crate::planar::shapes::rectangle;
     use super::*;
     use crate::planar::{plan, PlanOptions};
 
     #[test]
     fn point_fingers_reach_a_square_from_outside() {
-        let sq =
-            Polygon::try_from_arrays(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], &[], 0.5)
-                .unwrap();
+        let sq = rectangle(1.0, 1.0).unwrap().to_polygon(0.5).unwrap();
         let g = plan(&sq, &PlanOptions::default()).grasps[0];
         assert_eq!(check_reach(&sq, &Gripper::default(), &g), Reach::Reachable);
-        let big = Gripper {
-            finger_radius: 0.3,
-            ..Gripper::default()
-        };
+        let big = Gripper::try_with_finger_radius(0.3).unwrap();
         assert_eq!(check_reach(&sq, &big, &g), Reach::Reachable);
     }
 
@@ -218,10 +214,7 @@ mod tests {
             Reach::Reachable
         );
         // A disk cannot touch the bottom at the corner without overlapping the side wall.
-        let disk = Gripper {
-            finger_radius: 0.1,
-            ..Gripper::default()
-        };
+        let disk = Gripper::try_with_finger_radius(0.1).unwrap();
         assert!(!check_reach(&plate, &disk, corner).is_reachable());
     }
 
@@ -240,10 +233,7 @@ mod tests {
             kinds: crate::model::KindFilter::Expand,
             ..PlanOptions::default()
         };
-        let disk = Gripper {
-            finger_radius: 1.0,
-            ..Gripper::default()
-        };
+        let disk = Gripper::try_with_finger_radius(1.0).unwrap();
         let across = plan(&plate, &opts)
             .grasps
             .into_iter()
@@ -258,10 +248,7 @@ mod tests {
             (across.contacts[o.finger].ring, own),
             "{o:?}"
         );
-        let thinner = Gripper {
-            finger_radius: 0.99,
-            ..Gripper::default()
-        };
+        let thinner = Gripper::try_with_finger_radius(0.99).unwrap();
         assert_eq!(check_reach(&plate, &thinner, &across), Reach::Reachable);
     }
 }

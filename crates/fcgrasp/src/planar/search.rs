@@ -7,40 +7,15 @@ use rayon::prelude::*;
 use crate::model::trim_factor_2d;
 use crate::model::GraspQuality;
 use crate::model::Gripper;
-use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
+use crate::model::{
+    KindFilter, PlanOptions, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL,
+};
 use crate::planar::quality::grasp_quality;
 use crate::planar::verify_grasp;
 use crate::planar::Polygon;
 use crate::planar::{check_reach, Reach};
 use crate::planar::{solve_edge_pair, PairSolution};
 use crate::planar::{ContactRegion, Grasp};
-
-/// Options of [`plan`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PlanOptions {
-    /// How many grasps to return, best first.
-    pub top_k: usize,
-    pub kinds: KindFilter,
-    pub method: SearchMethod,
-    pub rank: Ranking,
-    /// Aperture limits (regions are trimmed to them) and finger radius (for reachability).
-    pub gripper: Gripper,
-    /// Keep only grasps the fingers can reach.
-    pub reachable_only: bool,
-}
-
-impl Default for PlanOptions {
-    fn default() -> Self {
-        PlanOptions {
-            top_k: 10,
-            kinds: KindFilter::All,
-            method: SearchMethod::Pruned,
-            rank: Ranking::Width,
-            gripper: Gripper::default(),
-            reachable_only: false,
-        }
-    }
-}
 
 /// Counters of one search.
 #[derive(Clone, Copy, Debug, Default)]
@@ -101,8 +76,12 @@ pub(crate) struct SearchContext<'a> {
 /// Plans the best force-closure grasps of `polygon`.
 ///
 /// Every grasp is re-checked by [`verify_grasp`] before it is returned, and carries its quality
-/// measures and reachability verdict.
+/// measures and reachability verdict. Runs in [`PlanOptions::threads`] threads if set.
 pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
+    options.install(|| plan_in_current_pool(polygon, options))
+}
+
+fn plan_in_current_pool(polygon: &Polygon, options: &PlanOptions) -> Plan {
     let start = Instant::now();
     let n = polygon.edges().len();
     let ctx = SearchContext {
@@ -158,8 +137,8 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<C
         let Some(lambda) = trim_factor_2d(
             seg(i, solution.intervals[0]),
             seg(j, solution.intervals[1]),
-            ctx.gripper.min_aperture,
-            ctx.gripper.max_aperture,
+            ctx.gripper.min_aperture(),
+            ctx.gripper.max_aperture(),
         ) else {
             return;
         };

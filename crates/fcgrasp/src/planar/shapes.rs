@@ -11,6 +11,7 @@
 //! | [`star`] | 2 × spikes | long thin spikes: many edges cross every vertical line |
 //! | [`comb`] | 4 × teeth | many parallel, equal edges, vertical edges, ties in x and y |
 //! | [`regular_polygon`] | N | all edges (nearly) the same length |
+//! | [`rectangle`] | 4 | the simplest part: two pairs of parallel sides |
 //!
 //! ```
 //! use fcgrasp::planar::shapes::{comb, NoisyBlob};
@@ -32,12 +33,14 @@ use crate::planar::{Friction, Polygon};
 
 mod blob;
 mod comb;
+mod rectangle;
 mod regular;
 mod rng;
 mod star;
 
 pub use blob::NoisyBlob;
 pub use comb::comb;
+pub use rectangle::rectangle;
 pub use regular::regular_polygon;
 pub use rng::SplitMix64;
 pub use star::star;

@@ -15,6 +15,7 @@
 
 use glam::DVec2;
 
+use crate::model::Region;
 use crate::model::GraspKind;
 use crate::planar::FrictionCone;
 use crate::planar::Grasp;

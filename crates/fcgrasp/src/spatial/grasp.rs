@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use crate::model::Region;
+use crate::model::impl_region;
 use crate::spatial::Obstacle;
 
 /// One independent region of contact on a mesh face: a segment such that, with any point of
@@ -26,35 +26,7 @@ pub struct ContactRegion {
     pub friction: f64,
 }
 
-impl ContactRegion {
-    /// Length of the region: how far the fingertip may slip.
-    pub fn width(&self) -> f64 {
-        self.start.distance(self.end)
-    }
-
-    /// Centre of the region: the contact point of the grasp the regions define.
-    pub fn midpoint(&self) -> DVec3 {
-        0.5 * (self.start + self.end)
-    }
-
-    /// The two end points, `[start, end]`.
-    pub fn ends(&self) -> [DVec3; 2] {
-        [self.start, self.end]
-    }
-}
-
-impl Region for ContactRegion {
-    type Point = DVec3;
-    type Obstacle = Obstacle;
-
-    fn width(&self) -> f64 {
-        ContactRegion::width(self)
-    }
-
-    fn midpoint(&self) -> DVec3 {
-        ContactRegion::midpoint(self)
-    }
-}
+impl_region!(ContactRegion, DVec3, Obstacle);
 
 /// A two-finger force-closure grasp on a mesh: two independent regions of contact (soft
 /// fingers, Theorem 3), on the convex piece with the lower index first. The shell of the grasp

@@ -57,6 +57,8 @@ pub mod shapes;
 mod verify;
 mod view;
 
+/// The options of [`plan`], shared with the planar search.
+pub use crate::model::PlanOptions;
 pub use cone::FrictionCone;
 pub use face::{
     ConvexPiece, FaceError, FaceOptions, FaceSet, MeshFriction, PlanarFace, PlaneFrame,
@@ -67,7 +69,7 @@ pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh};
 pub use pair::{criterion_1, solve_piece_pair, solve_segment_pair, PieceGrasp};
 pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Obstacles, Reach, Sweep};
 pub use scene::{scene, Scene, GRASP_COLORS};
-pub use search::{plan, plan_mesh, Plan, PlanOptions, SearchStats, DEFAULT_TORSION};
+pub use search::{plan, plan_mesh, Plan, SearchStats};
 pub use verify::{is_force_closure, verify_grasp, VerificationFailure, BOUNDARY_REL_TOL};
 pub use view::{view_grasp, view_mesh, GraspView, MeshView, OrthoView, ViewTriangle};
 

@@ -57,7 +57,7 @@
 //! let faces = FaceSet::build(&mesh, &FaceOptions::default())?;
 //! let grasp = &plan(&faces, &PlanOptions::default()).grasps[0];
 //! let obstacles = Obstacles::from_mesh(&mesh); // once per mesh
-//! let fingers = Gripper { finger_radius: 0.1, ..Gripper::default() };
+//! let fingers = Gripper::try_with_finger_radius(0.1).unwrap();
 //! // Opposite faces of a cube, squeezed from outside: free.
 //! assert_eq!(check_reach(&obstacles, &fingers, grasp.kind, &grasp.contacts), Reach::Reachable);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -65,6 +65,7 @@
 
 use glam::DVec3;
 
+use crate::model::Region;
 use crate::geom::{point_triangle_closest, segment_triangle_closest};
 use crate::model::GraspKind;
 use crate::model::Gripper;
@@ -356,14 +357,14 @@ pub fn finger_sweep(
     partner: DVec3,
 ) -> Sweep {
     let lift = 1e-9 * scale;
-    let end = c + gripper.finger_radius * normal;
+    let end = c + gripper.finger_radius() * normal;
     let mid = (c + partner) * 0.5;
     let (from, dir) = match kind {
         GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(-normal)),
         GraspKind::Squeeze => {
             let axis = partner - c;
             let a = axis.try_normalize().unwrap_or(-normal);
-            let open = gripper.max_aperture.unwrap_or(2.0 * scale);
+            let open = gripper.max_aperture().unwrap_or(2.0 * scale);
             let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
             (end - (travel + lift) * a, a)
         }
@@ -438,7 +439,7 @@ pub fn check_reach(
         obstacles.face_rise(&contacts[1]),
     ];
     for sweep in lifted_sweeps(obstacles.scale(), gripper, kind, contacts, lift) {
-        if let Some(obstacle) = obstacles.sweep_obstacle(&sweep, gripper.finger_radius) {
+        if let Some(obstacle) = obstacles.sweep_obstacle(&sweep, gripper.finger_radius()) {
             return Reach::Blocked(obstacle);
         }
     }
@@ -456,10 +457,7 @@ mod tests {
     }
 
     fn gripper(r: f64) -> Gripper {
-        Gripper {
-            finger_radius: r,
-            ..Gripper::default()
-        }
+        Gripper::try_with_finger_radius(r).unwrap()
     }
 
     #[test]

@@ -6,6 +6,7 @@
 
 use glam::DVec3;
 
+use crate::model::Region;
 use crate::spatial::Grasp;
 use crate::spatial::TriangleMesh;
 

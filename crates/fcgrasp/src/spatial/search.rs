@@ -71,9 +71,8 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::model::GraspQuality;
-use crate::model::Gripper;
 use crate::model::{scale_about_centre, trim_factor};
-use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
+use crate::model::{PlanOptions, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
 use crate::spatial::quality::{
     axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, grasp_quality,
     mu_required, FacetType, SoftContact,
@@ -88,43 +87,6 @@ use crate::spatial::{FaceOptions, FaceSet};
 
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
 pub const DISTANCE_REL: f64 = 1e-9;
-
-/// Default torsional friction of the soft fingers, relative: γ = κ·μ·L (see
-/// [`PlanOptions::torsion`]).
-pub const DEFAULT_TORSION: f64 = 0.1;
-
-/// Options of [`plan`] and [`plan_mesh`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PlanOptions {
-    /// How many grasps to return, best first (over all shells together).
-    pub top_k: usize,
-    pub kinds: KindFilter,
-    pub method: SearchMethod,
-    /// The order of the grasps; the top-K is exact under each.
-    pub rank: Ranking,
-    /// Aperture limits (regions are trimmed to them) and the radius of the sphere fingertips.
-    pub gripper: Gripper,
-    /// Keep only grasps the fingers can reach.
-    pub reachable_only: bool,
-    /// κ ≥ 0: each soft finger resists a torsional moment about its contact normal up to
-    /// |τₙ| ≤ γ·fₙ with γ = κ·μ·L (μ the face's friction, L the shell's maximum radius). Only the
-    /// ε measure depends on it; force closure itself holds for any γ > 0 (Theorem 3).
-    pub torsion: f64,
-}
-
-impl Default for PlanOptions {
-    fn default() -> Self {
-        PlanOptions {
-            top_k: 10,
-            kinds: KindFilter::All,
-            method: SearchMethod::Pruned,
-            rank: Ranking::Width,
-            gripper: Gripper::default(),
-            reachable_only: false,
-            torsion: DEFAULT_TORSION,
-        }
-    }
-}
 
 /// Counters of one spatial search.
 #[derive(Clone, Copy, Debug, Default)]
@@ -230,7 +192,7 @@ impl SearchContext<'_> {
                 point: 0.5 * (s + e),
                 normal: face.frame.normal,
                 friction: face.friction,
-                torsion: self.options.torsion * face.friction * length,
+                torsion: self.options.torsion.get() * face.friction * length,
             }
         })
     }
@@ -288,7 +250,8 @@ fn evaluate(
         }
         if gripper.limits_aperture() {
             let [i, j] = grasp.regions;
-            let Some(lambda) = trim_factor(i, j, gripper.min_aperture, gripper.max_aperture) else {
+            let Some(lambda) = trim_factor(i, j, gripper.min_aperture(), gripper.max_aperture())
+            else {
                 continue;
             };
             if lambda < 1.0 {
@@ -355,8 +318,13 @@ fn evaluate(
     }
 }
 
-/// Plans the best force-closure grasps on the faces of a mesh.
+/// Plans the best force-closure grasps on the faces of a mesh. Every grasp is re-checked by
+/// [`verify_grasp`] before it is returned. Runs in [`PlanOptions::threads`] threads if set.
 pub fn plan(faces: &FaceSet, options: &PlanOptions) -> Plan {
+    options.install(|| plan_in_current_pool(faces, options))
+}
+
+fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
     let start = Instant::now();
     let n = faces.pieces.len();
     let mut by_shell: Vec<Vec<usize>> = Vec::new();

@@ -18,6 +18,7 @@
 
 use glam::DVec3;
 
+use crate::model::Region;
 use crate::geom::convex_contains;
 use crate::model::GraspKind;
 use crate::spatial::FaceSet;

@@ -8,6 +8,7 @@
 
 use glam::{DVec2, DVec3};
 
+use crate::model::Region;
 use crate::spatial::FaceSet;
 use crate::spatial::Grasp;
 use crate::spatial::TriangleMesh;
