@@ -182,7 +182,7 @@ pub fn story(polygon: &Polygon, grasps: &[Grasp]) -> DemoStory {
 mod tests {
     use super::*;
     use fcgrasp::planar::verify_grasp;
-    use fcgrasp::planar::{plan, PlanOptions};
+    use fcgrasp::planar::{plan, Plan, PlanOptions};
 
     #[test]
     fn demo_is_non_convex_with_a_hole() {
@@ -202,16 +202,20 @@ mod tests {
         assert!(reflex >= 2, "the outer ring has reflex vertices");
     }
 
+    /// The demo polygon and its best six grasps.
+    fn planned() -> (Polygon, Plan) {
+        let p = polygon();
+        let options = PlanOptions {
+            top_k: 6,
+            ..PlanOptions::default()
+        };
+        let result = plan(&p, &options);
+        (p, result)
+    }
+
     #[test]
     fn best_grasp_is_on_ab_and_cd_and_nguyen_triangles_are_disjoint() {
-        let p = polygon();
-        let result = plan(
-            &p,
-            &PlanOptions {
-                top_k: 6,
-                ..PlanOptions::default()
-            },
-        );
+        let (p, result) = planned();
         let best = &result.grasps[0];
         assert!(is_on_ab_and_cd(&p, best));
         assert_eq!(best.kind, GraspKind::Squeeze);
@@ -235,14 +239,7 @@ mod tests {
 
     #[test]
     fn demo_has_squeeze_and_expand_grasps_in_its_report() {
-        let p = polygon();
-        let result = plan(
-            &p,
-            &PlanOptions {
-                top_k: 6,
-                ..PlanOptions::default()
-            },
-        );
+        let (_, result) = planned();
         assert!(result.grasps.iter().any(|g| g.kind == GraspKind::Squeeze));
         let expand = result
             .grasps

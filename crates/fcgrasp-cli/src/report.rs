@@ -23,7 +23,11 @@ fn fmt_coord(x: f64, scale: f64) -> String {
 
 /// A point for people: `(x, y)` or `(x, y, z)`, coordinates by [`fmt_coord`].
 fn fmt_point(p: impl Point, scale: f64) -> String {
-    let parts: Vec<String> = p.coordinates().iter().map(|&x| fmt_coord(x, scale)).collect();
+    let parts: Vec<String> = p
+        .coordinates()
+        .iter()
+        .map(|&x| fmt_coord(x, scale))
+        .collect();
     format!("({})", parts.join(", "))
 }
 
@@ -273,12 +277,7 @@ pub fn mesh_obstacle_text(o: &spatial::Obstacle, scale: f64) -> String {
 
 /// The text report of a polygon's plan. `scale` is the object's size
 /// ([`fcgrasp::planar::Polygon::scale`]), for showing coordinates.
-pub fn plan_text(
-    title: &str,
-    plan: &planar::Plan,
-    scale: f64,
-    options: &PlanOptions,
-) -> String {
+pub fn plan_text(title: &str, plan: &planar::Plan, scale: f64, options: &PlanOptions) -> String {
     let s = &plan.stats;
     Report {
         title,
@@ -385,11 +384,11 @@ fn triangle_list(triangles: &[usize]) -> String {
 
 #[cfg(test)]
 mod tests {
-    use fcgrasp::planar::shapes::rectangle;
     use super::*;
+    use fcgrasp::planar::shapes::rectangle;
     use fcgrasp::planar::{plan, Obstacle, Plan, PlanOptions, Polygon, Reach};
-    use fcgrasp::{DVec2, DVec3, Gripper, Ranking};
     use fcgrasp::spatial::{shapes, FaceOptions, FaceSet, MeshOptions, TriangleMesh};
+    use fcgrasp::{DVec2, DVec3, Gripper, Ranking};
     use fcgrasp_draw::NO_GRASP;
 
     #[test]

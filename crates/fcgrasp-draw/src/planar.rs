@@ -824,9 +824,9 @@ fn write_legend(
 
 #[cfg(test)]
 mod tests {
-    use fcgrasp::planar::shapes::rectangle;
     use super::*;
     use fcgrasp::planar::is_force_closure_closed;
+    use fcgrasp::planar::shapes::rectangle;
     use fcgrasp::planar::{plan, PlanOptions};
 
     fn square() -> Polygon {

@@ -45,6 +45,6 @@ mod test_rng;
 pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};
 pub use model::{
-    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, OptionError, PlanOptions,
-    Point, Ranking, Reach, Region, SearchMethod, Torsion, MIN_WIDTH_REL,
+    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, OptionError, Plan,
+    PlanOptions, Point, Ranking, Reach, Region, SearchMethod, Torsion, MIN_WIDTH_REL,
 };

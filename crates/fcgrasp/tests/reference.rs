@@ -5,10 +5,10 @@
 
 mod support;
 
-use fcgrasp::Region;
 use fcgrasp::geom::Orientation;
 use fcgrasp::planar::solve_edge_pair;
 use fcgrasp::planar::{plan, Edge, PlanOptions, Polygon};
+use fcgrasp::Region;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, KindFilter, SearchMethod};
 use proptest::prelude::*;

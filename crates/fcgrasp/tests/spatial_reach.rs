@@ -3,7 +3,6 @@
 //! (dense points along the centre path, point–triangle distances to every triangle, computed
 //! by projection onto the plane here, not by the library's Voronoi-region code).
 
-use fcgrasp::Region;
 use fcgrasp::spatial::shapes::{
     convex_hull, cuboid, extrude, extrude_frame, noisy_sphere, transform, RawMesh,
 };
@@ -12,6 +11,7 @@ use fcgrasp::spatial::{
     plan, ContactRegion, FaceOptions, FaceSet, Grasp, MeshFriction, MeshOptions, PlanOptions,
     TriangleMesh,
 };
+use fcgrasp::Region;
 use fcgrasp::{GraspKind, Gripper};
 use glam::{DMat3, DVec2, DVec3};
 

@@ -7,11 +7,11 @@
 //!   solver: it must never beat the closed form, and the closed form must be within the grid
 //!   step of it.
 
-use fcgrasp::Region;
 use fcgrasp::spatial::shapes::{convex_hull, extrude, extrude_frame, l_outline};
 use fcgrasp::spatial::{
     plan, solve_segment_pair, FaceSet, FrictionCone, MeshFriction, PlanOptions,
 };
+use fcgrasp::Region;
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DVec2, DVec3};
 use std::collections::HashSet;

@@ -124,8 +124,8 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
 
 #[cfg(test)]
 mod tests {
-    use fcgrasp::planar::shapes::rectangle;
     use super::*;
+    use fcgrasp::planar::shapes::rectangle;
     use fcgrasp::planar::{plan, PlanOptions, Reach};
 
     fn square_plan() -> Plan {

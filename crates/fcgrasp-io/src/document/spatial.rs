@@ -46,8 +46,8 @@
 //! within the limits (conservative, see `fcgrasp::aperture`).
 
 use fcgrasp::spatial::{ContactRegion, MeshNote, Obstacle, Plan};
-use glam::DVec3;
 use fcgrasp::Region;
+use glam::DVec3;
 use serde::Serialize;
 
 use super::{document, millis, GraspJson, PlanJson};

@@ -126,6 +126,16 @@ impl<R: Region> Grasp<R> {
     }
 }
 
+/// The result of a search in either dimension: the grasps, best first (at most
+/// [`PlanOptions::top_k`](crate::PlanOptions::top_k)), and the search's counters `S`
+/// ([`planar::SearchStats`](crate::planar::SearchStats) or
+/// [`spatial::SearchStats`](crate::spatial::SearchStats)).
+#[derive(Clone, Debug)]
+pub struct Plan<R: Region, S> {
+    pub grasps: Vec<Grasp<R>>,
+    pub stats: S,
+}
+
 #[cfg(all(test, feature = "serde"))]
 mod tests {
     use crate::planar::shapes::rectangle;

@@ -13,7 +13,7 @@ mod ranking;
 mod reach;
 mod top_k;
 
-pub use grasp::{Grasp, Point, Region};
+pub use grasp::{Grasp, Plan, Point, Region};
 pub use gripper::{Gripper, GripperError};
 pub use kind::{GraspKind, KindFilter};
 pub use options::{OptionError, PlanOptions, SearchMethod, Torsion, MIN_WIDTH_REL};
@@ -21,7 +21,7 @@ pub use quality::GraspQuality;
 pub use ranking::Ranking;
 pub use reach::Reach;
 
-pub(crate) use grasp::impl_region;
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
+pub(crate) use grasp::impl_region;
 pub(crate) use ranking::{RankKey, Ranked};
 pub(crate) use top_k::TopK;

@@ -174,8 +174,8 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
 
 #[cfg(test)]
 mod tests {
-    use crate::planar::shapes::rectangle;
     use super::*;
+    use crate::planar::shapes::rectangle;
     use crate::planar::{plan, PlanOptions};
 
     #[test]

@@ -33,12 +33,7 @@ pub struct SearchStats {
 }
 
 /// The result of [`plan`].
-#[derive(Clone, Debug)]
-pub struct Plan {
-    /// Best first, at most `top_k`.
-    pub grasps: Vec<Grasp>,
-    pub stats: SearchStats,
-}
+pub type Plan = crate::model::Plan<ContactRegion, SearchStats>;
 
 /// A solved edge pair, with the edge indices that break ties.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -950,19 +950,17 @@ mod tests {
             || (o4 == C && within(r, s, q))
     }
 
+    /// By another method than the crossing count: the winding number, the total angle the
+    /// ring turns about `p` (±2π inside, 0 outside), for a point not on the ring.
     fn reference_point_in_ring(p: DVec2, ring: &Ring) -> bool {
-        let mut inside = false;
-        let m = ring.len();
-        for k in 0..m {
-            let (a, b) = ring.segment(k);
-            if (a.y > p.y) != (b.y > p.y) {
-                let (lo, hi) = if a.y < b.y { (a, b) } else { (b, a) };
-                if Orientation::of(lo, hi, p) == Orientation::CounterClockwise {
-                    inside = !inside;
-                }
-            }
-        }
-        inside
+        let turn: f64 = (0..ring.len())
+            .map(|k| {
+                let (a, b) = ring.segment(k);
+                let (u, v) = (a - p, b - p);
+                u.perp_dot(v).atan2(u.dot(v))
+            })
+            .sum();
+        turn.abs() > std::f64::consts::PI
     }
 
     /// What `check_rings` must return: the reference's verdict, with the touching pair chosen

@@ -15,8 +15,8 @@
 
 use glam::DVec2;
 
-use crate::model::Region;
 use crate::model::GraspKind;
+use crate::model::Region;
 use crate::planar::FrictionCone;
 use crate::planar::Grasp;
 use crate::planar::Polygon;

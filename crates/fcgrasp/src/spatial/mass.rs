@@ -118,14 +118,7 @@ mod tests {
         // An L of two blocks of height 1, [0,2]×[0,1] (area 2, centre (1, 0.5)) and [0,1]×[1,2]
         // (area 1, centre (0.5, 1.5)): centroid ((1, 0.5)·2 + (0.5, 1.5)) / 3 = (5/6, 5/6), z = 1/2;
         // the mean of its 12 vertices is (2/3, 5/6, 1/2).
-        let ring = [
-            DVec2::new(0.0, 0.0),
-            DVec2::new(2.0, 0.0),
-            DVec2::new(2.0, 1.0),
-            DVec2::new(1.0, 1.0),
-            DVec2::new(1.0, 2.0),
-            DVec2::new(0.0, 2.0),
-        ];
+        let ring = shapes::l_outline();
         let m = ShellMass::of_mesh(&mesh(shapes::extrude(&ring, 1.0), false));
         let c = (DVec2::new(1.0, 0.5) * 2.0 + DVec2::new(0.5, 1.5)) / 3.0;
         assert!(

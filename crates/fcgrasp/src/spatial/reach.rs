@@ -65,10 +65,10 @@
 
 use glam::DVec3;
 
-use crate::model::Region;
 use crate::geom::{point_triangle_closest, segment_triangle_closest};
 use crate::model::GraspKind;
 use crate::model::Gripper;
+use crate::model::Region;
 use crate::spatial::ContactRegion;
 use crate::spatial::TriangleMesh;
 

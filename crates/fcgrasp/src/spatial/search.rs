@@ -108,12 +108,7 @@ pub struct SearchStats {
 }
 
 /// The result of a spatial search.
-#[derive(Clone, Debug)]
-pub struct Plan {
-    /// Best first, at most `top_k`.
-    pub grasps: Vec<Grasp>,
-    pub stats: SearchStats,
-}
+pub type Plan = crate::model::Plan<ContactRegion, SearchStats>;
 
 #[derive(Clone, Copy, Debug)]
 struct Candidate {

@@ -18,9 +18,9 @@
 
 use glam::DVec3;
 
-use crate::model::Region;
 use crate::geom::convex_contains;
 use crate::model::GraspKind;
+use crate::model::Region;
 use crate::spatial::FaceSet;
 use crate::spatial::Grasp;
 

@@ -27,7 +27,10 @@ mod tests {
     #[test]
     fn rectangles_are_valid_and_start_at_the_origin() {
         let poly = rectangle(4.0, 2.0).unwrap().to_polygon(0.5).unwrap();
-        assert_eq!(poly.rings()[0].segment(0), (DVec2::ZERO, DVec2::new(4.0, 0.0)));
+        assert_eq!(
+            poly.rings()[0].segment(0),
+            (DVec2::ZERO, DVec2::new(4.0, 0.0))
+        );
         assert_eq!(poly.rings()[0].len(), 4);
         assert_eq!(rectangle(0.0, 1.0), None);
         assert_eq!(rectangle(1.0, f64::NAN), None);
