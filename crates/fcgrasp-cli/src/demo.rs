@@ -80,7 +80,7 @@ fn outer_edge(polygon: &Polygon, k: usize) -> Option<&Edge> {
 /// material side from which both boundary lines of the grasp generating cone at v meet the edge.
 /// Its base is the edge, its apex where the boundary lines through the two ends cross.
 fn nguyen_triangle(edge: &Edge, lo: DVec2, hi: DVec2) -> Option<[DVec2; 3]> {
-    let n = edge.normal();
+    let n = edge.cone().axis;
     let inward = |w: DVec2| if n.dot(w) >= 0.0 { w } else { -w };
     let (a, b) = (inward(lo), inward(hi));
     // tail + s·x = head + t·y with s, t > 0.

@@ -104,8 +104,8 @@ fn wrap(a: f64) -> f64 {
 pub fn direction_cone(kind: GraspKind, e0: &Edge, e1: &Edge) -> Option<(DVec2, DVec2)> {
     // Axes of the two cones of directions q − p, and their half-angles.
     let (axis0, axis1) = match kind {
-        GraspKind::Squeeze => (e0.normal(), -e1.normal()),
-        GraspKind::Expand => (-e0.normal(), e1.normal()),
+        GraspKind::Squeeze => (-e0.normal(), e1.normal()),
+        GraspKind::Expand => (e0.normal(), -e1.normal()),
     };
     let (phi0, phi1) = (e0.friction.atan(), e1.friction.atan());
     let a = angle_of(axis0);
@@ -351,7 +351,7 @@ fn rank_label_positions(
             continue;
         };
         let m = view.px(c.midpoint());
-        let outward = -view.dir(edge.normal());
+        let outward = view.dir(edge.normal());
         let along = view.dir(edge.dir);
         let arrow = view.px(points[k]) - view.px(points[1 - k]);
         let arrow = match grasp.kind {
@@ -384,7 +384,7 @@ fn finger_centres(polygon: &Polygon, grasp: &Grasp, radius: f64) -> [Option<DVec
     let points = grasp.points();
     [0, 1].map(|k| {
         let edge = polygon.edges().get(grasp.contacts[k].edge)?;
-        Some(points[k] - radius * edge.normal())
+        Some(points[k] + radius * edge.normal())
     })
 }
 
@@ -471,7 +471,7 @@ fn write_grasp(
             continue;
         };
         let apex = view.px(c.midpoint());
-        let axis = view.dir(edge.normal());
+        let axis = view.dir(-edge.normal());
         let half = c.friction.atan();
         let (fill_op, stroke_op) = if best { (0.32, 0.9) } else { (0.16, 0.5) };
         if half > 1e-3 {
@@ -532,7 +532,7 @@ fn write_grasp(
         );
         // End ticks, so that the region's extent is visible even on a short edge.
         if let Some(edge) = polygon.edges().get(c.edge) {
-            let n = view.dir(edge.normal());
+            let n = view.dir(-edge.normal());
             let tick = if best { 9.0 } else { 6.0 };
             for e in [a, b] {
                 region_tick(s, e - tick * n, e + tick * n, region_col);
@@ -602,7 +602,7 @@ fn write_grasp(
             let centre = polygon
                 .edges()
                 .get(c.edge)
-                .map_or(c.midpoint(), |e| c.midpoint() - radius * e.normal());
+                .map_or(c.midpoint(), |e| c.midpoint() + radius * e.normal());
             let d = view.px(centre);
             let _ = writeln!(
                 s,

@@ -128,11 +128,6 @@ mod tests {
     use fcgrasp::planar::shapes::rectangle;
     use fcgrasp::planar::{plan, PlanOptions, Reach};
 
-    fn square_plan() -> Plan {
-        let square = rectangle(2.0, 2.0).unwrap().to_polygon(0.25).unwrap();
-        plan(&square, &PlanOptions::default())
-    }
-
     #[test]
     fn json_has_the_contract_names() {
         let p = square_plan();
@@ -177,5 +172,11 @@ mod tests {
         assert_eq!(h["obstacle"], serde_json::Value::Null);
         assert_eq!(h["mu_required"], 0.0);
         assert_eq!(h["aperture"], 2.0);
+    }
+
+    /// The 2 × 2 square at μ = 0.25: two squeeze grasps.
+    fn square_plan() -> Plan {
+        let square = rectangle(2.0, 2.0).unwrap().to_polygon(0.25).unwrap();
+        plan(&square, &PlanOptions::default())
     }
 }

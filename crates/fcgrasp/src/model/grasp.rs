@@ -1,19 +1,32 @@
 //! A two-finger grasp: two independent regions of contact, in either dimension.
 
 use std::fmt::Debug;
+use std::ops::{Add, Mul, Neg, Sub};
 
 use glam::{DVec2, DVec3};
 
 use crate::model::{GraspKind, GraspQuality, Reach};
 
-/// A point of the object's space: [`DVec2`] for polygons, [`DVec3`] for meshes.
-pub trait Point: Copy + Debug + PartialEq {
+/// A point (or vector) of the object's space: [`DVec2`] for polygons, [`DVec3`] for meshes.
+pub trait Point:
+    Copy
+    + Debug
+    + PartialEq
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Neg<Output = Self>
+    + Mul<f64, Output = Self>
+{
     /// Euclidean distance.
     fn distance(self, other: Self) -> f64;
     /// The point halfway to `other`.
     fn midpoint(self, other: Self) -> Self;
     /// The coordinates, x first.
     fn coordinates(self) -> Vec<f64>;
+    /// Euclidean length, as a vector.
+    fn length(self) -> f64;
+    /// The unit vector along `self`, or `None` for a zero or non-finite vector.
+    fn try_normalize(self) -> Option<Self>;
 }
 
 /// `Point` for glam's vectors, whose operations are the same in both dimensions.
@@ -28,6 +41,12 @@ macro_rules! impl_point {
             }
             fn coordinates(self) -> Vec<f64> {
                 self.to_array().to_vec()
+            }
+            fn length(self) -> f64 {
+                <$vector>::length(self)
+            }
+            fn try_normalize(self) -> Option<$vector> {
+                <$vector>::try_normalize(self)
             }
         }
     )*};

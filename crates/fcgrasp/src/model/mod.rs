@@ -19,9 +19,10 @@ pub use kind::{GraspKind, KindFilter};
 pub use options::{OptionError, PlanOptions, SearchMethod, Torsion, MIN_WIDTH_REL};
 pub use quality::GraspQuality;
 pub use ranking::Ranking;
-pub use reach::Reach;
+pub use reach::{Reach, Sweep};
 
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
 pub(crate) use grasp::impl_region;
 pub(crate) use ranking::{RankKey, Ranked};
+pub(crate) use reach::finger_sweep;
 pub(crate) use top_k::TopK;

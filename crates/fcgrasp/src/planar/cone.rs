@@ -19,8 +19,9 @@ use glam::DVec2;
 pub struct FrictionCone {
     /// Unit tangent **u** of the edge (material on its left).
     pub tangent: DVec2,
-    /// Inward unit normal **n** = (−u_y, u_x).
-    pub normal: DVec2,
+    /// The cone's axis: the inward unit normal **n** = (−u_y, u_x), the direction a finger
+    /// pushes (the negated [`Edge::normal`](crate::planar::Edge::normal)).
+    pub axis: DVec2,
     /// Friction coefficient μ ≥ 0.
     pub mu: f64,
 }
@@ -30,7 +31,7 @@ impl FrictionCone {
     pub fn new(tangent: DVec2, mu: f64) -> FrictionCone {
         FrictionCone {
             tangent,
-            normal: tangent.perp(),
+            axis: tangent.perp(),
             mu,
         }
     }
@@ -49,13 +50,13 @@ impl FrictionCone {
     /// Left boundary ray **u**_l = cos φ **n** − sin φ **u**.
     pub fn left(&self) -> DVec2 {
         let (c, s) = self.cos_sin();
-        c * self.normal - s * self.tangent
+        c * self.axis - s * self.tangent
     }
 
     /// Right boundary ray **u**_r = cos φ **n** + sin φ **u**.
     pub fn right(&self) -> DVec2 {
         let (c, s) = self.cos_sin();
-        c * self.normal + s * self.tangent
+        c * self.axis + s * self.tangent
     }
 
     /// Signed margin of **w** in the cone: μ (**n**·**w**) − |**u**·**w**|.
@@ -63,7 +64,7 @@ impl FrictionCone {
     /// Positive strictly inside, zero on the boundary rays, negative outside. It is linear in
     /// |**w**|, so compare it with a tolerance scaled by |**w**|.
     pub fn margin(&self, w: DVec2) -> f64 {
-        self.mu * self.normal.dot(w) - self.tangent.dot(w).abs()
+        self.mu * self.axis.dot(w) - self.tangent.dot(w).abs()
     }
 
     /// Whether **w** ≠ 0 lies strictly inside the cone.
@@ -73,13 +74,13 @@ impl FrictionCone {
 
     /// Whether **w** lies in the closed cone, allowing a relative slack `rel_tol`·|**w**|.
     pub fn contains_closed(&self, w: DVec2, rel_tol: f64) -> bool {
-        self.margin(w) >= -rel_tol * w.length() && self.normal.dot(w) >= -rel_tol * w.length()
+        self.margin(w) >= -rel_tol * w.length() && self.axis.dot(w) >= -rel_tol * w.length()
     }
 
     /// The smallest μ for which **w** lies in the closed cone of this edge: |**u**·**w**| / (**n**·**w**),
     /// or `None` when **w** does not point into the material.
     pub fn mu_required(&self, w: DVec2) -> Option<f64> {
-        let nw = self.normal.dot(w);
+        let nw = self.axis.dot(w);
         (nw > 0.0).then(|| self.tangent.dot(w).abs() / nw)
     }
 }
@@ -94,7 +95,7 @@ mod tests {
         for ray in [cone.left(), cone.right()] {
             assert!((ray.length() - 1.0).abs() < 1e-15);
             assert!(cone.margin(ray).abs() < 1e-15);
-            let angle = ray.dot(cone.normal).acos();
+            let angle = ray.dot(cone.axis).acos();
             assert!((angle - cone.half_angle()).abs() < 1e-12);
         }
         // Left ray points back along −u, right ray forward along +u.
@@ -117,8 +118,8 @@ mod tests {
     #[test]
     fn frictionless_cone_is_the_normal_ray() {
         let cone = FrictionCone::new(DVec2::Y, 0.0);
-        assert_eq!(cone.left(), cone.normal);
-        assert!(!cone.contains_strictly(cone.normal));
-        assert!(cone.contains_closed(cone.normal, 0.0));
+        assert_eq!(cone.left(), cone.axis);
+        assert!(!cone.contains_strictly(cone.axis));
+        assert!(cone.contains_closed(cone.axis, 0.0));
     }
 }

@@ -59,9 +59,11 @@ impl Edge {
         self.tail + alpha * self.dir
     }
 
-    /// Inward unit normal **n** = (−u_y, u_x).
+    /// Outward unit normal (u_y, −u_x): out of the material, which lies on the left of **u**;
+    /// a finger pushes along its negation, the axis of [`Edge::cone`]. Face normals of meshes
+    /// point outward too.
     pub fn normal(&self) -> DVec2 {
-        self.dir.perp()
+        -self.dir.perp()
     }
 
     /// The friction cone of a contact on this edge.

@@ -5,7 +5,7 @@
 //! # Conventions
 //!
 //! An edge is **e** = **t** + α**u**, 0 ≤ α ≤ d, with the material on its left; its inward normal
-//! is **n** = (−u_y, u_x). The 2-D cross product is **a** × **b** = a_x b_y − a_y b_x (> 0 iff **b**
+//! (the axis of its friction cone, the negated [`Edge::normal`]) is **n** = (−u_y, u_x). The 2-D cross product is **a** × **b** = a_x b_y − a_y b_x (> 0 iff **b**
 //! is counter-clockwise of **a**). With φ = atan μ and ψ = π/2 − φ, the friction cone boundaries
 //! are **u**_l = cos φ **n** − sin φ **u** and **u**_r = cos φ **n** + sin φ **u** (always the
 //! material-side vectors of the *original* edge, for both grasp kinds).
@@ -256,7 +256,7 @@ fn parallel_configuration(e1: &Edge, e2: &Edge) -> Configuration {
     if e1.dir.dot(e2.dir) > 0.0 {
         return Configuration::NoGrasp; // same direction: Criterion 1 already excludes this
     }
-    let h = e1.normal().dot(e2.tail - e1.tail);
+    let h = e1.cone().axis.dot(e2.tail - e1.tail);
     // Collinear up to the rounding of the coordinates (not of the edge lengths: a wall 10⁻⁹
     // thick is still a wall). Pairs this close have widths μ·|h| far below any reported width.
     let magnitude = [e1.tail, e1.head, e2.tail, e2.head]

@@ -1,7 +1,8 @@
 //! Quality measures of a planar two-finger grasp, evaluated at its centre contacts.
 //!
-//! Conventions: contacts **p** on edge i and **q** on edge j, inward unit normals **n**, unit
-//! tangents **u** (material on the left), friction μ. The grasp pushes along **w** = **q** − **p**
+//! Conventions: contacts **p** on edge i and **q** on edge j, inward unit normals **n** (the
+//! cone axes, the negated `Edge::normal`), unit tangents **u** (material on the left), friction
+//! μ. The grasp pushes along **w** = **q** − **p**
 //! at **p** (squeeze) or **w** = **p** − **q** (expand), and along −**w** at **q**.
 
 use glam::{DVec2, DVec3};
@@ -59,7 +60,7 @@ pub fn wrench(f: DVec2, c: DVec2, centroid: DVec2, length: f64) -> DVec3 {
 pub fn epsilon_l1(p: DVec2, ep: &Edge, q: DVec2, eq: &Edge, centroid: DVec2, length: f64) -> f64 {
     let mut w = [DVec3::ZERO; 4];
     for (k, (c, e)) in [(p, ep), (q, eq)].into_iter().enumerate() {
-        let (n, u) = (e.normal(), e.dir);
+        let (n, u) = (e.cone().axis, e.dir);
         w[2 * k] = wrench(n + e.friction * u, c, centroid, length);
         w[2 * k + 1] = wrench(n - e.friction * u, c, centroid, length);
     }

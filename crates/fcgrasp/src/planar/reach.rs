@@ -1,7 +1,7 @@
 //! Whether disk fingers can reach a grasp without hitting the object.
 //!
 //! Fingers are disks of radius r ≥ 0. A finger touching edge e at **c** has its centre at
-//! **E** = **c** − r**n** (outside the material, **n** the inward normal). Each sweep stops
+//! **E** = **c** + r**n** (outside the material, **n** the edge's outward normal). Each sweep stops
 //! δ = 10⁻⁹·scale short of **E** along its direction, so that touching at the contact itself (also
 //! at a corner, where the neighbouring edge passes through **c**) is not a collision.
 //!
@@ -47,16 +47,12 @@ pub struct Obstacle {
 /// Verdict of the disk-finger approach check.
 pub type Reach = crate::model::Reach<Obstacle>;
 
-/// A straight sweep of a finger centre.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sweep {
-    pub finger: usize,
-    pub from: DVec2,
-    pub to: DVec2,
-}
+/// A straight sweep of a disk finger's centre.
+pub type Sweep = crate::model::Sweep<DVec2>;
 
 /// The centre path of finger `finger` touching edge `edge` at `c`, with the partner contact at
-/// `partner`.
+/// `partner` (see [`spatial::finger_sweep`](crate::spatial::finger_sweep); δ and the default
+/// opening are relative to the polygon's scale).
 pub fn finger_sweep(
     polygon: &Polygon,
     gripper: &Gripper,
@@ -66,29 +62,8 @@ pub fn finger_sweep(
     c: DVec2,
     partner: DVec2,
 ) -> Sweep {
-    let e = &polygon.edges()[edge];
-    let lift = 1e-9 * polygon.scale();
-    let end = c - gripper.finger_radius() * e.normal();
-    let mid = (c + partner) * 0.5;
-    let (from, dir) = match kind {
-        // With E = m (the contacts exactly 2r apart) the path is empty: it still points the way
-        // the finger moves, towards its edge (+n, inward), so that the δ stop stays off the edge.
-        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(e.normal())),
-        GraspKind::Squeeze => {
-            let axis = partner - c;
-            let a = axis.try_normalize().unwrap_or(e.normal());
-            let open = gripper.max_aperture().unwrap_or(2.0 * polygon.scale());
-            let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
-            (end - (travel + lift) * a, a)
-        }
-    };
-    // Stop a hair (δ) short of the contact along the path, so that touching there, also at a
-    // corner where the neighbouring edge passes through the contact, is not a collision.
-    Sweep {
-        finger,
-        from,
-        to: end - lift * dir,
-    }
+    let normal = polygon.edges()[edge].normal();
+    crate::model::finger_sweep(polygon.scale(), gripper, kind, finger, normal, c, partner)
 }
 
 /// The sweeps checked for a grasp: both fingers at the grasp point, then each finger at both

@@ -726,6 +726,12 @@ struct Cursor {
     offset: usize,
 }
 
+impl Cursor {
+    fn at(block: usize, offset: usize) -> Cursor {
+        Cursor { block, offset }
+    }
+}
+
 impl<T: Copy> SweepStatus<T> {
     fn new() -> SweepStatus<T> {
         SweepStatus {
@@ -739,10 +745,7 @@ impl<T: Copy> SweepStatus<T> {
         let block = self.fences.partition_point(&mut below);
         if block == self.fences.len() {
             let last = self.blocks.len() - 1;
-            return Cursor {
-                block: last,
-                offset: self.blocks[last].len(),
-            };
+            return Cursor::at(last, self.blocks[last].len());
         }
         Cursor {
             block,
@@ -772,25 +775,16 @@ impl<T: Copy> SweepStatus<T> {
     /// The position after the element just after `c`, which must exist.
     fn step(&self, c: Cursor) -> Cursor {
         if c.offset < self.blocks[c.block].len() {
-            Cursor {
-                block: c.block,
-                offset: c.offset + 1,
-            }
+            Cursor::at(c.block, c.offset + 1)
         } else {
-            Cursor {
-                block: c.block + 1,
-                offset: 1,
-            }
+            Cursor::at(c.block + 1, 1)
         }
     }
 
     /// Removes the element just after `c`, which must exist; returns the same position.
     fn remove_at(&mut self, mut c: Cursor) -> Cursor {
         if c.offset == self.blocks[c.block].len() {
-            c = Cursor {
-                block: c.block + 1,
-                offset: 0,
-            };
+            c = Cursor::at(c.block + 1, 0);
         }
         let block = &mut self.blocks[c.block];
         block.remove(c.offset);
@@ -805,10 +799,7 @@ impl<T: Copy> SweepStatus<T> {
         self.blocks.remove(c.block);
         if c.block == self.blocks.len() {
             let last = c.block - 1;
-            return Cursor {
-                block: last,
-                offset: self.blocks[last].len(),
-            };
+            return Cursor::at(last, self.blocks[last].len());
         }
         c
     }
@@ -825,25 +816,16 @@ impl<T: Copy> SweepStatus<T> {
         }
         let block = &mut self.blocks[c.block];
         if block.len() <= 2 * BLOCK {
-            return Cursor {
-                block: c.block,
-                offset: c.offset + 1,
-            };
+            return Cursor::at(c.block, c.offset + 1);
         }
         let tail = block.split_off(BLOCK);
         self.fences[c.block] = block[BLOCK - 1];
         self.fences.insert(c.block + 1, last);
         self.blocks.insert(c.block + 1, tail);
         if c.offset < BLOCK {
-            Cursor {
-                block: c.block,
-                offset: c.offset + 1,
-            }
+            Cursor::at(c.block, c.offset + 1)
         } else {
-            Cursor {
-                block: c.block + 1,
-                offset: c.offset + 1 - BLOCK,
-            }
+            Cursor::at(c.block + 1, c.offset + 1 - BLOCK)
         }
     }
 }
@@ -1056,6 +1038,13 @@ mod tests {
             .collect()
     }
 
+    /// The rings of seed `seed`'s random input, if all of them are proper rings.
+    fn random_rings(seed: u64) -> Option<Vec<Ring>> {
+        let mut rng = SplitMix64::new(seed);
+        let input = random_input(&mut rng);
+        rings_of(&input, &mut rng)
+    }
+
     fn rings_of_shape(shape: &Shape) -> Vec<Ring> {
         std::iter::once(&shape.outer)
             .chain(&shape.holes)
@@ -1242,9 +1231,7 @@ mod tests {
 
         #[test]
         fn agrees_with_the_quadratic_reference(seed in any::<u64>()) {
-            let mut rng = SplitMix64::new(seed);
-            let input = random_input(&mut rng);
-            if let Some(rings) = rings_of(&input, &mut rng) {
+            if let Some(rings) = random_rings(seed) {
                 assert_agrees(&rings);
             }
         }
@@ -1256,9 +1243,7 @@ mod tests {
         let mut counts = std::collections::BTreeMap::new();
         let mut adjacent_folds = 0;
         for seed in 0..3000 {
-            let mut rng = SplitMix64::new(seed);
-            let input = random_input(&mut rng);
-            let Some(rings) = rings_of(&input, &mut rng) else {
+            let Some(rings) = random_rings(seed) else {
                 continue;
             };
             let got = check_rings(&rings);
@@ -1298,9 +1283,7 @@ mod tests {
         /// predicate would underflow or overflow on the scaled coordinates without rescaling.
         #[test]
         fn verdict_is_invariant_under_power_of_two_scaling(seed in any::<u64>()) {
-            let mut rng = SplitMix64::new(seed);
-            let input = random_input(&mut rng);
-            if let Some(rings) = rings_of(&input, &mut rng) {
+            if let Some(rings) = random_rings(seed) {
                 let exponents = || rings.iter().flat_map(|r| &r.points).flat_map(|p| [p.x, p.y]).filter(|&c| c != 0.0).map(binary_exponent);
                 if exponents().min().unwrap_or(0) >= -100 && exponents().max().unwrap_or(0) <= 100 {
                     let want = check_rings(&rings);

@@ -72,7 +72,7 @@ pub fn is_force_closure_closed(
     let abs = rounding_slack(max_abs(&[p, q]));
     let within = |cone: &FrictionCone, w: DVec2| {
         let slack = rel_tol * w.length() + (1.0 + cone.mu) * abs;
-        cone.margin(w) >= -slack && cone.normal.dot(w) >= -slack
+        cone.margin(w) >= -slack && cone.axis.dot(w) >= -slack
     };
     w != DVec2::ZERO && within(cone_p, w) && within(cone_q, -w)
 }

@@ -19,8 +19,9 @@
 //! | 7 | `grasp` | the result types: [`Grasp`], [`ContactRegion`], [`Reach`] |
 //! | – | `shapes`, `view`, `scene` | test meshes; orthographic picture data ([`view_mesh`], [`view_grasp`]); coloured triangles ([`scene()`]) |
 //!
-//! Conventions: face normals point **out of the material**; a finger pushes along −**n**. (The
-//! planar half stores inward normals, the direction of the push; both are stated where used.)
+//! Conventions, the same as the planar half's: surface normals ([`PlanarFace::frame`],
+//! [`ContactRegion::normal`]) point **out of the material**; a finger pushes along −**n**, the
+//! axis of its [`FrictionCone`].
 //! Aperture limits trim regions as in the planar half (`model::aperture`, conservative).
 //!
 //! ```

@@ -88,13 +88,8 @@ pub struct Obstacle {
 /// Verdict of the sphere-finger approach check.
 pub type Reach = crate::model::Reach<Obstacle>;
 
-/// A straight sweep of a finger centre from `from` to `to`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sweep {
-    pub finger: usize,
-    pub from: DVec3,
-    pub to: DVec3,
-}
+/// A straight sweep of a sphere finger's centre from `from` to `to`.
+pub type Sweep = crate::model::Sweep<DVec3>;
 
 /// Most triangles in a leaf of the hierarchy.
 const LEAF_SIZE: usize = 4;
@@ -344,9 +339,11 @@ fn build(
     index
 }
 
-/// The centre path of finger `finger` touching the face with outward unit normal `normal` at
-/// `c`, with the partner contact at `partner`. `scale` sets δ = 10⁻⁹·scale and the default
-/// opening 2·scale.
+/// The centre path of finger `finger` (a sphere of the gripper's finger radius r) touching the
+/// face with outward unit normal `normal` at **c**, with the partner contact at `partner`: it
+/// ends at **c** + r·`normal`, δ = 10⁻⁹·`scale` short along the path. A squeeze closes along the
+/// grasp axis from the open gripper (`max_aperture`, or 2·`scale`, apart); an expand opens from
+/// the contacts' midpoint.
 pub fn finger_sweep(
     scale: f64,
     gripper: &Gripper,
@@ -356,26 +353,7 @@ pub fn finger_sweep(
     c: DVec3,
     partner: DVec3,
 ) -> Sweep {
-    let lift = 1e-9 * scale;
-    let end = c + gripper.finger_radius() * normal;
-    let mid = (c + partner) * 0.5;
-    let (from, dir) = match kind {
-        GraspKind::Expand => (mid, (end - mid).try_normalize().unwrap_or(-normal)),
-        GraspKind::Squeeze => {
-            let axis = partner - c;
-            let a = axis.try_normalize().unwrap_or(-normal);
-            let open = gripper.max_aperture().unwrap_or(2.0 * scale);
-            let travel = (0.5 * open - 0.5 * axis.length()).max(0.0);
-            (end - (travel + lift) * a, a)
-        }
-    };
-    // Stop a hair (δ) short of the contact along the path, so that touching there, also on an
-    // edge or corner where neighbouring triangles pass through the contact, is not a collision.
-    Sweep {
-        finger,
-        from,
-        to: end - lift * dir,
-    }
+    crate::model::finger_sweep(scale, gripper, kind, finger, normal, c, partner)
 }
 
 /// The 6 sweeps checked for a grasp: both fingers at the region midpoints, then finger 0 at
