@@ -46,5 +46,6 @@ pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};
 pub use model::{
     Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, OptionError, Plan,
-    PlanOptions, Point, Ranking, Reach, Region, SearchMethod, Sweep, Torsion, MIN_WIDTH_REL,
+    PlanOptions, Point, Ranking, Reach, Region, SearchMethod, Sweep, Torsion, Widths,
+    MIN_WIDTH_REL,
 };

@@ -9,6 +9,7 @@ mod support;
 use fcgrasp::planar::solve_edge_pair;
 use fcgrasp::planar::{plan, Edge, Friction, Grasp, Plan, PlanOptions, Polygon};
 use fcgrasp::Region;
+use fcgrasp::Widths;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 

@@ -9,6 +9,7 @@ use fcgrasp::geom::Orientation;
 use fcgrasp::planar::solve_edge_pair;
 use fcgrasp::planar::{plan, Edge, PlanOptions, Polygon};
 use fcgrasp::Region;
+use fcgrasp::Widths;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, KindFilter, SearchMethod};
 use proptest::prelude::*;

@@ -12,6 +12,7 @@ use fcgrasp::spatial::{
     plan, solve_segment_pair, FaceSet, FrictionCone, MeshFriction, PlanOptions,
 };
 use fcgrasp::Region;
+use fcgrasp::Widths;
 use fcgrasp::{GraspKind, KindFilter, SearchMethod};
 use glam::{DVec2, DVec3};
 use std::collections::HashSet;

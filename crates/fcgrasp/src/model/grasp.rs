@@ -102,6 +102,25 @@ pub trait Region {
     }
 }
 
+/// A solved pair of regions, ranked by their widths: the paper's order compares the smaller
+/// width first, then the larger.
+pub trait Widths {
+    /// The widths of the two regions, in contact order.
+    fn widths(&self) -> [f64; 2];
+
+    /// The smaller width.
+    fn min_width(&self) -> f64 {
+        let [a, b] = self.widths();
+        a.min(b)
+    }
+
+    /// The larger width.
+    fn max_width(&self) -> f64 {
+        let [a, b] = self.widths();
+        a.max(b)
+    }
+}
+
 /// A two-finger force-closure grasp: two independent regions of contact, such that every
 /// choice of one point in each is force-closure. [`planar::Grasp`](crate::planar::Grasp) and
 /// [`spatial::Grasp`](crate::spatial::Grasp) are this type for their regions.

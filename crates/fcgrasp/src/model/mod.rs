@@ -13,7 +13,7 @@ mod ranking;
 mod reach;
 mod top_k;
 
-pub use grasp::{Grasp, Plan, Point, Region};
+pub use grasp::{Grasp, Plan, Point, Region, Widths};
 pub use gripper::{Gripper, GripperError};
 pub use kind::{GraspKind, KindFilter};
 pub use options::{OptionError, PlanOptions, SearchMethod, Torsion, MIN_WIDTH_REL};

@@ -65,7 +65,7 @@
 
 use glam::DVec2;
 
-use crate::model::GraspKind;
+use crate::model::{GraspKind, Widths};
 use crate::planar::Edge;
 
 /// |**u**₁ × **u**₂| at or below which two edges are treated as parallel.
@@ -86,22 +86,10 @@ pub struct PairSolution {
     pub unique: bool,
 }
 
-impl PairSolution {
-    /// Widths of the two regions.
-    pub fn widths(&self) -> [f64; 2] {
+impl Widths for PairSolution {
+    /// Lengths of the two parameter intervals.
+    fn widths(&self) -> [f64; 2] {
         self.intervals.map(|(a, b)| b - a)
-    }
-
-    /// The smaller width.
-    pub fn min_width(&self) -> f64 {
-        let [a, b] = self.widths();
-        a.min(b)
-    }
-
-    /// The larger width.
-    pub fn max_width(&self) -> f64 {
-        let [a, b] = self.widths();
-        a.max(b)
     }
 }
 

@@ -1,5 +1,6 @@
 //! Object-level search: the best grasps over all edge pairs (paper, Sec. VI).
 
+use crate::model::Widths;
 use std::time::{Duration, Instant};
 
 use rayon::prelude::*;

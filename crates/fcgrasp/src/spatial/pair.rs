@@ -73,7 +73,7 @@ use glam::{DVec2, DVec3};
 
 use crate::geom::convex_diameter;
 use crate::geom::{clip_half_plane, intersect_convex, signed_area2};
-use crate::model::GraspKind;
+use crate::model::{GraspKind, Widths};
 use crate::planar::solve_edge_pair;
 use crate::planar::Edge;
 use crate::spatial::FrictionCone;
@@ -88,21 +88,14 @@ pub struct PieceGrasp {
     pub unique: bool,
 }
 
-impl PieceGrasp {
-    pub fn widths(&self) -> [f64; 2] {
+impl Widths for PieceGrasp {
+    /// Lengths of the two segments.
+    fn widths(&self) -> [f64; 2] {
         self.regions.map(|[a, b]| a.distance(b))
     }
+}
 
-    pub fn min_width(&self) -> f64 {
-        let [a, b] = self.widths();
-        a.min(b)
-    }
-
-    pub fn max_width(&self) -> f64 {
-        let [a, b] = self.widths();
-        a.max(b)
-    }
-
+impl PieceGrasp {
     /// Whether `self` ranks strictly before `other` (larger smaller width, then larger larger
     /// width).
     fn better_than(&self, other: &PieceGrasp) -> bool {

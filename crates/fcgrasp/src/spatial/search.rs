@@ -65,6 +65,7 @@
 //! * `reachable_only`: the sphere sweeps ([`check_reach`]) run only for a candidate that
 //!   would enter the top K, so they cost ≈ K checks plus those displaced later.
 
+use crate::model::Widths;
 use std::sync::atomic::{AtomicU64, Ordering as AtomicOrdering};
 use std::time::{Duration, Instant};
 
