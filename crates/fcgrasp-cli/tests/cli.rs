@@ -2,7 +2,8 @@
 
 mod support;
 
-use std::process::Command;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 use serde_json::Value;
 use support::*;
@@ -393,14 +394,7 @@ fn json_report_of_a_square() {
 
 #[test]
 fn json_grasps_are_sorted_best_first() {
-    let doc = json(&run(&[
-        "plan",
-        &data("plate_hole.json"),
-        "--format",
-        "json",
-        "--top",
-        "50",
-    ]));
+    let doc = plan_json(&data("plate_hole.json"), &["--top", "50"]);
     let grasps = doc["grasps"].as_array().unwrap();
     assert!(grasps.len() > 4);
     let key = |g: &Value| {
@@ -417,9 +411,7 @@ fn json_grasps_are_sorted_best_first() {
         );
     }
     for g in grasps {
-        let widths: Vec<f64> = g["contacts"]
-            .as_array()
-            .unwrap()
+        let widths: Vec<f64> = contacts(g)
             .iter()
             .map(|c| c["width"].as_f64().unwrap())
             .collect();
@@ -429,14 +421,7 @@ fn json_grasps_are_sorted_best_first() {
 
 #[test]
 fn top_limits_the_report() {
-    let doc = json(&run(&[
-        "plan",
-        &data("plate_hole.json"),
-        "--format",
-        "json",
-        "--top",
-        "3",
-    ]));
+    let doc = plan_json(&data("plate_hole.json"), &["--top", "3"]);
     assert_eq!(doc["grasps"].as_array().unwrap().len(), 3);
 }
 
@@ -518,28 +503,20 @@ fn per_edge_friction_reaches_the_contacts() {
     // Short sides (μ = 0.8, 4 apart): end to end, whole sides.
     let best = &grasps[0];
     assert!((best["min_width"].as_f64().unwrap() - 1.0).abs() < 1e-12);
-    let mut edges: Vec<u64> = best["contacts"]
-        .as_array()
-        .unwrap()
+    let mut edges: Vec<u64> = contacts(best)
         .iter()
         .map(|c| c["edge"].as_u64().unwrap())
         .collect();
     edges.sort();
     assert_eq!(edges, [1, 3]);
-    assert!(best["contacts"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .all(|c| c["friction"] == 0.8));
+    assert!(contacts(best).iter().all(|c| c["friction"] == 0.8));
     // Long sides (μ = 0.2 and 0.3, 1 apart): the smaller cone decides, 0.2 · 1.
     let second = &grasps[1];
     assert!(
         (second["min_width"].as_f64().unwrap() - 0.2).abs() < 1e-12,
         "{second}"
     );
-    let mut mus: Vec<f64> = second["contacts"]
-        .as_array()
-        .unwrap()
+    let mut mus: Vec<f64> = contacts(second)
         .iter()
         .map(|c| c["friction"].as_f64().unwrap())
         .collect();
@@ -621,11 +598,9 @@ fn kind_filters() {
         assert_eq!(grasps.len(), kinds.iter().filter(|k| **k == kind).count());
         if kind == "expand" {
             // Expand grasps press on the hole's walls (ring 1).
-            assert!(grasps.iter().all(|g| g["contacts"]
-                .as_array()
-                .unwrap()
+            assert!(grasps
                 .iter()
-                .all(|c| c["ring"] == 1)));
+                .all(|g| contacts(g).iter().all(|c| c["ring"] == 1)));
             // The 2 × 2 hole, μ = 0.4: opposite walls, regions μ·2 = 0.8 wide.
             assert!((grasps[0]["min_width"].as_f64().unwrap() - 0.8).abs() < 1e-12);
         }
@@ -784,9 +759,7 @@ fn demo_json_and_options() {
     let grasps = doc["grasps"].as_array().unwrap();
     assert_eq!(grasps.len(), 3);
     // Grasp 1: AB (outer edge 0) and CD (outer edge 5), 2.75 wide each.
-    let mut edges: Vec<u64> = grasps[0]["contacts"]
-        .as_array()
-        .unwrap()
+    let mut edges: Vec<u64> = contacts(&grasps[0])
         .iter()
         .map(|c| c["edge"].as_u64().unwrap())
         .collect();
@@ -1096,32 +1069,33 @@ fn recheck(file: &str, report: &Value) -> usize {
     grasps.len()
 }
 
-#[test]
-fn every_reported_grasp_is_force_closure_by_an_independent_check() {
-    let dir = scratch("recheck");
+/// Runs `generate blob --edges E --seed S --holes H --hole-edges K -o dir/blob.json`, checking
+/// exit status 0; returns the path.
+fn generate_blob(dir: &Path, [edges, seed, holes, hole_edges]: [&str; 4]) -> String {
     let blob = dir.join("blob.json").display().to_string();
     let out = run(&[
         "generate",
         "blob",
         "--edges",
-        "300",
+        edges,
         "--seed",
-        "11",
+        seed,
         "--holes",
-        "3",
+        holes,
         "--hole-edges",
-        "9",
+        hole_edges,
         "-o",
         &blob,
     ]);
     assert_eq!(out.status.code(), Some(0));
-    let mixed = write(
-        &dir,
-        "mixed.json",
-        br#"{"outer": [[0,0],[10,0],[10,6],[6,6],[6,3],[4,3],[4,6],[0,6]],
-             "holes": [[[1,1],[1,2.5],[3,2.5],[3,1]], [[7,1],[9,1],[9,4],[7,4]]],
-             "friction": {"outer": [0.3, 0.6, 0.2, 0.9, 0.4, 0.9, 0.25, 0.5], "holes": [[0.7, 0.1, 0.5, 0.8], [0.4, 0.4, 0.6, 0.3]]}}"#,
-    );
+    blob
+}
+
+#[test]
+fn every_reported_grasp_is_force_closure_by_an_independent_check() {
+    let dir = scratch("recheck");
+    let blob = generate_blob(&dir, ["300", "11", "3", "9"]);
+    let mixed = data("mixed.json");
     let mut total = 0;
     let mut kinds = std::collections::BTreeSet::new();
     for file in [
@@ -1179,6 +1153,11 @@ fn grasps(doc: &Value) -> &Vec<Value> {
     doc["grasps"].as_array().unwrap()
 }
 
+/// The contacts of a JSON grasp.
+fn contacts(g: &Value) -> &Vec<Value> {
+    g["contacts"].as_array().unwrap()
+}
+
 fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
 }
@@ -1211,17 +1190,33 @@ fn edge_pair(g: &Value) -> [u64; 2] {
     e
 }
 
+/// Writes [`BAR`] and the gripper file `gripper` into the test's scratch directory; returns the
+/// directory and the paths of both files.
+fn bar_and_gripper(test: &str, gripper: &[u8]) -> (PathBuf, String, String) {
+    let dir = scratch(test);
+    let bar = write(&dir, "bar.json", BAR.as_bytes());
+    let grip = write(&dir, "grip.json", gripper);
+    (dir, bar, grip)
+}
+
+/// Runs `plan FILE --format json --gripper GRIP` with `extra` arguments; the caller checks the
+/// output (standard error first).
+fn plan_with_gripper(file: &str, grip: &str, extra: &[&str]) -> Output {
+    run(&[
+        &["plan", file, "--format", "json", "--gripper", grip][..],
+        extra,
+    ]
+    .concat())
+}
+
 #[test]
 fn gripper_flags_and_file_give_the_same_plan() {
-    let dir = scratch("gripper_flags_and_file");
-    let bar = write(&dir, "bar.json", BAR.as_bytes());
-    let grip = write(
-        &dir,
-        "grip.json",
+    let (dir, bar, grip) = bar_and_gripper(
+        "gripper_flags_and_file",
         br#"{"max_aperture": 5, "min_aperture": null, "finger_radius": 0.4}"#,
     );
     let from_flags = plan_json(&bar, &["--max-aperture", "5", "--finger-radius", "0.4"]);
-    let out = run(&["plan", &bar, "--format", "json", "--gripper", &grip]);
+    let out = plan_with_gripper(&bar, &grip, &[]);
     assert!(stderr(&out).is_empty(), "{}", stderr(&out));
     let from_file = json(&out);
     assert!(!grasps(&from_file).is_empty());
@@ -1246,23 +1241,11 @@ fn gripper_flags_and_file_give_the_same_plan() {
 
 #[test]
 fn flags_override_the_gripper_file_with_a_note() {
-    let dir = scratch("gripper_override");
-    let bar = write(&dir, "bar.json", BAR.as_bytes());
-    let grip = write(
-        &dir,
-        "grip.json",
+    let (_, bar, grip) = bar_and_gripper(
+        "gripper_override",
         br#"{"max_aperture": 5, "finger_radius": 0.4}"#,
     );
-    let out = run(&[
-        "plan",
-        &bar,
-        "--format",
-        "json",
-        "--gripper",
-        &grip,
-        "--max-aperture",
-        "3",
-    ]);
+    let out = plan_with_gripper(&bar, &grip, &["--max-aperture", "3"]);
     assert_eq!(
         stderr(&out),
         format!(
@@ -1276,16 +1259,7 @@ fn flags_override_the_gripper_file_with_a_note() {
         .iter()
         .all(|g| num(&g["aperture"]) <= 3.0 + 1e-12));
     // A flag for a field the file leaves out is no override: no note.
-    let out = run(&[
-        "plan",
-        &bar,
-        "--format",
-        "json",
-        "--gripper",
-        &grip,
-        "--min-aperture",
-        "0.5",
-    ]);
+    let out = plan_with_gripper(&bar, &grip, &["--min-aperture", "0.5"]);
     assert!(stderr(&out).is_empty(), "{}", stderr(&out));
 }
 
@@ -1297,19 +1271,11 @@ fn bad_gripper_files_name_the_file_and_exit_1() {
         ("invalid.json", b"{\"max_aperture\": 5,", "invalid JSON: EOF while parsing"),
         ("empty.json", b" \n", "the file is empty (expected a gripper such as {\"max_aperture\": W, \"min_aperture\": w, \"finger_radius\": r})"),
         ("list.json", b"[5, 1, 0.4]", "expected a JSON object {\"max_aperture\": W, \"min_aperture\": w, \"finger_radius\": r}, found a list of 3 values"),
-        (
-            "unknown.json",
-            b"{\"max_aperture\": 5, \"max_width\": 3}",
-            "unknown field \"max_width\" (a gripper file has \"max_aperture\", \"min_aperture\", \"finger_radius\")",
-        ),
+        ("unknown.json", b"{\"max_aperture\": 5, \"max_width\": 3}", "unknown field \"max_width\" (a gripper file has \"max_aperture\", \"min_aperture\", \"finger_radius\")"),
         ("string.json", b"{\"finger_radius\": \"0.4\"}", "\"finger_radius\": expected a number, found the string \"0.4\""),
         ("negative.json", b"{\"finger_radius\": -1}", "\"finger_radius\" -1 must be finite and non-negative"),
         ("huge.json", b"{\"max_aperture\": 1e999}", "\"max_aperture\" inf must be finite and non-negative"),
-        (
-            "empty_range.json",
-            b"{\"max_aperture\": 5, \"min_aperture\": 6}",
-            "\"min_aperture\" 6 exceeds \"max_aperture\" 5 (the aperture range is empty)",
-        ),
+        ("empty_range.json", b"{\"max_aperture\": 5, \"min_aperture\": 6}", "\"min_aperture\" 6 exceeds \"max_aperture\" 5 (the aperture range is empty)"),
         ("not_utf8.json", b"{\"max_aperture\": \xff}", "not UTF-8 text (invalid byte at offset 17)"),
     ];
     for (name, contents, want) in cases {
@@ -1512,26 +1478,16 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
             assert_eq!(grasps(&only), &want, "r = {r} {method:?}");
         }
     }
-    let only = plan_json(
-        &part,
-        &[
-            "--finger-radius",
-            "1.2",
-            "--reachable-only",
-            "--kind",
-            "expand",
-        ],
-    );
-    assert!(grasps(&only).is_empty(), "{only}");
-    let text = stdout(&run(&[
-        "plan",
-        &part,
+    let unreachable = [
         "--finger-radius",
         "1.2",
         "--reachable-only",
         "--kind",
         "expand",
-    ]));
+    ];
+    let only = plan_json(&part, &unreachable);
+    assert!(grasps(&only).is_empty(), "{only}");
+    let text = stdout(&run(&[&["plan", part.as_str()][..], &unreachable].concat()));
     assert!(
         text.contains(&format!("{NO_GRASP} within the gripper's limits")),
         "{text}"
@@ -1542,22 +1498,7 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
 fn exhaustive_matches_pruned_under_every_rank_and_gripper() {
     let dir = scratch("rank_exhaustive");
     let part = write(&dir, "c.json", C_SHAPE.as_bytes());
-    let blob = dir.join("blob.json").display().to_string();
-    let out = run(&[
-        "generate",
-        "blob",
-        "--edges",
-        "120",
-        "--seed",
-        "5",
-        "--holes",
-        "2",
-        "--hole-edges",
-        "8",
-        "-o",
-        &blob,
-    ]);
-    assert_eq!(out.status.code(), Some(0));
+    let blob = generate_blob(&dir, ["120", "5", "2", "8"]);
     let grippers: [&[&str]; 4] = [
         &[],
         &["--max-aperture", "3.5", "--finger-radius", "0.4"],
@@ -1733,13 +1674,7 @@ fn epsilon_of(w: [[f64; 3]; 4]) -> f64 {
 fn quality_measures_match_their_definitions() {
     let dir = scratch("quality_definitions");
     let part = write(&dir, "c.json", C_SHAPE.as_bytes());
-    let mixed = write(
-        &dir,
-        "mixed.json",
-        br#"{"outer": [[0,0],[10,0],[10,6],[6,6],[6,3],[4,3],[4,6],[0,6]],
-             "holes": [[[1,1],[1,2.5],[3,2.5],[3,1]], [[7,1],[9,1],[9,4],[7,4]]],
-             "friction": {"outer": [0.3, 0.6, 0.2, 0.9, 0.4, 0.9, 0.25, 0.5], "holes": [[0.7, 0.1, 0.5, 0.8], [0.4, 0.4, 0.6, 0.3]]}}"#,
-    );
+    let mixed = data("mixed.json");
     let mut checked = 0;
     for file in [
         part,
