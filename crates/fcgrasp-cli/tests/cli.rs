@@ -439,18 +439,9 @@ fn text_report_has_the_table_and_stats() {
         .lines()
         .find(|l| l.starts_with("rank"))
         .expect("a header row");
-    for column in [
-        "kind",
-        "min width",
-        "max width",
-        "ring",
-        "edge",
-        "region start",
-        "region end",
-        "point",
-        "width",
-        "μ",
-    ] {
+    let columns =
+        "kind, min width, max width, ring, edge, region start, region end, point, width, μ";
+    for column in columns.split(", ") {
         assert!(header.contains(column), "missing column {column}: {header}");
     }
     let rows: Vec<&str> = text
@@ -484,9 +475,7 @@ fn file_friction_wins_over_the_option_with_a_note() {
     let file = data("plate_hole.json");
     let out = run(&["plan", &file, "--friction", "0.9", "--format", "json"]);
     let doc = json(&out);
-    assert!(doc["grasps"]
-        .as_array()
-        .unwrap()
+    assert!(grasps(&doc)
         .iter()
         .all(|g| g["contacts"][0]["friction"] == 0.4));
     assert_eq!(
@@ -542,9 +531,7 @@ fn notes_go_to_stderr_and_json() {
             .any(|l| l == format!("fcgrasp: note: {file}: {want_reversed}")),
         "{err}"
     );
-    let notes: Vec<&str> = doc["notes"]
-        .as_array()
-        .unwrap()
+    let notes: Vec<&str> = items(&doc["notes"])
         .iter()
         .map(|n| n.as_str().unwrap())
         .collect();
@@ -581,9 +568,7 @@ fn notes_go_to_stderr_and_json() {
 fn kind_filters() {
     let file = data("plate_hole.json");
     let all = json(&run(&["plan", &file, "--format", "json", "--top", "100"]));
-    let kinds: Vec<&str> = all["grasps"]
-        .as_array()
-        .unwrap()
+    let kinds: Vec<&str> = grasps(&all)
         .iter()
         .map(|g| g["kind"].as_str().unwrap())
         .collect();
@@ -1418,12 +1403,8 @@ fn slot_grasps_of_the_c_shape_need_thin_fingers() {
     let thick = plan_json(&part, &["--top", "100", "--finger-radius", "1.2"]);
     let thick_slot = slot(&thick);
     assert!(!thick_slot.is_empty(), "{thick}");
-    let outer: Vec<P> = serde_json::from_str::<Value>(C_SHAPE).unwrap()["outer"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(xy)
-        .collect();
+    let shape: Value = serde_json::from_str(C_SHAPE).unwrap();
+    let outer: Vec<P> = items(&shape["outer"]).iter().map(xy).collect();
     for g in &thick_slot {
         // The 2.4-wide fingers do not fit in the 2-high slot.
         assert_eq!(g["reachable"], false, "{g}");

@@ -26,29 +26,20 @@ struct Mesh {
     triangles: Vec<[usize; 3]>,
 }
 
-/// The unit cube [0, 1]³, triangles counter-clockwise seen from outside.
+/// The unit cube [0, 1]³: vertex k and 4 + k are corner k of the counter-clockwise unit square
+/// at z = 0 and at z = 1. Triangles counter-clockwise seen from outside, two a face (2k and
+/// 2k + 1 on quad k): bottom, top, then the sides from y = 0 on, counter-clockwise.
 fn cube() -> Mesh {
-    let positions = vec![
-        [0.0, 0.0, 0.0],
-        [1.0, 0.0, 0.0],
-        [1.0, 1.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [1.0, 0.0, 1.0],
-        [1.0, 1.0, 1.0],
-        [0.0, 1.0, 1.0],
-    ];
-    let quads = [
-        [0, 3, 2, 1],
-        [4, 5, 6, 7],
-        [0, 1, 5, 4],
-        [1, 2, 6, 5],
-        [2, 3, 7, 6],
-        [3, 0, 4, 7],
-    ];
-    let triangles = quads
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    let positions = [0.0, 1.0]
         .iter()
-        .flat_map(|[a, b, c, d]| [[*a, *b, *c], [*a, *c, *d]])
+        .flat_map(|&z| square.map(|[x, y]| [x, y, z]))
+        .collect();
+    let sides = (0..4).map(|k| [k, (k + 1) % 4, (k + 1) % 4 + 4, k + 4]);
+    let triangles = [[0, 3, 2, 1], [4, 5, 6, 7]]
+        .into_iter()
+        .chain(sides)
+        .flat_map(|[a, b, c, d]| [[a, b, c], [a, c, d]])
         .collect();
     Mesh {
         positions,
@@ -381,9 +372,7 @@ fn recheck_within(m: &Mesh, g: &Value, closed: bool, tol: f64) {
         let width = c["width"].as_f64().unwrap();
         assert!((width - norm(sub(b, a))).abs() < tol, "{c}");
         widths.push(width);
-        let tris: Vec<usize> = c["triangles"]
-            .as_array()
-            .unwrap()
+        let tris: Vec<usize> = items(&c["triangles"])
             .iter()
             .map(|t| t.as_u64().unwrap() as usize)
             .collect();
@@ -551,9 +540,7 @@ fn unit_cube_in_every_format_gives_width_one_half() {
                 "{name}: {g}"
             );
             for c in g["contacts"].as_array().unwrap() {
-                let t: Vec<u64> = c["triangles"]
-                    .as_array()
-                    .unwrap()
+                let t: Vec<u64> = items(&c["triangles"])
                     .iter()
                     .map(|t| t.as_u64().unwrap())
                     .collect();
@@ -799,13 +786,10 @@ fn text_report_is_a_table() {
         first.contains("(0.5, 0.5, 0)") && first.contains("(0, 0, -1)"),
         "{text}"
     );
-    assert_eq!(
-        text.lines()
-            .filter(|l| l.trim_start().starts_with("aperture 1 "))
-            .count(),
-        2,
-        "{text}"
-    );
+    let apertures = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("aperture 1 "));
+    assert_eq!(apertures.count(), 2, "{text}");
     assert!(
         text.contains(
             "stats: 12 triangles, 1 shell, 6 planar faces, 6 convex pieces, 15 piece pairs, "

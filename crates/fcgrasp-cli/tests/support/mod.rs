@@ -62,6 +62,11 @@ pub fn json(out: &Output) -> Value {
     serde_json::from_slice(&out.stdout).expect("stdout is JSON")
 }
 
+/// The items of a JSON array.
+pub fn items(v: &Value) -> &Vec<Value> {
+    v.as_array().unwrap()
+}
+
 /// Runs `plan FILE --format json` with `extra` arguments.
 pub fn plan_json(file: &str, extra: &[&str]) -> Value {
     let mut args = vec!["plan", file, "--format", "json"];
