@@ -12,10 +12,10 @@ use fcgrasp::Region;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 
-use support::closure::check_regions;
+use support::closure::{check_grasp, check_regions};
 use support::lp::{reference_pair, reference_segments};
 
-fn v(x: f64, y: f64) -> DVec2 {
+const fn v(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
 }
 
@@ -46,20 +46,7 @@ fn plan_all(poly: &Polygon) -> Plan {
     assert_eq!(result.stats.rejected_by_verification, 0);
     assert_eq!(pruned.stats.rejected_by_verification, 0);
     for g in &result.grasps {
-        let (ei, ej) = (
-            &poly.edges()[g.contacts[0].edge],
-            &poly.edges()[g.contacts[1].edge],
-        );
-        let c = &g.contacts;
-        check_regions(
-            g.kind,
-            ei,
-            (c[0].start, c[0].end),
-            ej,
-            (c[1].start, c[1].end),
-            1e-9 * poly.scale(),
-        )
-        .unwrap_or_else(|e| panic!("{g:?}: {e}"));
+        check_grasp(g, poly.edges(), 1e-9 * poly.scale()).unwrap_or_else(|e| panic!("{g:?}: {e}"));
     }
     result
 }
@@ -73,6 +60,22 @@ fn edge_index(poly: &Polygon, tail: DVec2, head: DVec2) -> usize {
                 && (e.head - head).length() < 1e-12 * poly.scale()
         })
         .unwrap_or_else(|| panic!("no planning edge {tail:?} → {head:?} in {:?}", poly.edges()))
+}
+
+/// The grasp of `plan` on planning edges i, j, checked to be of `kind` and `width` wide (to
+/// `tol`); failure messages start with `case` and say `across` what a grasp was wanted.
+#[track_caller]
+fn assert_grasp_on<'a>(
+    plan: &'a Plan,
+    (i, j): (usize, usize),
+    across: &str,
+    (kind, width, tol): (GraspKind, f64, f64),
+    case: &str,
+) -> &'a Grasp {
+    let g = grasp_on(plan, i, j).unwrap_or_else(|| panic!("{case}: no grasp {across}"));
+    assert_eq!(g.kind, kind);
+    assert!(close(g.min_width(), width, tol), "{case}: {g:?}");
+    g
 }
 
 fn grasp_on(plan: &Plan, i: usize, j: usize) -> Option<&Grasp> {
@@ -93,6 +96,20 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
 }
 
+/// A unit-size non-convex heptagon and a triangular hole in it: (outer ring, hole).
+const HEPTAGON_WITH_HOLE: ([DVec2; 7], [DVec2; 3]) = (
+    [
+        v(0.0, 0.0),
+        v(3.0, 0.2),
+        v(2.5, 1.0),
+        v(3.2, 2.5),
+        v(1.4, 1.8),
+        v(0.2, 2.9),
+        v(0.6, 1.2),
+    ],
+    [v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)],
+);
+
 // ---------------------------------------------------------------------------------------------
 
 #[test]
@@ -105,10 +122,8 @@ fn parallel_sides_of_a_rectangle_give_non_unique_centred_regions() {
         0.5,
     );
     let result = plan_all(&rect);
-    let (bottom, top) = (
-        edge_index(&rect, v(0.0, 0.0), v(4.0, 0.0)),
-        edge_index(&rect, v(4.0, 1.0), v(0.0, 1.0)),
-    );
+    let bottom = edge_index(&rect, v(0.0, 0.0), v(4.0, 0.0));
+    let top = edge_index(&rect, v(4.0, 1.0), v(0.0, 1.0));
     let g = grasp_on(&result, bottom, top).expect("grasp across the long sides");
     assert_eq!(g.kind, GraspKind::Squeeze);
     assert!(!g.unique, "{g:?}");
@@ -120,10 +135,8 @@ fn parallel_sides_of_a_rectangle_give_non_unique_centred_regions() {
         assert!(close(c.midpoint().x, 2.0, 1e-12), "not centred: {g:?}");
     }
     // Across the short sides: μ·w = 2 ≥ h, so the whole sides (width 1), and again not unique.
-    let (left, right) = (
-        edge_index(&rect, v(0.0, 1.0), v(0.0, 0.0)),
-        edge_index(&rect, v(4.0, 0.0), v(4.0, 1.0)),
-    );
+    let left = edge_index(&rect, v(0.0, 1.0), v(0.0, 0.0));
+    let right = edge_index(&rect, v(4.0, 0.0), v(4.0, 1.0));
     let g = grasp_on(&result, left, right).expect("grasp across the short sides");
     assert!(close(g.min_width(), 1.0, 1e-12), "{g:?}");
     assert!(close(lp_min_width(&rect, bottom, top), 0.5, 1e-9));
@@ -190,17 +203,13 @@ fn exactly_collinear_edges_have_no_grasp() {
         0.9,
     );
     let result = plan_all(&notched);
-    let (a, b) = (
-        edge_index(&notched, v(0.0, 0.0), v(1.0, 0.0)),
-        edge_index(&notched, v(2.0, 0.0), v(3.0, 0.0)),
-    );
+    let a = edge_index(&notched, v(0.0, 0.0), v(1.0, 0.0));
+    let b = edge_index(&notched, v(2.0, 0.0), v(3.0, 0.0));
     assert!(grasp_on(&result, a, b).is_none());
     assert!(lp_min_width(&notched, a, b) < 1e-12);
     // The notch walls face each other across empty space: an expand grasp of width μ·1 capped at 1.
-    let (w1, w2) = (
-        edge_index(&notched, v(1.0, 0.0), v(1.0, 1.0)),
-        edge_index(&notched, v(2.0, 1.0), v(2.0, 0.0)),
-    );
+    let w1 = edge_index(&notched, v(1.0, 0.0), v(1.0, 1.0));
+    let w2 = edge_index(&notched, v(2.0, 1.0), v(2.0, 0.0));
     let g = grasp_on(&result, w1, w2).expect("expand grasp in the notch");
     assert_eq!(g.kind, GraspKind::Expand);
     assert!(close(g.min_width(), 0.9, 1e-12), "{g:?}");
@@ -293,10 +302,8 @@ fn reflex_corner_walls_give_an_expand_grasp_iff_the_gap_angle_is_small() {
     for (mu, expect) in [(0.95, false), (1.05, true)] {
         let ell = polygon(&outer, &[], mu);
         let result = plan_all(&ell);
-        let (w1, w2) = (
-            edge_index(&ell, v(2.0, 1.0), v(1.0, 1.0)),
-            edge_index(&ell, v(1.0, 1.0), v(1.0, 2.0)),
-        );
+        let w1 = edge_index(&ell, v(2.0, 1.0), v(1.0, 1.0));
+        let w2 = edge_index(&ell, v(1.0, 1.0), v(1.0, 2.0));
         let g = grasp_on(&result, w1, w2);
         assert_eq!(g.is_some(), expect, "μ = {mu}: {g:?}");
         if let Some(g) = g {
@@ -376,16 +383,16 @@ fn nearly_touching(gaps: &[f64]) {
             mu,
         );
         let result = plan_all(&slot);
-        let (w1, w2) = (
-            edge_index(&slot, v(0.5 + gap, 1.0), v(0.5 + gap, 0.2)),
-            edge_index(&slot, v(0.5, 0.2), v(0.5, 1.0)),
-        );
-        let g = grasp_on(&result, w1, w2)
-            .unwrap_or_else(|| panic!("gap {gap:e}: no grasp across the slot"));
-        assert_eq!(g.kind, GraspKind::Expand);
-        assert!(
-            close(g.min_width(), mu * gap, 1e-9 * gap + 1e-14),
-            "gap {gap:e}: {g:?}"
+        let w1 = edge_index(&slot, v(0.5 + gap, 1.0), v(0.5 + gap, 0.2));
+        let w2 = edge_index(&slot, v(0.5, 0.2), v(0.5, 1.0));
+        let case = format!("gap {gap:e}");
+        let want = |kind| (kind, mu * gap, 1e-9 * gap + 1e-14);
+        let g = assert_grasp_on(
+            &result,
+            (w1, w2),
+            "across the slot",
+            want(GraspKind::Expand),
+            &case,
         );
         assert!(close(
             g.min_width(),
@@ -401,12 +408,13 @@ fn nearly_touching(gaps: &[f64]) {
         let result = plan_all(&wall);
         let bottom = edge_index(&wall, v(0.0, 0.0), v(1.0, 0.0));
         let hole_bottom = edge_index(&wall, v(0.8, gap), v(0.2, gap));
-        let g = grasp_on(&result, bottom, hole_bottom)
-            .unwrap_or_else(|| panic!("gap {gap:e}: no grasp on the wall"));
-        assert_eq!(g.kind, GraspKind::Squeeze);
-        assert!(
-            close(g.min_width(), mu * gap, 1e-9 * gap + 1e-14),
-            "gap {gap:e}: {g:?}"
+        let wall_grasp = want(GraspKind::Squeeze);
+        assert_grasp_on(
+            &result,
+            (bottom, hole_bottom),
+            "on the wall",
+            wall_grasp,
+            &case,
         );
     }
 }
@@ -415,16 +423,7 @@ fn nearly_touching(gaps: &[f64]) {
 fn tiny_and_huge_coordinates_scale_the_grasps() {
     // A non-convex polygon with a hole, at unit scale and scaled by 1e-6 and 1e6, also far from
     // the origin: the ranked widths scale exactly with the object (to 1e-9 relative).
-    let outer = [
-        v(0.0, 0.0),
-        v(3.0, 0.2),
-        v(2.5, 1.0),
-        v(3.2, 2.5),
-        v(1.4, 1.8),
-        v(0.2, 2.9),
-        v(0.6, 1.2),
-    ];
-    let hole = [v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
+    let (outer, hole) = HEPTAGON_WITH_HOLE;
     let mu = Friction::PerEdge {
         outer: vec![0.3, 0.5, 0.8, 0.2, 1.1, 0.6, 0.4],
         holes: vec![vec![0.7, 0.9, 0.5]],
@@ -492,13 +491,10 @@ fn collinear_input_edges_merge_and_a_region_spans_them() {
     // 3 × 3 square whose bottom side is given as three collinear input edges (equal friction):
     // one planning edge; the optimal regions across the square (μ·3 = 1.5, centred) run from
     // x = 0.75 to 2.25, across the input vertices at x = 1 and 2.
+    #[rustfmt::skip]
     let outer = [
-        v(0.0, 0.0),
-        v(1.0, 0.0),
-        v(2.0, 0.0),
-        v(3.0, 0.0),
-        v(3.0, 3.0),
-        v(0.0, 3.0),
+        v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0), v(3.0, 0.0),
+        v(3.0, 3.0), v(0.0, 3.0),
     ];
     let square = polygon(&outer, &[], 0.5);
     assert_eq!(square.edges().len(), 4);
@@ -583,16 +579,7 @@ fn objects_at_1e8_from_the_origin() {
 
 /// A unit-size non-convex polygon with a hole, translated by `offsets`: the same grasps, moved.
 fn far_from_origin(offsets: &[f64]) {
-    let outer = [
-        v(0.0, 0.0),
-        v(3.0, 0.2),
-        v(2.5, 1.0),
-        v(3.2, 2.5),
-        v(1.4, 1.8),
-        v(0.2, 2.9),
-        v(0.6, 1.2),
-    ];
-    let hole = [v(1.0, 0.8), v(1.6, 1.4), v(2.0, 0.7)];
+    let (outer, hole) = HEPTAGON_WITH_HOLE;
     let make = |t: DVec2| {
         let map = |p: &DVec2| t + *p;
         Polygon::try_new(

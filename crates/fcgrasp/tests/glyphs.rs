@@ -12,7 +12,7 @@ use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 use ttf_parser::{Face, OutlineBuilder};
 
-use support::closure::check_regions;
+use support::closure::check_grasp;
 use support::lp::reference_pair;
 
 const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -203,16 +203,8 @@ fn check_glyph(ch: char, outer: Vec<DVec2>, holes: Vec<Vec<DVec2>>, friction: Fr
         );
         for (k, g) in result.grasps.iter().enumerate() {
             let [c0, c1] = g.contacts;
-            let (ei, ej) = (&edges[c0.edge], &edges[c1.edge]);
-            check_regions(
-                g.kind,
-                ei,
-                (c0.start, c0.end),
-                ej,
-                (c1.start, c1.end),
-                1e-9 * scale,
-            )
-            .unwrap_or_else(|e| panic!("glyph {ch:?} ({method:?}) grasp {k} {g:?}: {e}"));
+            check_grasp(g, edges, 1e-9 * scale)
+                .unwrap_or_else(|e| panic!("glyph {ch:?} ({method:?}) grasp {k} {g:?}: {e}"));
             // Rank k has the LP's k-th largest smaller width.
             let lp_k = reference[k].2.min_width;
             assert!(

@@ -13,7 +13,7 @@ use fcgrasp::{DVec2, GraspKind, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 
-use support::closure::check_regions;
+use support::closure::check_grasp;
 use support::lp::reference_pair;
 use support::shapes::polygon_spec;
 
@@ -33,17 +33,7 @@ fn plan_all(poly: &Polygon, method: SearchMethod) -> Plan {
     );
     assert_eq!(result.stats.rejected_by_verification, 0);
     for g in &result.grasps {
-        let c = &g.contacts;
-        let (ei, ej) = (&poly.edges()[c[0].edge], &poly.edges()[c[1].edge]);
-        check_regions(
-            g.kind,
-            ei,
-            (c[0].start, c[0].end),
-            ej,
-            (c[1].start, c[1].end),
-            1e-9 * poly.scale(),
-        )
-        .unwrap_or_else(|e| panic!("{g:?}: {e}"));
+        check_grasp(g, poly.edges(), 1e-9 * poly.scale()).unwrap_or_else(|e| panic!("{g:?}: {e}"));
     }
     result
 }

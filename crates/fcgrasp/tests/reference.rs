@@ -14,7 +14,7 @@ use fcgrasp::{DVec2, GraspKind, KindFilter, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
 
-use support::closure::check_regions;
+use support::closure::{check_grasp, check_regions};
 use support::lp::{reference_pair, reference_segments, KindOptimum};
 use support::shapes::polygon_spec;
 
@@ -660,14 +660,7 @@ fn check_plan(
         let (ei, ej) = (&edges[c0.edge], &edges[c1.edge]);
         prop_assert_eq!((c0.ring, c1.ring), (ei.ring, ej.ring));
         prop_assert_eq!((c0.friction, c1.friction), (ei.friction, ej.friction));
-        let regions = check_regions(
-            g.kind,
-            ei,
-            (c0.start, c0.end),
-            ej,
-            (c1.start, c1.end),
-            1e-9 * scale,
-        );
+        let regions = check_grasp(g, edges, 1e-9 * scale);
         prop_assert!(
             regions.is_ok(),
             "{method:?}: grasp {g:?} fails the independent check: {}",

@@ -6,7 +6,7 @@
 //! **w** = **q** − **p** satisfies μ_i (**n**_i·**w**) − |**u**_i·**w**| > 0 and the same for −**w**
 //! on edge j; for an expand the signs of **w** are swapped.
 
-use fcgrasp::planar::Edge;
+use fcgrasp::planar::{Edge, Grasp};
 use fcgrasp::{DVec2, GraspKind};
 
 fn unit(e: &Edge) -> (DVec2, DVec2) {
@@ -80,6 +80,19 @@ pub fn check_regions(
     tol: f64,
 ) -> Result<(), String> {
     check_regions_with(kind, ei, p, ej, q, tol, 0.0)
+}
+
+/// [`check_regions`] for the two regions of grasp `g` on their planning edges `edges`.
+pub fn check_grasp(g: &Grasp, edges: &[Edge], tol: f64) -> Result<(), String> {
+    let [c0, c1] = &g.contacts;
+    check_regions(
+        g.kind,
+        &edges[c0.edge],
+        (c0.start, c0.end),
+        &edges[c1.edge],
+        (c1.start, c1.end),
+        tol,
+    )
 }
 
 /// [`check_regions`] with an extra absolute slack `boundary_abs` for the closed end-point checks
