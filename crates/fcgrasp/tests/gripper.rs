@@ -405,23 +405,14 @@ fn mu_required_is_the_force_closure_threshold() {
 fn rankings_are_exact_not_resorted() {
     let shape = c_shape(1.5);
     for rank in [Ranking::Epsilon, Ranking::MuRequired, Ranking::AxisOffset] {
-        let all = plan(
-            &shape,
-            &PlanOptions {
-                top_k: usize::MAX,
-                rank,
-                method: SearchMethod::Exhaustive,
-                ..PlanOptions::default()
-            },
-        );
-        let top3 = plan(
-            &shape,
-            &PlanOptions {
-                top_k: 3,
-                rank,
-                ..PlanOptions::default()
-            },
-        );
+        let ranked = |top_k, method| PlanOptions {
+            top_k,
+            rank,
+            method,
+            ..PlanOptions::default()
+        };
+        let all = plan(&shape, &ranked(usize::MAX, SearchMethod::Exhaustive));
+        let top3 = plan(&shape, &ranked(3, SearchMethod::Pruned));
         assert_eq!(&all.grasps[..3], &top3.grasps[..]);
         let key = |g: &Grasp| match rank {
             Ranking::Epsilon => -g.quality.epsilon,
@@ -446,25 +437,18 @@ fn rankings_are_exact_not_resorted() {
 
 #[test]
 fn per_edge_friction_with_holes_and_every_option_pruned_equals_exhaustive() {
-    let outer = vec![
-        DVec2::new(0.0, 0.0),
-        DVec2::new(8.0, 0.0),
-        DVec2::new(8.0, 3.0),
-        DVec2::new(5.0, 3.0),
-        DVec2::new(5.0, 6.0),
-        DVec2::new(0.0, 6.0),
+    #[rustfmt::skip]
+    let outer = [
+        [0.0, 0.0], [8.0, 0.0], [8.0, 3.0],
+        [5.0, 3.0], [5.0, 6.0], [0.0, 6.0],
     ];
-    let hole = vec![
-        DVec2::new(1.0, 1.0),
-        DVec2::new(1.0, 2.5),
-        DVec2::new(3.0, 2.5),
-        DVec2::new(3.0, 1.0),
-    ];
+    let hole = [[1.0, 1.0], [1.0, 2.5], [3.0, 2.5], [3.0, 1.0]];
     let friction = Friction::PerEdge {
         outer: vec![0.3, 0.6, 0.2, 0.9, 0.4, 0.5],
         holes: vec![vec![0.7, 0.3, 0.5, 0.6]],
     };
-    let shape = Polygon::try_new(outer, vec![hole], friction).unwrap();
+    let (outer, hole) = (outer.map(DVec2::from), hole.map(DVec2::from));
+    let shape = Polygon::try_new(outer.to_vec(), vec![hole.to_vec()], friction).unwrap();
     for rank in [
         Ranking::Width,
         Ranking::Epsilon,

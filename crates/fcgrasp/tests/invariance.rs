@@ -252,22 +252,35 @@ fn assert_transformed(
     Ok(())
 }
 
+/// Runs `test` on `cases` values of `strategy` (no failure persistence); panics with the first
+/// failure.
+fn run_cases<S: Strategy>(
+    cases: u32,
+    strategy: &S,
+    test: impl Fn(S::Value) -> Result<(), TestCaseError>,
+) {
+    let mut runner = TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    if let Err(e) = runner.run(strategy, test) {
+        panic!("{e}");
+    }
+}
+
 #[test]
 fn grasps_move_with_rotation_translation_mirroring_and_scaling() {
     use std::cell::Cell;
     let compared = Cell::new(0usize);
-    let mut runner = TestRunner::new(Config {
-        cases: 256,
-        failure_persistence: None,
-        ..Config::default()
-    });
     let transforms = (
         0.0f64..2.0 * PI,
         -50.0f64..50.0,
         -50.0f64..50.0,
         -3.0f64..3.0,
     );
-    let result = runner.run(
+    run_cases(
+        256,
         &(polygon_spec(14), transforms),
         |(spec, (angle, tx, ty, log_c))| {
             let original = spec.polygon();
@@ -310,9 +323,6 @@ fn grasps_move_with_rotation_translation_mirroring_and_scaling() {
             Ok(())
         },
     );
-    if let Err(e) = result {
-        panic!("{e}");
-    }
     assert!(
         compared.get() > 300,
         "too few grasps compared: {}",
@@ -370,13 +380,8 @@ fn splitting_edges_at_exactly_collinear_points_changes_nothing() {
     use fcgrasp::geom::Orientation;
     use fcgrasp::planar::Friction;
     let total_inserted = std::cell::Cell::new(0usize);
-    let mut runner = TestRunner::new(Config {
-        cases: 128,
-        failure_persistence: None,
-        ..Config::default()
-    });
     let splits = prop::collection::vec(any::<bool>(), 64);
-    let result = runner.run(&(polygon_spec(14), splits), |(spec, split)| {
+    run_cases(128, &(polygon_spec(14), splits), |(spec, split)| {
         let original = spec.polygon();
         let rings = spec.input_rings(|p| p);
         let specs: Vec<_> = std::iter::once(&spec.outer).chain(&spec.holes).collect();
@@ -438,9 +443,6 @@ fn splitting_edges_at_exactly_collinear_points_changes_nothing() {
         }
         Ok(())
     });
-    if let Err(e) = result {
-        panic!("{e}");
-    }
     assert!(
         total_inserted.get() > 100,
         "only {} collinear points inserted",

@@ -14,7 +14,7 @@ use fcgrasp::{DVec2, GraspKind, KindFilter, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
 
-use support::closure::{check_grasp, check_regions};
+use support::closure::{check_grasp, check_intervals};
 use support::lp::{reference_pair, reference_segments, KindOptimum};
 use support::shapes::polygon_spec;
 
@@ -162,10 +162,7 @@ fn compare_pair(
                 );
                 best
             };
-            let (dmin, dmax) = (
-                (c.min_width() - r.min_width).abs(),
-                (c.max_width() - r.max_width).abs(),
-            );
+            let (dmin, dmax) = width_errors((c.min_width(), c.max_width()), &r);
             prop_assert!(
                 dmin <= WIDTH_REL * scale && dmax <= WIDTH_REL * scale,
                 "widths differ: closed ({:e}, {:e}) {c:?}, LP ({:e}, {:e}) {r:?}; diff ({dmin:e}, {dmax:e}), scale {scale:e}",
@@ -178,31 +175,15 @@ fn compare_pair(
             // solutions meet constraints to an absolute 1e-10 in a unit frame, hence the slack,
             // and only clearly interior samples are tested strictly.
             if r.min_width > 1e-6 * scale {
-                let [(a0, a1), (b0, b1)] = r.intervals;
-                let lp_regions = support::closure::check_regions_with(
-                    r.kind,
-                    e1,
-                    (e1.at(a0), e1.at(a1)),
-                    e2,
-                    (e2.at(b0), e2.at(b1)),
-                    1e-9 * scale,
-                    1e-9 * scale,
-                );
+                let lp_regions =
+                    check_intervals(r.kind, e1, e2, r.intervals, 1e-9 * scale, 1e-9 * scale);
                 prop_assert!(
                     lp_regions.is_ok(),
                     "LP regions {r:?} fail: {}",
                     lp_regions.unwrap_err()
                 );
             }
-            let [(a0, a1), (b0, b1)] = c.intervals;
-            let regions = check_regions(
-                c.kind,
-                e1,
-                (e1.at(a0), e1.at(a1)),
-                e2,
-                (e2.at(b0), e2.at(b1)),
-                1e-9 * scale,
-            );
+            let regions = check_intervals(c.kind, e1, e2, c.intervals, 1e-9 * scale, 0.0);
             prop_assert!(
                 regions.is_ok(),
                 "closed-form regions {c:?} fail: {}",
@@ -317,35 +298,37 @@ fn oriented(a: DVec2, b: DVec2, flip: bool) -> (DVec2, DVec2) {
     }
 }
 
+/// |Δ smaller width| and |Δ larger width| of (smaller, larger) widths against an LP optimum.
+fn width_errors((min_width, max_width): (f64, f64), r: &KindOptimum) -> (f64, f64) {
+    (
+        (min_width - r.min_width).abs(),
+        (max_width - r.max_width).abs(),
+    )
+}
+
+/// The pair of edges a→b (friction m1) and c→d (friction m2), moved by `pl`.
+fn placed_pair(pl: (f64, f64, DVec2), [a, b, c, d]: [DVec2; 4], (m1, m2): (f64, f64)) -> PairCase {
+    PairCase {
+        e1: (place(pl, a), place(pl, b), m1),
+        e2: (place(pl, c), place(pl, d), m2),
+    }
+}
+
 /// Two random segments.
 fn generic_pair() -> impl Strategy<Value = PairCase> {
-    (point(), point(), mu(), point(), point(), mu(), placement()).prop_map(
-        |(a, b, m1, c, d, m2, pl)| PairCase {
-            e1: (place(pl, a), place(pl, b), m1),
-            e2: (place(pl, c), place(pl, d), m2),
-        },
-    )
+    (point(), point(), mu(), point(), point(), mu(), placement())
+        .prop_map(|(a, b, m1, c, d, m2, pl)| placed_pair(pl, [a, b, c, d], (m1, m2)))
 }
 
 /// A unit-size segment and one 10⁻⁴ to 1 times as long, somewhere near it.
 fn lopsided_pair() -> impl Strategy<Value = PairCase> {
-    (
-        point(),
-        point(),
-        mu(),
-        point(),
-        0.0f64..std::f64::consts::TAU,
-        -4.0f64..0.0,
-        mu(),
-        placement(),
-    )
-        .prop_map(|(a, b, m1, c, angle, log_len, m2, pl)| {
+    let short = (0.0f64..std::f64::consts::TAU, -4.0f64..0.0);
+    (point(), point(), mu(), point(), short, mu(), placement()).prop_map(
+        |(a, b, m1, c, (angle, log_len), m2, pl)| {
             let d = c + 10f64.powf(log_len) * DVec2::from_angle(angle);
-            PairCase {
-                e1: (place(pl, a), place(pl, b), m1),
-                e2: (place(pl, c), place(pl, d), m2),
-            }
-        })
+            placed_pair(pl, [a, b, c, d], (m1, m2))
+        },
+    )
 }
 
 /// Anti-parallel (or, when `same`, parallel) pairs rotated by `tilt` (0 for exactly parallel).
@@ -384,39 +367,27 @@ fn parallel_pair() -> impl Strategy<Value = PairCase> {
             };
             let (a, b) = oriented(a, b, flip);
             let (c, d) = oriented(c, d, flip);
-            PairCase {
-                e1: (place(pl, a), place(pl, b), m1),
-                e2: (place(pl, c), place(pl, d), m2),
-            }
+            placed_pair(pl, [a, b, c, d], (m1, m2))
         })
 }
 
 /// Consecutive edges a→b→c of a ring (shared vertex b), in either order and direction.
 fn adjacent_pair() -> impl Strategy<Value = PairCase> {
-    (
-        point(),
-        point(),
-        point(),
-        any::<bool>(),
-        any::<bool>(),
-        mu(),
-        mu(),
-        placement(),
-    )
-        .prop_map(|(a, b, c, swap, flip, m1, m2, pl)| {
-            let (a, b, c) = (place(pl, a), place(pl, b), place(pl, c));
-            let (first, second) = if flip {
-                ((c, b), (b, a))
-            } else {
-                ((a, b), (b, c))
-            };
-            let (e1, e2) = ((first.0, first.1, m1), (second.0, second.1, m2));
-            if swap {
-                PairCase { e1: e2, e2: e1 }
-            } else {
-                PairCase { e1, e2 }
-            }
-        })
+    let (ring, order) = ((point(), point(), point()), (any::<bool>(), any::<bool>()));
+    (ring, order, mu(), mu(), placement()).prop_map(|((a, b, c), (swap, flip), m1, m2, pl)| {
+        let (a, b, c) = (place(pl, a), place(pl, b), place(pl, c));
+        let (first, second) = if flip {
+            ((c, b), (b, a))
+        } else {
+            ((a, b), (b, c))
+        };
+        let (e1, e2) = ((first.0, first.1, m1), (second.0, second.1, m2));
+        if swap {
+            PairCase { e1: e2, e2: e1 }
+        } else {
+            PairCase { e1, e2 }
+        }
+    })
 }
 
 /// T-like pairs: one end of e2 on (or a hair off) the interior of e1.
@@ -668,10 +639,7 @@ fn check_plan(
         );
         match reference.find(c0.edge, c1.edge, g.kind) {
             Some(r) => {
-                let (dmin, dmax) = (
-                    (g.min_width() - r.min_width).abs(),
-                    (g.max_width() - r.max_width).abs(),
-                );
+                let (dmin, dmax) = width_errors((g.min_width(), g.max_width()), &r);
                 prop_assert!(
                     dmin <= WIDTH_REL * scale && dmax <= WIDTH_REL * scale,
                     "{method:?}: pair ({}, {}) widths ({:e}, {:e}) vs LP ({:e}, {:e}), scale {scale:e}",

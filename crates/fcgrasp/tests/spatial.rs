@@ -55,6 +55,17 @@ fn assert_holds_densely(g: &Grasp, n: usize) {
     }
 }
 
+/// The pruned search reports the exhaustive search's grasps for each `top_k` of `ks`.
+#[track_caller]
+fn assert_pruned_is_exhaustive(faces: &FaceSet, ks: impl IntoIterator<Item = usize>) {
+    for k in ks {
+        assert_eq!(
+            plan(faces, k, SearchMethod::Pruned).grasps,
+            plan(faces, k, SearchMethod::Exhaustive).grasps
+        );
+    }
+}
+
 fn rotation(seed: f64) -> DMat3 {
     DMat3::from_axis_angle(
         DVec3::new(seed.sin(), 0.3 + seed.cos(), 0.7).normalize(),
@@ -132,11 +143,7 @@ fn assert_same_widths(x: &[(f64, f64, GraspKind)], y: &[(f64, f64, GraspKind)], 
 
 #[test]
 fn box_and_prism_widths_are_invariant_under_rigid_motions() {
-    let prism_ring = [
-        DVec2::new(0.0, 0.0),
-        DVec2::new(3.0, 0.0),
-        DVec2::new(1.0, 2.0),
-    ];
+    let prism_ring = [(0.0, 0.0), (3.0, 0.0), (1.0, 2.0)].map(|(x, y)| DVec2::new(x, y));
     for (name, raw) in [
         ("box", cuboid(DVec3::new(1.0, 2.0, 3.0))),
         ("prism", extrude(&prism_ring, 1.5)),
@@ -198,12 +205,7 @@ fn box_with_a_through_hole_has_expand_grasps_inside() {
     for g in &all.grasps {
         assert_holds_densely(g, 8);
     }
-    for k in [1, 5, 20] {
-        assert_eq!(
-            plan(&faces, k, SearchMethod::Pruned).grasps,
-            plan(&faces, k, SearchMethod::Exhaustive).grasps
-        );
-    }
+    assert_pruned_is_exhaustive(&faces, [1, 5, 20]);
 }
 
 #[test]
@@ -216,12 +218,7 @@ fn l_shaped_extrusion() {
         assert_holds_densely(g, 8);
         assert_eq!(g.kind, GraspKind::Squeeze);
     }
-    for k in [1, 3, 10] {
-        assert_eq!(
-            plan(&faces, k, SearchMethod::Pruned).grasps,
-            plan(&faces, k, SearchMethod::Exhaustive).grasps
-        );
-    }
+    assert_pruned_is_exhaustive(&faces, [1, 3, 10]);
 }
 
 #[test]

@@ -22,6 +22,14 @@ fn gripper(max: Option<f64>, min: Option<f64>, r: f64) -> Gripper {
     Gripper::try_new(max, min, Some(r)).unwrap()
 }
 
+/// The default options with `gripper`.
+fn with_gripper(gripper: Gripper) -> PlanOptions {
+    PlanOptions {
+        gripper,
+        ..PlanOptions::default()
+    }
+}
+
 /// Brute force over `n + 1` evenly spaced points of each region: every pair force-closure
 /// (closed at the corners, by the library's independent predicate with the end points nudged
 /// towards the centre) and within the aperture range.
@@ -74,13 +82,7 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
         "{:?}",
         free.grasps
     );
-    let limited = plan(
-        &faces,
-        PlanOptions {
-            gripper: gripper(Some(5.0), None, 0.0),
-            ..PlanOptions::default()
-        },
-    );
+    let limited = plan(&faces, with_gripper(gripper(Some(5.0), None, 0.0)));
     assert!(!limited.grasps.is_empty());
     assert!(limited.grasps.iter().all(|g| axis(g) != 0));
     for g in &limited.grasps {
@@ -88,39 +90,21 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
         assert!(g.quality.aperture <= 5.0);
     }
     // A tight bound trims the across regions: at most √(1 + w²) ≤ 1.1 apart.
-    let tight = plan(
-        &faces,
-        PlanOptions {
-            gripper: gripper(Some(1.1), None, 0.0),
-            ..PlanOptions::default()
-        },
-    );
+    let tight = plan(&faces, with_gripper(gripper(Some(1.1), None, 0.0)));
     assert!(!tight.grasps.is_empty());
     for g in &tight.grasps {
         assert_every_pair_within(g, 0.0, 1.1, 16);
         assert!(g.min_width() < 0.5, "trimmed below μ·1: {}", g.min_width());
     }
     // A lower bound of 2 keeps only the end-to-end grasp.
-    let wide = plan(
-        &faces,
-        PlanOptions {
-            gripper: gripper(None, Some(2.0), 0.0),
-            ..PlanOptions::default()
-        },
-    );
+    let wide = plan(&faces, with_gripper(gripper(None, Some(2.0), 0.0)));
     assert!(!wide.grasps.is_empty());
     for g in &wide.grasps {
         assert_eq!(axis(g), 0);
         assert_every_pair_within(g, 2.0, f64::INFINITY, 16);
     }
     // Nothing fits a bound below the bar's thickness.
-    let none = plan(
-        &faces,
-        PlanOptions {
-            gripper: gripper(Some(0.9), None, 0.0),
-            ..PlanOptions::default()
-        },
-    );
+    let none = plan(&faces, with_gripper(gripper(Some(0.9), None, 0.0)));
     assert!(none.grasps.is_empty());
 }
 

@@ -95,6 +95,19 @@ pub fn check_grasp(g: &Grasp, edges: &[Edge], tol: f64) -> Result<(), String> {
     )
 }
 
+/// [`check_regions_with`] for regions given as intervals along `ei` and `ej` (from each tail).
+pub fn check_intervals(
+    kind: GraspKind,
+    ei: &Edge,
+    ej: &Edge,
+    [(a0, a1), (b0, b1)]: [(f64, f64); 2],
+    tol: f64,
+    boundary_abs: f64,
+) -> Result<(), String> {
+    let (p, q) = ((ei.at(a0), ei.at(a1)), (ej.at(b0), ej.at(b1)));
+    check_regions_with(kind, ei, p, ej, q, tol, boundary_abs)
+}
+
 /// [`check_regions`] with an extra absolute slack `boundary_abs` for the closed end-point checks
 /// (for region pairs computed by a solver with an absolute feasibility tolerance).
 pub fn check_regions_with(
