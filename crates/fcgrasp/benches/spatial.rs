@@ -30,25 +30,23 @@ use fcgrasp::spatial::shapes::scan_like_sphere;
 use fcgrasp::spatial::{
     plan, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
 };
-use fcgrasp::{KindFilter, SearchMethod};
+use fcgrasp::SearchMethod;
 
 fn run(label: &str, rings: usize, segments: usize, jitter: f64, exhaustive: bool) {
     let t0 = Instant::now();
     let raw = scan_like_sphere(1.0, rings, segments, 0.002, jitter, 42);
     let n_tri = raw.1.len();
     let mesh = TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).expect("closed mesh");
-    let faces = FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(0.5),
-            ..FaceOptions::default()
-        },
-    )
-    .expect("faces");
+    let friction = MeshFriction::Uniform(0.5);
+    let face_options = FaceOptions {
+        friction,
+        ..FaceOptions::default()
+    };
+    let faces = FaceSet::build(&mesh, &face_options).expect("faces");
     let prep = t0.elapsed();
+    // The top 10 of both kinds (the default filter).
     let options = |method| PlanOptions {
         top_k: 10,
-        kinds: KindFilter::All,
         method,
         ..PlanOptions::default()
     };
