@@ -259,6 +259,9 @@ fn parse_mu(s: &str) -> Result<f64, String> {
 mod tests {
     use super::*;
     use clap::CommandFactory;
+    use KindFilter::{Expand, Squeeze};
+    use Ranking::Width;
+    use SearchMethod::Exhaustive;
 
     #[test]
     fn clap_definition_is_consistent() {
@@ -275,29 +278,37 @@ mod tests {
         assert!(parse_mu("abc").is_err());
     }
 
-    #[test]
-    fn options_map_to_the_library() {
-        let cli = Cli::try_parse_from([
-            "fcgrasp",
-            "plan",
-            "f.json",
-            "--top",
-            "3",
-            "--kind",
-            "expand",
-            "--exhaustive",
-        ])
-        .unwrap();
-        let Command::Plan(args) = cli.command else {
+    /// `fcgrasp plan FILE EXTRA…`, parsed.
+    fn parse_plan(file: &str, extra: &[&str]) -> PlanArgs {
+        let head = ["fcgrasp", "plan", file];
+        let Command::Plan(args) = Cli::try_parse_from(head.iter().chain(extra))
+            .unwrap()
+            .command
+        else {
             panic!("plan expected")
         };
-        let opts = args
-            .search
-            .plan_options(args.top, Gripper::default(), Torsion::DEFAULT);
-        assert_eq!(opts.top_k, 3);
-        assert_eq!(opts.kinds, KindFilter::Expand);
-        assert_eq!(opts.method, SearchMethod::Exhaustive);
-        assert_eq!(opts.rank, Ranking::Width);
+        args
+    }
+
+    /// The library's options of `args` with the default gripper and torsion.
+    fn default_options(args: &PlanArgs) -> PlanOptions {
+        let search = &args.search;
+        search.plan_options(args.top, Gripper::default(), Torsion::DEFAULT)
+    }
+
+    /// The top K, the kinds, the method and the ranking.
+    fn search_key(o: &PlanOptions) -> (usize, KindFilter, SearchMethod, Ranking) {
+        (o.top_k, o.kinds, o.method, o.rank)
+    }
+
+    #[test]
+    fn options_map_to_the_library() {
+        let args = parse_plan(
+            "f.json",
+            &["--top", "3", "--kind", "expand", "--exhaustive"],
+        );
+        let opts = default_options(&args);
+        assert_eq!(search_key(&opts), (3, Expand, Exhaustive, Width));
         assert!(!opts.reachable_only);
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--top", "0"]).is_err());
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--threads", "0"]).is_err());
@@ -305,23 +316,11 @@ mod tests {
 
     #[test]
     fn mesh_options() {
-        let parse = |extra: &[&str]| {
-            let mut args = vec!["fcgrasp", "plan", "m.stl"];
-            args.extend_from_slice(extra);
-            let Command::Plan(args) = Cli::try_parse_from(args).unwrap().command else {
-                panic!("plan expected")
-            };
-            args
-        };
+        let parse = |extra: &[&str]| parse_plan("m.stl", extra);
         let plain = parse(&["--top", "4", "--kind", "squeeze", "--exhaustive"]);
         assert!(!plain.allow_open && plain.scene.is_none() && plain.torsion.is_none());
-        let opts = plain
-            .search
-            .plan_options(plain.top, Gripper::default(), Torsion::DEFAULT);
-        assert_eq!(opts.top_k, 4);
-        assert_eq!(opts.kinds, KindFilter::Squeeze);
-        assert_eq!(opts.method, SearchMethod::Exhaustive);
-        assert_eq!(opts.rank, Ranking::Width);
+        let opts = default_options(&plain);
+        assert_eq!(search_key(&opts), (4, Squeeze, Exhaustive, Width));
         assert_eq!(opts.torsion.get(), 0.1);
         let mesh = parse(&[
             "--allow-open",

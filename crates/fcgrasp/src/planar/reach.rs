@@ -162,20 +162,28 @@ mod tests {
         assert_eq!(check_reach(&sq, &big, &g), Reach::Reachable);
     }
 
-    #[test]
-    fn point_fingers_may_touch_a_hole_corner() {
-        // Expand in a rectangular hole: the best regions end on the hole's corners.
-        let plate = Polygon::try_from_arrays(
-            &[[0.0, 0.0], [8.0, 0.0], [8.0, 3.0], [0.0, 3.0]],
-            &[vec![[2.0, 1.0], [6.0, 1.0], [6.0, 2.0], [2.0, 2.0]]],
-            0.5,
-        )
-        .unwrap();
+    /// The plate [0, w] × [0, h] with the rectangular hole [x₀, x₁] × [y₀, y₁], friction μ, and
+    /// its expand grasps.
+    fn expand_in_hole(
+        [w, h]: [f64; 2],
+        [x0, y0, x1, y1]: [f64; 4],
+        mu: f64,
+    ) -> (Polygon, Vec<Grasp>) {
+        let outer = [[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]];
+        let hole = vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]];
+        let plate = Polygon::try_from_arrays(&outer, &[hole], mu).unwrap();
         let opts = PlanOptions {
             kinds: crate::model::KindFilter::Expand,
             ..PlanOptions::default()
         };
         let grasps = plan(&plate, &opts).grasps;
+        (plate, grasps)
+    }
+
+    #[test]
+    fn point_fingers_may_touch_a_hole_corner() {
+        // Expand in a rectangular hole: the best regions end on the hole's corners.
+        let (plate, grasps) = expand_in_hole([8.0, 3.0], [2.0, 1.0, 6.0, 2.0], 0.5);
         let corner = grasps
             .iter()
             .find(|g| {
@@ -198,19 +206,9 @@ mod tests {
         // A hole 2 high: expand grasps across it have contacts 2 apart; with r = 1 both finger
         // centres sit at the midpoint (an empty sweep). They overlap each other's walls by δ,
         // never their own.
-        let plate = Polygon::try_from_arrays(
-            &[[0.0, 0.0], [10.0, 0.0], [10.0, 4.0], [0.0, 4.0]],
-            &[vec![[2.0, 1.0], [8.0, 1.0], [8.0, 3.0], [2.0, 3.0]]],
-            0.3,
-        )
-        .unwrap();
-        let opts = PlanOptions {
-            kinds: crate::model::KindFilter::Expand,
-            ..PlanOptions::default()
-        };
+        let (plate, grasps) = expand_in_hole([10.0, 4.0], [2.0, 1.0, 8.0, 3.0], 0.3);
         let disk = Gripper::try_with_finger_radius(1.0).unwrap();
-        let across = plan(&plate, &opts)
-            .grasps
+        let across = grasps
             .into_iter()
             .find(|g| (g.points()[0] - g.points()[1]).length() == 2.0)
             .expect("an expand grasp across the hole");
