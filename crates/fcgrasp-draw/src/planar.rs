@@ -918,16 +918,20 @@ mod tests {
         }
     }
 
+    /// The frame and its best `top_k` grasps.
+    fn frame_plan(top_k: usize) -> (Polygon, fcgrasp::planar::Plan) {
+        let fr = frame();
+        let options = PlanOptions {
+            top_k,
+            ..PlanOptions::default()
+        };
+        let result = plan(&fr, &options);
+        (fr, result)
+    }
+
     #[test]
     fn grasp_cones_of_squeeze_and_expand() {
-        let fr = frame();
-        let result = plan(
-            &fr,
-            &PlanOptions {
-                top_k: 30,
-                ..PlanOptions::default()
-            },
-        );
+        let (fr, result) = frame_plan(30);
         assert!(result.grasps.iter().any(|g| g.kind == GraspKind::Expand));
         assert!(result.grasps.iter().any(|g| g.kind == GraspKind::Squeeze));
         for g in &result.grasps {
@@ -937,14 +941,7 @@ mod tests {
 
     #[test]
     fn picture_contains_object_regions_cones_and_legend() {
-        let fr = frame();
-        let result = plan(
-            &fr,
-            &PlanOptions {
-                top_k: 4,
-                ..PlanOptions::default()
-            },
-        );
+        let (fr, result) = frame_plan(4);
         let svg = render(
             &fr,
             &result.grasps,

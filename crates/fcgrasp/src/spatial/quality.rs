@@ -815,22 +815,27 @@ mod tests {
 
     /// The LP checks of ε on one pair: (ε − δ)u ∈ W for `directions` random unit u, the ray
     /// along the nearest facet's normal u* ends at ε (so (ε + δ)u* ∉ W).
+    /// `facet`, found by the structured enumeration, is the nearest facet over all 8,008
+    /// subsets of the wrenches `w` (same offset to 10⁻⁹ of their scale), or both are absent.
+    fn assert_same_facet(w: &[Wrench; PRIMITIVE_WRENCHES], facet: Option<Facet>, what: &str) {
+        match (facet, nearest_facet_brute_force(w)) {
+            (Some(f), Some(r)) => assert!(
+                (f.offset - r.offset).abs() <= 1e-9 * scale_of(w),
+                "{what}: {} vs {}",
+                f.offset,
+                r.offset
+            ),
+            (f, r) => assert_eq!(f.is_some(), r.is_some(), "{what}: {f:?} vs {r:?}"),
+        }
+    }
+
     fn check_against_lp(a: &SoftContact, b: &SoftContact, o: DVec3, l: f64, rng: &mut Rng) {
         let w = soft_wrenches(a, b, o, l);
         let eps = epsilon_soft(a, b, o, l);
         let facet = nearest_facet(&w, torsion_directions(a, b, l));
         assert_eq!(eps, facet.map_or(0.0, |f| f.offset));
         // The structured enumeration finds the facet of the one over all 8,008 subsets.
-        let reference = nearest_facet_brute_force(&w);
-        match (facet, reference) {
-            (Some(f), Some(r)) => assert!(
-                (f.offset - r.offset).abs() <= 1e-9 * scale_of(&w),
-                "structured {} vs all subsets {}",
-                f.offset,
-                r.offset
-            ),
-            (f, r) => assert_eq!(f.is_some(), r.is_some(), "{f:?} vs {r:?}"),
-        }
+        assert_same_facet(&w, facet, "structured enumeration vs all subsets");
         let scale = w.iter().map(|x| dot6(x, x).sqrt()).fold(0.0, f64::max);
         let delta = 1e-6 * scale;
         if let Some(f) = facet {
@@ -1096,16 +1101,7 @@ mod tests {
             }
             let w = soft_wrenches(&a, &b, o, l);
             let fast = nearest_facet(&w, torsion_directions(&a, &b, l));
-            let all = nearest_facet_brute_force(&w);
-            match (fast, all) {
-                (Some(f), Some(r)) => assert!(
-                    (f.offset - r.offset).abs() <= 1e-9 * scale_of(&w),
-                    "case {case}: {} vs {}",
-                    f.offset,
-                    r.offset
-                ),
-                (f, r) => assert_eq!(f.is_some(), r.is_some(), "case {case}: {f:?} vs {r:?}"),
-            }
+            assert_same_facet(&w, fast, &format!("case {case}"));
             checked += usize::from(fast.is_some());
         }
         assert!(checked > 200, "{checked}");
