@@ -59,11 +59,7 @@ fn quality_lines(grasps: &[(GraspQuality, String)], indent: usize) -> Vec<String
         .map(|(q, reach)| {
             vec![
                 fmt_num(q.aperture),
-                if q.mu_required.is_finite() {
-                    fmt_num(q.mu_required)
-                } else {
-                    "∞".to_string()
-                },
+                q.mu_required.map_or("∞".to_string(), fmt_num),
                 fmt_num(q.epsilon),
                 fmt_num(q.axis_offset),
                 reach.clone(),
@@ -445,7 +441,7 @@ mod tests {
             edge: 3,
             point: DVec2::new(0.0, 1.5),
         };
-        blocked.grasps[0].quality.mu_required = f64::INFINITY;
+        blocked.grasps[0].quality.mu_required = None;
         blocked.grasps[0].reach = Reach::Blocked(o);
         let text = plan_text("sq", &blocked, 2.0, &PlanOptions::default());
         let quality: Vec<&str> = text

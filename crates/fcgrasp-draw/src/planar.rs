@@ -693,7 +693,10 @@ fn write_legend(
             let key = match options.search.rank {
                 Ranking::Width => String::new(),
                 Ranking::Epsilon => format!("  ε {}", fmt_num(g.quality.epsilon)),
-                Ranking::MuRequired => format!("  μ req {}", fmt_num(g.quality.mu_required)),
+                Ranking::MuRequired => format!(
+                    "  μ req {}",
+                    g.quality.mu_required.map_or("∞".to_string(), fmt_num)
+                ),
                 Ranking::AxisOffset => format!("  offset {}", fmt_num(g.quality.axis_offset)),
             };
             let body = format!(

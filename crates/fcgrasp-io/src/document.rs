@@ -64,7 +64,7 @@ impl From<&GraspQuality> for QualityJson {
     fn from(q: &GraspQuality) -> QualityJson {
         QualityJson {
             aperture: q.aperture,
-            mu_required: Some(q.mu_required).filter(|m| m.is_finite()),
+            mu_required: q.mu_required,
             epsilon: q.epsilon,
             axis_offset: q.axis_offset,
         }

@@ -392,7 +392,7 @@ fn mu_required_is_the_force_closure_threshold() {
         );
         let m =
             mu_required(g.kind, p, &e0, q, &e1).expect("a reported grasp needs finite friction");
-        assert_eq!(m, g.quality.mu_required);
+        assert_eq!(Some(m), g.quality.mu_required);
         let with = |mu: f64| (Edge { friction: mu, ..e0 }, Edge { friction: mu, ..e1 });
         let (a, b) = with(m * (1.0 + 1e-9) + 1e-12);
         assert!(fc(g.kind, p, &a, q, &b), "just above {m}");
@@ -416,7 +416,7 @@ fn rankings_are_exact_not_resorted() {
         assert_eq!(&all.grasps[..3], &top3.grasps[..]);
         let key = |g: &Grasp| match rank {
             Ranking::Epsilon => -g.quality.epsilon,
-            Ranking::MuRequired => g.quality.mu_required,
+            Ranking::MuRequired => g.quality.mu_required.unwrap(),
             Ranking::AxisOffset => g.quality.axis_offset,
             Ranking::Width => unreachable!(),
         };

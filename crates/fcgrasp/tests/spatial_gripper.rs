@@ -200,7 +200,7 @@ fn score(g: &Grasp, rank: Ranking) -> f64 {
     match rank {
         Ranking::Width => 0.0,
         Ranking::Epsilon => g.quality.epsilon,
-        Ranking::MuRequired => -g.quality.mu_required,
+        Ranking::MuRequired => -g.quality.mu_required.unwrap(),
         Ranking::AxisOffset => -g.quality.axis_offset,
     }
 }

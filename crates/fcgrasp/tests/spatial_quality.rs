@@ -294,7 +294,7 @@ fn degenerate_pairs_have_zero_epsilon() {
         reversed.a.normal = -pair.a.normal;
         assert_eq!(reversed.epsilon(), 0.0);
         let q = grasp_quality(kind, &reversed.a, &reversed.b, pair.o, pair.l);
-        assert_eq!((q.epsilon, q.mu_required), (0.0, f64::INFINITY));
+        assert_eq!((q.epsilon, q.mu_required), (0.0, None));
         assert!(!is_force_closure(
             kind,
             reversed.a.point,
@@ -312,11 +312,11 @@ fn quality_of_a_cube_grasp() {
     let cube = cube_pair();
     let q = grasp_quality(GraspKind::Squeeze, &cube.a, &cube.b, cube.o, cube.l);
     assert_eq!(q.aperture, 2.0);
-    assert_eq!(q.mu_required, 0.0);
+    assert_eq!(q.mu_required, Some(0.0));
     assert_eq!(q.axis_offset, 0.0);
     // ε = min(γ/√3, μ/√(μ² + 8)) (derived in the unit test `cube_closed_form`).
     let expected = (0.9 / 3f64.sqrt()).min(0.6 / (0.36f64 + 8.0).sqrt());
     assert!((q.epsilon - expected).abs() < 1e-12, "{}", q.epsilon);
     let e = grasp_quality(GraspKind::Expand, &cube.a, &cube.b, cube.o, cube.l);
-    assert_eq!(e.mu_required, f64::INFINITY);
+    assert_eq!(e.mu_required, None);
 }

@@ -158,7 +158,7 @@ mod tests {
             edge: 3,
             point: DVec2::new(0.0, 1.5),
         };
-        blocked.grasps[0].quality.mu_required = f64::INFINITY;
+        blocked.grasps[0].quality.mu_required = None;
         blocked.grasps[0].reach = Reach::Blocked(o);
         let doc = serde_json::to_value(plan_json(&blocked, &[])).unwrap();
         let (g, h) = (&doc["grasps"][0], &doc["grasps"][1]);

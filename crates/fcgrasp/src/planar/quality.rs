@@ -25,7 +25,7 @@ pub fn grasp_quality(
     let aperture = axis.length();
     GraspQuality {
         aperture,
-        mu_required: mu_required(kind, p, ep, q, eq).unwrap_or(f64::INFINITY),
+        mu_required: mu_required(kind, p, ep, q, eq),
         epsilon: epsilon_l1(p, ep, q, eq, centroid, length),
         axis_offset: if aperture > 0.0 {
             (centroid - p).perp_dot(axis).abs() / aperture

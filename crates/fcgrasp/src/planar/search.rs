@@ -159,7 +159,8 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<C
         candidate.score = match ctx.rank {
             Ranking::Width => 0.0,
             Ranking::Epsilon => q.epsilon,
-            Ranking::MuRequired => -q.mu_required,
+            // No finite μ (never for a force-closure pair) ranks last.
+            Ranking::MuRequired => -q.mu_required.unwrap_or(f64::INFINITY),
             Ranking::AxisOffset => -q.axis_offset,
         };
     }

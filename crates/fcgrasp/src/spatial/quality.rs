@@ -132,7 +132,7 @@ const SIDE_REL_TOL: f64 = 1e-9;
 /// // Squeezing the cube [−1, 1]³ across its x faces: ε = min(γ/√3, μ/√(μ² + 8)).
 /// let side = |s: f64| SoftContact { point: s * DVec3::X, normal: s * DVec3::X, friction: 0.5, torsion: 0.5 };
 /// let q = grasp_quality(GraspKind::Squeeze, &side(1.0), &side(-1.0), DVec3::ZERO, 3f64.sqrt());
-/// assert_eq!((q.aperture, q.mu_required, q.axis_offset), (2.0, 0.0, 0.0));
+/// assert_eq!((q.aperture, q.mu_required, q.axis_offset), (2.0, Some(0.0), 0.0));
 /// assert!((q.epsilon - 0.5 / 8.25f64.sqrt()).abs() < 1e-12);
 /// ```
 pub fn grasp_quality(
@@ -144,8 +144,7 @@ pub fn grasp_quality(
 ) -> GraspQuality {
     GraspQuality {
         aperture: (b.point - a.point).length(),
-        mu_required: mu_required(kind, a.point, a.normal, b.point, b.normal)
-            .unwrap_or(f64::INFINITY),
+        mu_required: mu_required(kind, a.point, a.normal, b.point, b.normal),
         epsilon: epsilon_soft(a, b, centroid, length),
         axis_offset: axis_offset(a.point, b.point, centroid),
     }
@@ -1034,7 +1033,7 @@ mod tests {
         let g = grasp_quality(GraspKind::Squeeze, &a, &b, DVec3::new(0.0, 1.0, 0.0), 2.0);
         assert_eq!(g.aperture, 5f64.sqrt());
         assert_eq!(
-            Some(g.mu_required),
+            g.mu_required,
             mu_required(GraspKind::Squeeze, p, down, q, up)
         );
         assert_eq!(g.axis_offset, 1.0);

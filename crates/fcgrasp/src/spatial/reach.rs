@@ -34,17 +34,8 @@
 //! centroids along the longest axis, at most 4 triangles a leaf), built once per mesh; a sweep
 //! visits only the nodes whose box, grown by r, its segment crosses (slab test).
 //!
-//! Cost on a 50,000-triangle sphere, `cargo run --release -p fcgrasp --example
-//! spatial_reach_cost` (2 shared cores, top 10 grasps; ranges over two runs and over the default
-//! opening, where the squeeze sweeps are about 2.5 long, and an opening of 2.2):
-//!
-//! | mesh                                        | hierarchy | r = 0      | r = 0.01–0.05 |
-//! |---------------------------------------------|-----------|------------|---------------|
-//! | regular UV sphere (convex, all reachable)   | 8–16 ms   | 2.5–5 µs   | 6–33 µs       |
-//! | scan-like (`scan_like_sphere(1, 126, 200, 0.002, 0.3, 42)`) | 15–34 ms | 6–15 µs | 12–70 µs |
-//!
-//! per check (6 sweeps). On the scan-like sphere sphere fingers are blocked by its slightly
-//! concave edges, so those checks stop at the first blocked sweep.
+//! The cost of the hierarchy and of a check (`cargo run --release -p fcgrasp --example
+//! spatial_reach_cost`) is in the repository's `docs/BENCHMARKS.md`.
 //!
 //! ```
 //! use fcgrasp::spatial::{check_reach, Obstacles, Reach};

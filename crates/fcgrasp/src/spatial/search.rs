@@ -21,23 +21,9 @@
 //! projections and its completeness fallback (the costly part) are computed.
 //!
 //! How much the pruning saves depends on how uneven the piece sizes are, since the bound is a
-//! piece diameter. `cargo bench -p fcgrasp --bench spatial -- --quick` (2 shared cores, top 10,
-//! μ = 0.5; pairs evaluated vary a little from run to run with the threads' timing):
-//!
-//! | mesh (noisy sphere)              | triangles | pruned  | pairs evaluated | exhaustive | speed-up |
-//! |----------------------------------|-----------|---------|-----------------|------------|----------|
-//! | scan-like (jittered vertices)    | 5,000     | 0.017 s | 5,768           | 4.9 s      | 280×     |
-//! | regular UV grid                  | 5,000     | 0.37 s  | 383,271         | 4.0 s      | 11×      |
-//! | scan-like (jittered vertices)    | 50,000    | 0.09 s  | 80,141          | 633 s ¹    | ≈ 7,000× |
-//! | regular UV grid                  | 50,000    | 1.6 s   | 3.1 million     | —          |          |
-//!
-//! ¹ An earlier full run (at nice 19), with identical grasps.
-//!
-//! A harder scan-like case, a 50,000-triangle jittered sphere read from OBJ where 926,438 pairs
-//! pass the diameter bound: `fcgrasp plan scan50k.obj --top 10` takes 0.75–1.3 s end to end on
-//! the shared 2 cores, depending on their load (2.0–2.3 s before the position test, which cut
-//! the completeness fallbacks from 66,059 to 24,575 and their golden-section searches from
-//! 29,364 to 4,146).
+//! piece diameter: most on scan-like meshes, least on regular grids. The measured figures, with
+//! the commands that give them, are in the repository's `docs/BENCHMARKS.md` (not repeated here,
+//! so that they have one place to be kept true).
 //!
 //! A regular grid is the worst case: millions of piece pairs have nearly the same width (all
 //! pieces are alike), so a diameter bound cannot tell them apart.
@@ -58,7 +44,7 @@
 //!   `MuRequired`, where μ ≥ tan(θ/2) for θ = ∠(−**n**_a, **n**_b) narrows the normal window to
 //!   2·atan(μ_K) once K grasps are held, and `AxisOffset`, where a piece whose axes all pass at
 //!   least a bound from the centroid (its ball and friction cone against the centroid's
-//!   direction) is skipped once that bound exceeds the K-th offset. Under `Epsilon` the exact ε (≈ 0.08 ms) is computed only
+//!   direction) is skipped once that bound exceeds the K-th offset. Under `Epsilon` the exact ε (the costly measure) is computed only
 //!   when [`epsilon_upper_bound`] and then [`epsilon_hint_bound`] (the nearest-facet types of
 //!   the worker's last few exact ε) could still enter the top K; a candidate whose bound ranks
 //!   after the K-th best cannot (its ε is at most the bound).

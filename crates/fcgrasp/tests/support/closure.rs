@@ -82,8 +82,13 @@ pub fn check_regions(
     check_regions_with(kind, ei, p, ej, q, tol, 0.0)
 }
 
-/// [`check_regions`] for the two regions of grasp `g` on their planning edges `edges`.
+/// [`check_regions`] for the two regions of grasp `g` on their planning edges `edges`; a
+/// reported grasp also has a positive ε and a finite required friction.
 pub fn check_grasp(g: &Grasp, edges: &[Edge], tol: f64) -> Result<(), String> {
+    let q = &g.quality;
+    if !(q.epsilon > 0.0 && q.mu_required.is_some()) {
+        return Err(format!("force-closure grasp with quality {q:?}"));
+    }
     let [c0, c1] = &g.contacts;
     check_regions(
         g.kind,
