@@ -177,7 +177,7 @@ pub struct Plan<R: Region, S> {
 #[cfg(all(test, feature = "serde"))]
 mod tests {
     use crate::planar::shapes::rectangle;
-    use crate::planar::{plan, PlanOptions, Polygon};
+    use crate::planar::{plan, PlanOptions};
 
     #[test]
     fn grasps_round_trip_through_serde() {
