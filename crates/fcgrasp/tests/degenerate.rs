@@ -239,6 +239,45 @@ fn near_parallel_edges_are_continuous_with_parallel_ones() {
 }
 
 #[test]
+fn near_antiparallel_crossing_edges_split_once() {
+    // From the noisy cube of issue 10 (a face-pair plane of `spatial::search`): two nearly
+    // anti-parallel, overlapping segments cross at α ≈ d₁ − 1.6·10⁻⁸. The split point rounds onto
+    // the half edges so that, recomputed from them, the crossing lay strictly inside both halves
+    // again (1.25·10⁻⁹·d from their ends, above `SNAP_REL`), and the split recursed ~18,700 deep
+    // until the stack overflowed. Now the halves are solved with O at their ends.
+    let e1 = edge(v(-0.0, 0.0), v(0.3333333449609035, 0.0), 5.0);
+    let e2 = edge(
+        v(0.3333333449609035, 7.850462676051819e-17),
+        v(2.7462982734594317e-18, -1.6161837788824023e-9),
+        5.0,
+    );
+    for (a, b) in [(&e1, &e2), (&e2, &e1)] {
+        for mu in [0.1, 1.0, 5.0] {
+            let (a, b) = (Edge { friction: mu, ..*a }, Edge { friction: mu, ..*b });
+            let sol = solve_edge_pair(&a, &b, 1e-12).expect("expand grasp");
+            // At x = 0 the segments are 1.616·10⁻⁹ apart, and e₁ lies inside the hole side of
+            // e₂ there: an expand of width μ times that gap, at the end where the gap is widest.
+            assert_eq!(sol.kind, GraspKind::Expand);
+            let gap = 1.6161837788824023e-9;
+            assert!(
+                close(sol.min_width(), mu * gap, 1e-6 * mu * gap),
+                "μ = {mu}: {sol:?}"
+            );
+            let [(a0, a1), (b0, b1)] = sol.intervals;
+            check_regions(
+                sol.kind,
+                &a,
+                (a.at(a0), a.at(a1)),
+                &b,
+                (b.at(b0), b.at(b1)),
+                1e-12,
+            )
+            .unwrap_or_else(|e| panic!("μ = {mu}: {e}"));
+        }
+    }
+}
+
+#[test]
 fn adjacent_edges_pinch_a_wedge_iff_its_angle_is_below_twice_the_friction_angle() {
     // Isosceles triangle with apex angle θ at the origin; the two sides meet there.
     for theta_deg in [10.0f64, 30.0, 60.0, 89.0, 120.0] {

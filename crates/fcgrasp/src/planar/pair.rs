@@ -128,8 +128,15 @@ struct Standard {
 /// The optimal independent regions of contact of edges `e1` and `e2`, or `None` if no
 /// force-closure grasp with both widths above `min_width` exists on them.
 ///
-/// The two edges may come from any rings; they must not cross (if they do, both are split at the
-/// crossing and the best of the four half-edge pairs is returned, docs/DERIVATION.md §3.3).
+/// The two edges may come from any rings; they need not be disjoint: if their lines meet strictly
+/// inside both, both are split at the crossing and the best of the four half-edge pairs is
+/// returned (docs/DERIVATION.md §2.5).
+///
+/// Termination: there is no recursion and no loop with a data-dependent bound. A pair is either
+/// solved in closed form, or it crosses and each of its at most four half-edge pairs is solved in
+/// closed form with the crossing placed at the halves' shared ends by construction (never
+/// recomputed from the rounded half edges, which could put it strictly inside both halves again
+/// and split without end).
 pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
     if !criterion_1(e1, e2) {
         return None;
@@ -141,8 +148,13 @@ pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolut
             return solve_crossing(e1, e2, alpha, beta, min_width)
         }
     };
+    solve_standard(&std, e1, e2, min_width)
+}
+
+/// The closed form (Sections V-A to V-D) on a pair already in standard configuration.
+fn solve_standard(std: &Standard, e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
     let (e_p, e_q) = if std.p_is_first { (e1, e2) } else { (e2, e1) };
-    let (s_p, s_q) = optimal_regions(&std, e_p, e_q)?;
+    let (s_p, s_q) = optimal_regions(std, e_p, e_q)?;
     let (mut s_p, mut s_q) = (clamp(s_p, std.d_p), clamp(s_q, std.d_q));
     if (s_p.1 - s_p.0).min(s_q.1 - s_q.0) <= min_width {
         return None;
@@ -214,6 +226,12 @@ fn standard_configuration(e1: &Edge, e2: &Edge) -> Configuration {
     let w = e2.tail - e1.tail;
     let alpha = snap(w.perp_dot(e2.dir) / cross, e1.length);
     let beta = snap(w.perp_dot(e1.dir) / cross, e2.length);
+    configuration_at(e1, e2, cross, alpha, beta)
+}
+
+/// The configuration of two non-parallel edges (`cross` = **u**₁ × **u**₂) whose lines meet at
+/// parameter `alpha` on `e1` and `beta` on `e2`.
+fn configuration_at(e1: &Edge, e2: &Edge, cross: f64, alpha: f64, beta: f64) -> Configuration {
     if (alpha <= 0.0 && beta <= 0.0) || (alpha >= e1.length && beta >= e2.length) {
         return Configuration::NoGrasp; // Criterion 2
     }
@@ -387,7 +405,12 @@ fn clamp((a, b): Interval, d: f64) -> Interval {
 }
 
 /// Edges whose lines cross inside both (impossible in a simple polygon): split both at O and keep
-/// the best result (docs/DERIVATION.md §3.3).
+/// the best result (docs/DERIVATION.md §2.5).
+///
+/// Each half keeps its parent's exact direction, so the halves' lines are the parents' lines and
+/// meet at the split point, which is an end of both halves: the half-edge pairs are configured
+/// with O at those ends (`alpha`, `beta` ∈ {0, d}) and solved by the closed form directly. They
+/// never cross, so this makes at most four closed-form solves and no further split.
 fn solve_crossing(
     e1: &Edge,
     e2: &Edge,
@@ -395,23 +418,26 @@ fn solve_crossing(
     beta: f64,
     min_width: f64,
 ) -> Option<PairSolution> {
-    let o1 = e1.at(alpha);
-    let o2 = e2.at(beta);
-    let halves = |e: &Edge, o: DVec2, split: f64| -> [(Option<Edge>, f64); 2] {
-        let mut a = Edge::try_from_points(e.tail, o, e.friction);
-        let mut b = Edge::try_from_points(o, e.head, e.friction);
-        for h in [&mut a, &mut b].into_iter().flatten() {
-            h.dir = e.dir; // keep the exact direction of the parent edge
-        }
-        [(a, 0.0), (b, split)]
+    let cross = e1.dir.perp_dot(e2.dir);
+    // Each half with its offset along the parent and the parameter of O on it.
+    let halves = |e: &Edge, split: f64| -> [Option<(Edge, f64, f64)>; 2] {
+        let o = e.at(split);
+        let half = |tail: DVec2, head: DVec2| {
+            Edge::try_from_points(tail, head, e.friction).map(|h| Edge { dir: e.dir, ..h })
+        };
+        [
+            half(e.tail, o).map(|h| (h, 0.0, h.length)),
+            half(o, e.head).map(|h| (h, split, 0.0)),
+        ]
     };
     let mut best: Option<PairSolution> = None;
-    for (h1, off1) in halves(e1, o1, alpha) {
-        for (h2, off2) in halves(e2, o2, beta) {
-            let (Some(h1), Some(h2)) = (h1, h2) else {
+    for (h1, off1, o_on_1) in halves(e1, alpha).into_iter().flatten() {
+        for (h2, off2, o_on_2) in halves(e2, beta).into_iter().flatten() {
+            let Configuration::Standard(std) = configuration_at(&h1, &h2, cross, o_on_1, o_on_2)
+            else {
                 continue;
             };
-            if let Some(sol) = solve_edge_pair(&h1, &h2, min_width) {
+            if let Some(sol) = solve_standard(&std, &h1, &h2, min_width) {
                 let shifted = PairSolution {
                     intervals: [
                         (sol.intervals[0].0 + off1, sol.intervals[0].1 + off1),

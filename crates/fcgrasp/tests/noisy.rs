@@ -1,0 +1,188 @@
+//! Slightly noisy input (issue 10, item 1): cubes, L-plates, rectangles and L-shaped polygons with
+//! every coordinate perturbed by up to 10⁻⁸ … 10⁻⁶. Nearly parallel and nearly overlapping face
+//! pairs then meet in the planar closed form; every plan must complete (a stack overflow aborts the
+//! test binary) and every reported grasp must pass the library's verifier and the tests' own
+//! independent check.
+//!
+//! Run: `cargo test -p fcgrasp --test noisy`.
+
+mod support;
+
+use fcgrasp::planar::{self, Polygon};
+use fcgrasp::spatial::shapes::{cuboid, extrude, l_outline, RawMesh};
+use fcgrasp::spatial::{self, FaceOptions, FaceSet, MeshFriction, MeshOptions, TriangleMesh};
+use fcgrasp::{DVec2, SearchMethod};
+use glam::DVec3;
+
+use support::closure::check_regions;
+use support::rng::Rng;
+
+/// The OBJ cube of issue 10 (vertices 7 and 8 moved by a few 10⁻⁹), which overflowed the stack
+/// at μ = 5.
+fn issue_cube() -> RawMesh {
+    let p = [
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [1.0, 0.0, 1.0],
+        [1.000000006, 1.0000000078062, 1.0],
+        [3.5e-09, 1.000000003, 0.9999999931431135],
+    ];
+    let f = [
+        [1, 3, 2],
+        [1, 4, 3],
+        [5, 6, 7],
+        [5, 7, 8],
+        [1, 2, 6],
+        [1, 6, 5],
+        [2, 3, 7],
+        [2, 7, 6],
+        [3, 4, 8],
+        [3, 8, 7],
+        [4, 1, 5],
+        [4, 5, 8],
+    ];
+    (
+        p.iter().map(|&[x, y, z]| DVec3::new(x, y, z)).collect(),
+        f.iter().map(|t| t.map(|i: usize| i - 1)).collect(),
+    )
+}
+
+/// Plans `raw` with uniform friction `mu` under both methods; asserts that both agree, that
+/// nothing was rejected and that every grasp verifies. Returns the number of grasps.
+fn plan_mesh_checked(raw: &RawMesh, mu: f64, what: &str) -> usize {
+    let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default())
+        .unwrap_or_else(|e| panic!("{what}: {e}"));
+    let faces = FaceSet::build(
+        &mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(mu),
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap_or_else(|e| panic!("{what}: {e}"));
+    let [pruned, exhaustive] = [SearchMethod::Pruned, SearchMethod::Exhaustive].map(|method| {
+        spatial::plan(
+            &faces,
+            &spatial::PlanOptions {
+                top_k: 20,
+                method,
+                ..spatial::PlanOptions::default()
+            },
+        )
+    });
+    for result in [&pruned, &exhaustive] {
+        assert_eq!(result.stats.rejected_by_verification, 0, "{what}");
+        for g in &result.grasps {
+            spatial::verify_grasp(&faces, g).unwrap_or_else(|e| panic!("{what}: {e:?} {g:?}"));
+        }
+    }
+    let widths = |p: &spatial::Plan| -> Vec<(f64, f64)> {
+        p.grasps
+            .iter()
+            .map(|g| (g.min_width(), g.max_width()))
+            .collect()
+    };
+    assert_eq!(widths(&pruned), widths(&exhaustive), "{what}");
+    pruned.grasps.len()
+}
+
+/// Plans `poly` under both methods, every grasp verified by the library and by the independent
+/// sampled check. Returns the number of grasps.
+fn plan_polygon_checked(poly: &Polygon, what: &str) -> usize {
+    let [pruned, exhaustive] = [SearchMethod::Pruned, SearchMethod::Exhaustive].map(|method| {
+        planar::plan(
+            poly,
+            &planar::PlanOptions {
+                top_k: 20,
+                method,
+                ..planar::PlanOptions::default()
+            },
+        )
+    });
+    for result in [&pruned, &exhaustive] {
+        assert_eq!(result.stats.rejected_by_verification, 0, "{what}");
+        for g in &result.grasps {
+            planar::verify_grasp(poly, g).unwrap_or_else(|e| panic!("{what}: {e:?} {g:?}"));
+            let c = &g.contacts;
+            let (ei, ej) = (&poly.edges()[c[0].edge], &poly.edges()[c[1].edge]);
+            check_regions(
+                g.kind,
+                ei,
+                (c[0].start, c[0].end),
+                ej,
+                (c[1].start, c[1].end),
+                1e-9 * poly.scale(),
+            )
+            .unwrap_or_else(|e| panic!("{what}: {g:?}: {e}"));
+        }
+    }
+    assert_eq!(pruned.grasps, exhaustive.grasps, "{what}");
+    pruned.grasps.len()
+}
+
+/// Noise amplitude log-uniform in [10⁻⁸, 10⁻⁶].
+fn amplitude(rng: &mut Rng) -> f64 {
+    10f64.powf(rng.range(-8.0, -6.0))
+}
+
+fn jitter3(raw: &RawMesh, rng: &mut Rng) -> RawMesh {
+    let a = amplitude(rng);
+    (
+        raw.0.iter().map(|p| *p + a * rng.vec3()).collect(),
+        raw.1.clone(),
+    )
+}
+
+fn jitter2(ring: &[DVec2], rng: &mut Rng) -> Vec<DVec2> {
+    let a = amplitude(rng);
+    ring.iter()
+        .map(|p| *p + a * DVec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)))
+        .collect()
+}
+
+#[test]
+fn the_issue_cube_plans_and_verifies() {
+    for mu in [0.5, 1.0, 5.0] {
+        let n = plan_mesh_checked(&issue_cube(), mu, &format!("issue cube, μ = {mu}"));
+        // The three pairs of opposite faces at least (adjacent faces join for μ > 1).
+        assert!(n >= 3, "μ = {mu}: {n} grasps");
+    }
+}
+
+#[test]
+fn noisy_cubes_and_l_plates_plan_and_verify() {
+    let shapes = [
+        ("cube", cuboid(DVec3::ONE)),
+        ("L-plate", extrude(&l_outline(), 0.5)),
+    ];
+    let mut rng = Rng(0x5eed_0f_c0be);
+    for seed in 0..300 {
+        for (name, raw) in &shapes {
+            let mu = [0.5, 1.0, 2.0, 5.0][seed % 4];
+            let noisy = jitter3(raw, &mut rng);
+            let n = plan_mesh_checked(&noisy, mu, &format!("{name} {seed}, μ = {mu}"));
+            // Opposite faces still give grasps: noise of 10⁻⁶ cannot remove them.
+            assert!(n >= 3, "{name} {seed}, μ = {mu}: {n} grasps");
+        }
+    }
+}
+
+#[test]
+fn noisy_rectangles_and_l_polygons_plan_and_verify() {
+    let rect = [[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]].map(|[x, y]| DVec2::new(x, y));
+    let shapes: [(&str, &[DVec2]); 2] = [("rectangle", &rect), ("L", &l_outline())];
+    let mut rng = Rng(0x0b5e_55ed);
+    for seed in 0..300 {
+        for (name, ring) in shapes {
+            let mu = [0.5, 1.0, 2.0, 5.0][seed % 4];
+            let noisy = jitter2(ring, &mut rng);
+            let poly = Polygon::try_new(noisy, vec![], planar::Friction::Uniform(mu))
+                .unwrap_or_else(|e| panic!("{name} {seed}: {e}"));
+            let n = plan_polygon_checked(&poly, &format!("{name} {seed}, μ = {mu}"));
+            assert!(n >= 2, "{name} {seed}, μ = {mu}: {n} grasps");
+        }
+    }
+}
