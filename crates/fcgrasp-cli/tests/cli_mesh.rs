@@ -961,6 +961,27 @@ fn bad_meshes_are_one_line_errors() {
         "{err}"
     );
 
+    // Outside the supported coordinate range: too large, too small (docs/DERIVATION.md §8).
+    let mut big = cube();
+    big.positions[6] = [1.0, 2e60, 1.0];
+    let file = write(&dir, "big.obj", obj(&big).as_bytes());
+    let err = plan_error(&file, &[]);
+    assert_eq!(
+        err, "vertex 6: coordinate 2e60 is out of the supported range (|x| ≤ 1e60)",
+        "{err}"
+    );
+    let mut tiny = cube();
+    for p in &mut tiny.positions {
+        *p = p.map(|c| c * 1e-61);
+    }
+    let file = write(&dir, "tiny.obj", obj(&tiny).as_bytes());
+    let err = plan_error(&file, &[]);
+    assert_eq!(
+        err,
+        "the mesh is too small to plan reliably (size 1.000e-61; rescale it to at least 1e-60)",
+        "{err}"
+    );
+
     // Degenerate (zero-area) triangle.
     let mut flat = cube();
     flat.triangles[0] = [0, 1, 1];

@@ -425,22 +425,31 @@ pub(crate) fn signed_area(points: &[DVec2]) -> f64 {
 
 /// Area and centroid of the material, holes subtracted (holes are clockwise, so their signed
 /// areas are negative and the plain sums already subtract them).
+/// Area and centroid. The moments are cubic in the coordinates, so they are summed about a vertex
+/// in units of a power of two near the object's size (exact rescaling): they neither overflow
+/// nor underflow anywhere in the supported range.
 fn area_centroid(rings: &[Ring]) -> (f64, DVec2) {
     let o = rings[0].points[0];
+    let size = rings[0]
+        .points
+        .iter()
+        .map(|p| (*p - o).abs().max_element())
+        .fold(0.0, f64::max);
+    let unit = 2f64.powi(size.log2().floor() as i32);
     let mut area = 0.0;
     let mut moment = DVec2::ZERO;
     for ring in rings {
         let m = ring.points.len();
         for k in 0..m {
-            let a = ring.points[k] - o;
-            let b = ring.points[(k + 1) % m] - o;
+            let a = (ring.points[k] - o) / unit;
+            let b = (ring.points[(k + 1) % m] - o) / unit;
             let cross = a.perp_dot(b);
             area += cross;
             moment += (a + b) * cross;
         }
     }
     let area = area * 0.5;
-    (area, o + moment / (6.0 * area))
+    (area * unit * unit, o + (moment / (6.0 * area)) * unit)
 }
 
 /// Planning edges of one ring: maximal runs of exactly collinear, same-direction consecutive

@@ -19,6 +19,17 @@ use thiserror::Error;
 
 use crate::geom::weld;
 
+/// Largest accepted coordinate magnitude of a mesh vertex. The spatial pipeline forms products of
+/// up to four coordinate differences (squared areas, cone tests on cross products), which stay
+/// finite and exact to rounding below 10³⁰⁸: (2·10⁶⁰)⁴ is far below it, with room for the
+/// constant factors. Larger coordinates give [`MeshError::CoordinateOutOfRange`].
+pub const MAX_COORDINATE: f64 = 1e60;
+
+/// Smallest accepted mesh size (the larger side of the bounding box of the referenced vertices):
+/// products of up to four coordinate differences stay normal floating-point numbers
+/// ((10⁻⁶⁰)⁴ = 10⁻²⁴⁰ ≫ 2.2·10⁻³⁰⁸). Smaller meshes give [`MeshError::TooSmall`].
+pub const MIN_SCALE: f64 = 1e-60;
+
 /// Options of [`TriangleMesh::try_new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MeshOptions {
@@ -48,6 +59,16 @@ pub enum MeshError {
     /// A coordinate is NaN or infinite.
     #[error("vertex {vertex}: coordinate is not finite")]
     NonFinite { vertex: usize },
+    /// A coordinate's magnitude exceeds [`MAX_COORDINATE`], where products in the planner would
+    /// overflow.
+    #[error("vertex {vertex}: coordinate {value:e} is out of the supported range (|x| ≤ 1e60)")]
+    CoordinateOutOfRange { vertex: usize, value: f64 },
+    /// The larger side of the bounding box is smaller than [`MIN_SCALE`], where products of
+    /// coordinate differences underflow.
+    #[error(
+        "the mesh is too small to plan reliably (size {size:.3e}; rescale it to at least 1e-60)"
+    )]
+    TooSmall { size: f64 },
     /// A triangle refers to a vertex that does not exist.
     #[error("triangle {triangle}: vertex index {index} is out of range (the mesh has {vertices} vertices)")]
     IndexOutOfRange {
@@ -187,6 +208,19 @@ impl TriangleMesh {
                 lo = lo.min(positions[i]);
                 hi = hi.max(positions[i]);
             }
+        }
+        if let Some((vertex, value)) = positions.iter().enumerate().find_map(|(v, p)| {
+            p.to_array()
+                .into_iter()
+                .find(|c| c.abs() > MAX_COORDINATE)
+                .map(|c| (v, c))
+        }) {
+            return Err(MeshError::CoordinateOutOfRange { vertex, value });
+        }
+        // The larger side, not the diagonal: squaring would underflow first.
+        let size = (hi - lo).max_element();
+        if size > 0.0 && size < MIN_SCALE {
+            return Err(MeshError::TooSmall { size });
         }
         let scale = (hi - lo).length();
         let welded = weld(&positions, options.weld_rel * scale);

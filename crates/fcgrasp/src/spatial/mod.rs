@@ -63,7 +63,7 @@ pub use face::{
 };
 pub use grasp::{ContactRegion, Grasp};
 pub use mass::ShellMass;
-pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh};
+pub use mesh::{MeshError, MeshNote, MeshOptions, Shell, TriangleMesh, MAX_COORDINATE, MIN_SCALE};
 pub use pair::{criterion_1, solve_piece_pair, solve_segment_pair, PieceGrasp};
 pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Obstacles, Reach, Sweep};
 pub use scene::{scene, Scene, GRASP_COLORS};

@@ -1,0 +1,213 @@
+//! The supported coordinate range (docs/DERIVATION.md §8): inside it the grasps and their quality
+//! measures scale exactly with the object, outside it the input is rejected with a typed error, in
+//! both dimensions.
+//!
+//! Run: `cargo test -p fcgrasp --test scale`.
+
+use fcgrasp::planar::{self, Polygon, PolygonError};
+use fcgrasp::spatial::shapes::cuboid;
+use fcgrasp::spatial::{
+    self, FaceOptions, FaceSet, MeshError, MeshFriction, MeshOptions, TriangleMesh,
+};
+use fcgrasp::{DVec2, GraspKind, GraspQuality};
+use glam::DVec3;
+
+/// Scales from 10⁻⁹ to 10¹², and the ends of each dimension's range.
+const SCALES: [f64; 8] = [1e-9, 1e-6, 1e-3, 1.0, 1e3, 1e6, 1e9, 1e12];
+
+fn rectangle(s: f64) -> Result<Polygon, PolygonError> {
+    let ring = [[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]];
+    Polygon::try_new(
+        ring.iter().map(|&[x, y]| s * DVec2::new(x, y)).collect(),
+        vec![],
+        planar::Friction::Uniform(1.5),
+    )
+}
+
+/// What a planar grasp is, with lengths divided by `s`.
+type PlanarKey = (GraspKind, [usize; 2], [[DVec2; 2]; 2], [f64; 2], [f64; 4]);
+
+fn planar_keys(poly: &Polygon, s: f64) -> Vec<PlanarKey> {
+    let result = planar::plan(
+        poly,
+        &planar::PlanOptions {
+            top_k: 50,
+            ..planar::PlanOptions::default()
+        },
+    );
+    assert_eq!(result.stats.rejected_by_verification, 0, "s = {s:e}");
+    result
+        .grasps
+        .iter()
+        .map(|g| {
+            let c = &g.contacts;
+            (
+                g.kind,
+                [c[0].edge, c[1].edge],
+                [
+                    [c[0].start / s, c[0].end / s],
+                    [c[1].start / s, c[1].end / s],
+                ],
+                [g.min_width() / s, g.max_width() / s],
+                quality(&g.quality, s),
+            )
+        })
+        .collect()
+}
+
+/// Whether `b` is `a` up to order (grasps of equal rank may swap places by rounding), matching
+/// each element of `a` with a different one of `b`.
+fn assert_same_set<T: std::fmt::Debug>(
+    a: &[T],
+    b: &[T],
+    same: impl Fn(&T, &T) -> bool,
+) -> Result<(), String> {
+    if a.len() != b.len() {
+        return Err(format!("{} vs {} grasps: {a:?} vs {b:?}", a.len(), b.len()));
+    }
+    let mut used = vec![false; b.len()];
+    for x in a {
+        let Some(k) = (0..b.len()).find(|&k| !used[k] && same(x, &b[k])) else {
+            return Err(format!("{x:?} has no match in {b:?}"));
+        };
+        used[k] = true;
+    }
+    Ok(())
+}
+
+/// The quality measures with lengths divided by `s`.
+fn quality(q: &GraspQuality, s: f64) -> [f64; 4] {
+    [q.aperture / s, q.mu_required, q.epsilon, q.axis_offset / s]
+}
+
+/// Same quality measures (to 10⁻⁹; ε and μ are dimensionless).
+fn same_quality(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-9)
+}
+
+fn close2(a: DVec2, b: DVec2) -> bool {
+    (a - b).abs().max_element() <= 1e-12
+}
+
+#[test]
+fn the_rectangle_scales_exactly_from_1e_9_to_1e12_and_to_the_range_ends() {
+    let unit = planar_keys(&rectangle(1.0).unwrap(), 1.0);
+    // Long sides and short sides (the whole short side, 2, both), and the four corners
+    // (2·atan 1.5 > 90°).
+    assert_eq!(unit.len(), 6, "{unit:?}");
+    // The range ends: the rectangle's size is 4s, its largest coordinate 4s.
+    let ends = [
+        planar::MIN_SCALE / 4.0 * 1.0001,
+        planar::MAX_COORDINATE / 4.0 * 0.9999,
+    ];
+    for s in SCALES.into_iter().chain(ends) {
+        let keys = planar_keys(&rectangle(s).unwrap(), s);
+        assert_same_set(&unit, &keys, |a, b| {
+            (a.0, a.1) == (b.0, b.1)
+                && same_quality(&a.4, &b.4)
+                && (0..2).all(|k| {
+                    close2(a.2[k][0], b.2[k][0])
+                        && close2(a.2[k][1], b.2[k][1])
+                        && (a.3[k] - b.3[k]).abs() <= 1e-12
+                })
+        })
+        .unwrap_or_else(|e| panic!("s = {s:e}: {e}"));
+    }
+    assert!(matches!(
+        rectangle(planar::MAX_COORDINATE / 4.0 * 1.01),
+        Err(PolygonError::CoordinateOutOfRange { .. })
+    ));
+    assert!(matches!(
+        rectangle(planar::MIN_SCALE / 4.0 * 0.99),
+        Err(PolygonError::TooSmall { .. })
+    ));
+}
+
+fn cube(s: f64) -> Result<TriangleMesh, MeshError> {
+    let (p, t) = cuboid(DVec3::ONE);
+    TriangleMesh::try_new(
+        p.into_iter().map(|x| s * x).collect(),
+        t,
+        MeshOptions::default(),
+    )
+}
+
+/// What a spatial grasp is, with lengths divided by `s`.
+type SpatialKey = (GraspKind, [usize; 2], [[DVec3; 2]; 2], [f64; 2], [f64; 4]);
+
+fn spatial_keys(mesh: &TriangleMesh, mu: f64, s: f64) -> Vec<SpatialKey> {
+    let faces = FaceSet::build(
+        mesh,
+        &FaceOptions {
+            friction: MeshFriction::Uniform(mu),
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap();
+    let result = spatial::plan(
+        &faces,
+        &spatial::PlanOptions {
+            top_k: 50,
+            ..spatial::PlanOptions::default()
+        },
+    );
+    assert_eq!(result.stats.rejected_by_verification, 0, "s = {s:e}");
+    result
+        .grasps
+        .iter()
+        .map(|g| {
+            spatial::verify_grasp(&faces, g).unwrap();
+            let c = &g.contacts;
+            (
+                g.kind,
+                [c[0].face, c[1].face],
+                [
+                    [c[0].start / s, c[0].end / s],
+                    [c[1].start / s, c[1].end / s],
+                ],
+                [g.min_width() / s, g.max_width() / s],
+                quality(&g.quality, s),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_cube_scales_exactly_from_1e_9_to_1e12_and_to_the_range_ends() {
+    let ends = [
+        spatial::MIN_SCALE * 1.0001,
+        spatial::MAX_COORDINATE * 0.9999,
+    ];
+    // μ = 0.5: the three pairs of opposite faces, regions along a diagonal. μ = 1.5 > 1: also the
+    // twelve pairs of adjacent faces, whose regions have a mirror image of equal widths (the
+    // cube's symmetry), so rounding may pick either: those are compared by widths, and each is
+    // verified.
+    for (mu, count, regions) in [(0.5, 3, true), (1.5, 15, false)] {
+        let unit = spatial_keys(&cube(1.0).unwrap(), mu, 1.0);
+        assert_eq!(unit.len(), count, "{unit:?}");
+        for s in SCALES.into_iter().chain(ends) {
+            let keys = spatial_keys(&cube(s).unwrap(), mu, s);
+            assert_same_set(&unit, &keys, |a, b| {
+                (a.0, a.1) == (b.0, b.1)
+                    && same_quality(&a.4, &b.4)
+                    && (0..2).all(|k| {
+                        (!regions
+                            || (0..2).all(|e| (a.2[k][e] - b.2[k][e]).abs().max_element() <= 1e-12))
+                            && (a.3[k] - b.3[k]).abs() <= 1e-12
+                    })
+            })
+            .unwrap_or_else(|e| panic!("μ = {mu}, s = {s:e}: {e}"));
+        }
+    }
+    assert_eq!(
+        cube(spatial::MAX_COORDINATE * 1.01).unwrap_err(),
+        MeshError::CoordinateOutOfRange {
+            vertex: 1,
+            value: spatial::MAX_COORDINATE * 1.01
+        }
+    );
+    assert!(matches!(
+        cube(spatial::MIN_SCALE * 0.99),
+        Err(MeshError::TooSmall { .. })
+    ));
+}
