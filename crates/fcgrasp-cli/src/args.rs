@@ -128,7 +128,7 @@ pub struct PlanArgs {
     /// or binary, .off, .ply).
     pub file: PathBuf,
     /// Friction coefficient μ of every edge (of a mesh: every face), used where the file gives
-    /// none [default: 0.5].
+    /// none, 0 ≤ μ ≤ 1e6 [default: 0.5].
     #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
     pub friction: Option<f64>,
     /// Also draw the object and the grasps to this SVG file.
@@ -266,12 +266,16 @@ fn parse_number(s: &str) -> Result<f64, String> {
 
 fn parse_mu(s: &str) -> Result<f64, String> {
     let mu = parse_number(s)?;
-    if mu.is_finite() && mu >= 0.0 {
-        Ok(mu)
-    } else {
+    if !(mu.is_finite() && mu >= 0.0) {
         Err(format!(
             "friction coefficient {s} must be finite and non-negative"
         ))
+    } else if mu > fcgrasp::MAX_FRICTION {
+        Err(format!(
+            "friction coefficient {s} is out of the supported range (μ ≤ 1e6)"
+        ))
+    } else {
+        Ok(mu)
     }
 }
 
@@ -293,6 +297,11 @@ mod tests {
         assert!(parse_mu("inf").is_err());
         assert!(parse_mu("NaN").is_err());
         assert!(parse_mu("abc").is_err());
+        assert_eq!(parse_mu("1e6"), Ok(1e6));
+        assert_eq!(
+            parse_mu("1e16"),
+            Err("friction coefficient 1e16 is out of the supported range (μ ≤ 1e6)".into())
+        );
     }
 
     #[test]

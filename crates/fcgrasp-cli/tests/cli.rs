@@ -196,6 +196,16 @@ fn every_polygon_error_variant() {
             "friction coefficient inf must be finite and non-negative",
         ),
         (
+            "friction_out_of_range",
+            format!("{{\"outer\": {square}, \"friction\": {{\"outer\": [0.5, 0.5, 1e7, 0.5]}}}}"),
+            "ring 0, edge 2: friction coefficient 1e7 is out of the supported range (μ ≤ 1e6)",
+        ),
+        (
+            "uniform_friction_out_of_range",
+            format!("{{\"outer\": {square}, \"friction\": 1e16}}"),
+            "friction coefficient 1e16 is out of the supported range (μ ≤ 1e6)",
+        ),
+        (
             "coordinate_out_of_range",
             "{\"outer\": [[0,0],[1e121,0],[0,1]]}".to_string(),
             "ring 0, vertex 1: coordinate 1e121 is out of the supported range (|x| ≤ 1e120)",
@@ -243,9 +253,10 @@ fn every_polygon_error_variant() {
 #[test]
 fn usage_errors_exit_2() {
     let square = data("square.json");
-    let cases: [&[&str]; 9] = [
+    let cases: [&[&str]; 10] = [
         &["plan"],
         &["plan", &square, "--friction", "-1"],
+        &["plan", &square, "--friction", "1e16"],
         &["plan", &square, "--friction", "lots"],
         &["plan", &square, "--kind", "pinch"],
         &["plan", &square, "--format", "xml"],
@@ -264,6 +275,13 @@ fn usage_errors_exit_2() {
     let out = run(&["plan", &square, "--friction", "-1"]);
     assert!(
         stderr(&out).contains("friction coefficient -1 must be finite and non-negative"),
+        "{}",
+        stderr(&out)
+    );
+    let out = run(&["plan", &square, "--friction", "1.4e154"]);
+    assert!(
+        stderr(&out)
+            .contains("friction coefficient 1.4e154 is out of the supported range (μ ≤ 1e6)"),
         "{}",
         stderr(&out)
     );

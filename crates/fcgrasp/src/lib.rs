@@ -46,5 +46,5 @@ pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};
 pub use model::{
     Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, Ranking, Reach, Region,
-    SearchMethod, MIN_WIDTH_REL,
+    SearchMethod, MAX_FRICTION, MIN_WIDTH_REL,
 };

@@ -1,27 +1,32 @@
-//! The supported coordinate range (docs/DERIVATION.md §8): inside it the grasps and their quality
-//! measures scale exactly with the object, outside it the input is rejected with a typed error, in
-//! both dimensions.
+//! The supported ranges of coordinates and friction (docs/DERIVATION.md §8): inside them the
+//! grasps and their quality measures are exact (they scale with the object, and follow the closed
+//! forms up to μ = `MAX_FRICTION`), outside them the input is rejected with a typed error, in both
+//! dimensions.
 //!
 //! Run: `cargo test -p fcgrasp --test scale`.
 
 use fcgrasp::planar::{self, Polygon, PolygonError};
 use fcgrasp::spatial::shapes::cuboid;
 use fcgrasp::spatial::{
-    self, FaceOptions, FaceSet, MeshError, MeshFriction, MeshOptions, TriangleMesh,
+    self, FaceError, FaceOptions, FaceSet, MeshError, MeshFriction, MeshOptions, TriangleMesh,
 };
-use fcgrasp::{DVec2, GraspKind, GraspQuality};
+use fcgrasp::{DVec2, GraspKind, GraspQuality, MAX_FRICTION};
 use glam::DVec3;
 
 /// Scales from 10⁻⁹ to 10¹², and the ends of each dimension's range.
 const SCALES: [f64; 8] = [1e-9, 1e-6, 1e-3, 1.0, 1e3, 1e6, 1e9, 1e12];
 
-fn rectangle(s: f64) -> Result<Polygon, PolygonError> {
+fn rectangle_with(s: f64, mu: f64) -> Result<Polygon, PolygonError> {
     let ring = [[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]];
     Polygon::try_new(
         ring.iter().map(|&[x, y]| s * DVec2::new(x, y)).collect(),
         vec![],
-        planar::Friction::Uniform(1.5),
+        planar::Friction::Uniform(mu),
     )
+}
+
+fn rectangle(s: f64) -> Result<Polygon, PolygonError> {
+    rectangle_with(s, 1.5)
 }
 
 /// What a planar grasp is, with lengths divided by `s`.
@@ -210,4 +215,95 @@ fn the_cube_scales_exactly_from_1e_9_to_1e12_and_to_the_range_ends() {
         cube(spatial::MIN_SCALE * 0.99),
         Err(MeshError::TooSmall { .. })
     ));
+}
+
+#[test]
+fn high_friction_up_to_the_limit_follows_the_closed_forms() {
+    // The 4 × 2 rectangle: the long sides and the short sides whole (4 and 2), and at each corner
+    // regions 2/μ … 2 from it on both sides (q − p inside both cones needs b₁ < μ·a₀ and
+    // a₁ < μ·b₀ for distances a from the corner on one side and b on the other), width 2 − 2/μ.
+    // The cube: opposite faces min(μ, √2) = √2; adjacent faces are a 90° wedge like the corner.
+    for mu in [10.0, 1e3, 1e5, MAX_FRICTION] {
+        let poly = rectangle_with(1.0, mu).unwrap();
+        let result = planar::plan(
+            &poly,
+            &planar::PlanOptions {
+                top_k: 50,
+                ..planar::PlanOptions::default()
+            },
+        );
+        assert_eq!(result.stats.rejected_by_verification, 0, "μ = {mu}");
+        let widths: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
+        let corner = 2.0 - 2.0 / mu;
+        let expected = [4.0, 2.0, corner, corner, corner, corner];
+        assert_eq!(widths.len(), expected.len(), "μ = {mu}: {widths:?}");
+        for (w, e) in widths.iter().zip(expected) {
+            assert!((w - e).abs() <= 1e-9, "μ = {mu}: {widths:?}");
+        }
+        for g in &result.grasps {
+            planar::verify_grasp(&poly, g).unwrap();
+        }
+
+        let faces = FaceSet::build(
+            &cube(1.0).unwrap(),
+            &FaceOptions {
+                friction: MeshFriction::Uniform(mu),
+                ..FaceOptions::default()
+            },
+        )
+        .unwrap();
+        let result = spatial::plan(
+            &faces,
+            &spatial::PlanOptions {
+                top_k: 50,
+                ..spatial::PlanOptions::default()
+            },
+        );
+        assert_eq!(result.stats.rejected_by_verification, 0, "μ = {mu}");
+        assert_eq!(result.grasps.len(), 15, "μ = {mu}");
+        for (k, g) in result.grasps.iter().enumerate() {
+            spatial::verify_grasp(&faces, g).unwrap();
+            let opposite = g.contacts[0].normal.dot(g.contacts[1].normal) < -0.5;
+            assert_eq!(opposite, k < 3, "μ = {mu}: grasp {k}");
+            if opposite {
+                assert!(
+                    (g.min_width() - 2f64.sqrt()).abs() <= 1e-9,
+                    "μ = {mu}: {g:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn friction_beyond_the_limit_is_rejected_in_both_dimensions() {
+    for mu in [MAX_FRICTION * 1.000001, 1e16, 1.4e154, 1e300] {
+        assert_eq!(
+            rectangle_with(1.0, mu).unwrap_err(),
+            PolygonError::UniformFrictionOutOfRange { value: mu }
+        );
+        let err = FaceSet::build(
+            &cube(1.0).unwrap(),
+            &FaceOptions {
+                friction: MeshFriction::Uniform(mu),
+                ..FaceOptions::default()
+            },
+        )
+        .unwrap_err();
+        assert_eq!(err, FaceError::UniformFrictionOutOfRange { value: mu });
+    }
+    let mut per_triangle = vec![0.5; 12];
+    per_triangle[7] = 2e6;
+    let err = FaceSet::build(
+        &cube(1.0).unwrap(),
+        &FaceOptions {
+            friction: MeshFriction::PerTriangle(per_triangle),
+            ..FaceOptions::default()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "triangle 7: friction coefficient 2e6 is out of the supported range (μ ≤ 1e6)"
+    );
 }

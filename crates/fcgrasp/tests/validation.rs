@@ -155,6 +155,35 @@ fn invalid_friction() {
 }
 
 #[test]
+fn friction_beyond_the_supported_range() {
+    use fcgrasp::MAX_FRICTION;
+    let friction = Friction::PerEdge {
+        outer: vec![0.5, 0.5, MAX_FRICTION, 0.5],
+        holes: vec![vec![0.5, MAX_FRICTION * 1.5, 0.5]],
+    };
+    let err = Polygon::try_new(pts(SQUARE), vec![pts(TRIANGLE_HOLE)], friction).unwrap_err();
+    assert_eq!(
+        err,
+        PolygonError::FrictionOutOfRange {
+            ring: 1,
+            edge: 1,
+            value: 1.5e6
+        }
+    );
+    assert_eq!(
+        err.to_string(),
+        "ring 1, edge 1: friction coefficient 1.5e6 is out of the supported range (μ ≤ 1e6)"
+    );
+    for mu in [1e16, 1.4e154, 1e300] {
+        assert_eq!(
+            Polygon::try_new(pts(SQUARE), vec![], Friction::Uniform(mu)).unwrap_err(),
+            PolygonError::UniformFrictionOutOfRange { value: mu }
+        );
+    }
+    assert!(Polygon::try_new(pts(SQUARE), vec![], Friction::Uniform(MAX_FRICTION)).is_ok());
+}
+
+#[test]
 fn friction_count_mismatch() {
     let friction = Friction::PerEdge {
         outer: vec![0.5; 4],

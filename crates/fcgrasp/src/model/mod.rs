@@ -4,6 +4,7 @@
 //! Everything public here is re-exported at the crate root.
 
 mod aperture;
+mod friction;
 mod grasp;
 mod gripper;
 mod kind;
@@ -13,6 +14,7 @@ mod ranking;
 mod reach;
 mod top_k;
 
+pub use friction::MAX_FRICTION;
 pub use grasp::{Grasp, Region};
 pub use gripper::{Gripper, GripperError};
 pub use kind::{GraspKind, KindFilter};
@@ -22,5 +24,6 @@ pub use ranking::Ranking;
 pub use reach::Reach;
 
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
+pub(crate) use friction::{check_friction, FrictionProblem};
 pub(crate) use ranking::{RankKey, Ranked};
 pub(crate) use top_k::TopK;

@@ -57,6 +57,16 @@ pub enum PolygonError {
     /// The single friction coefficient is negative, NaN or infinite.
     #[error("friction coefficient {value} must be finite and non-negative")]
     InvalidUniformFriction { value: f64 },
+    /// The single friction coefficient exceeds [`MAX_FRICTION`](crate::MAX_FRICTION).
+    #[error("friction coefficient {value:e} is out of the supported range (μ ≤ 1e6)")]
+    UniformFrictionOutOfRange { value: f64 },
+    /// A per-edge friction coefficient exceeds [`MAX_FRICTION`](crate::MAX_FRICTION).
+    #[error("ring {ring}, edge {edge}: friction coefficient {value:e} is out of the supported range (μ ≤ 1e6)")]
+    FrictionOutOfRange {
+        ring: usize,
+        edge: usize,
+        value: f64,
+    },
     /// A per-edge friction coefficient is negative, NaN or infinite.
     #[error(
         "ring {ring}, edge {edge}: friction coefficient {value} must be finite and non-negative"

@@ -3,6 +3,7 @@
 use glam::DVec2;
 
 use crate::geom::Orientation;
+use crate::model::{check_friction, FrictionProblem};
 use crate::planar::validate;
 use crate::planar::Edge;
 use crate::planar::PolygonError;
@@ -151,8 +152,14 @@ impl Polygon {
 
         let per_edge: Vec<Option<&[f64]>> = match &friction {
             Friction::Uniform(mu) => {
-                if !(mu.is_finite() && *mu >= 0.0) {
-                    return Err(PolygonError::InvalidUniformFriction { value: *mu });
+                match check_friction(*mu) {
+                    Ok(()) => {}
+                    Err(FrictionProblem::Invalid) => {
+                        return Err(PolygonError::InvalidUniformFriction { value: *mu })
+                    }
+                    Err(FrictionProblem::TooLarge) => {
+                        return Err(PolygonError::UniformFrictionOutOfRange { value: *mu })
+                    }
                 }
                 vec![None; input_rings.len()]
             }
@@ -320,11 +327,10 @@ impl Polygon {
 }
 
 fn check_mu(ring: usize, edge: usize, value: f64) -> Result<(), PolygonError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(PolygonError::InvalidFriction { ring, edge, value })
-    }
+    check_friction(value).map_err(|problem| match problem {
+        FrictionProblem::Invalid => PolygonError::InvalidFriction { ring, edge, value },
+        FrictionProblem::TooLarge => PolygonError::FrictionOutOfRange { ring, edge, value },
+    })
 }
 
 /// Drops repeated vertices, checks the vertex count and area, and orients the ring.

@@ -27,6 +27,7 @@ use glam::{DVec2, DVec3};
 
 use crate::geom::convex_diameter;
 use crate::geom::signed_area2;
+use crate::model::{check_friction, FrictionProblem};
 use crate::spatial::Obstacles;
 use crate::spatial::ShellMass;
 use crate::spatial::TriangleMesh;
@@ -64,6 +65,12 @@ pub enum FaceError {
     FrictionCount { expected: usize, found: usize },
     #[error("triangle {triangle}: friction coefficient {value} must be finite and non-negative")]
     InvalidFriction { triangle: usize, value: f64 },
+    /// The single friction coefficient exceeds [`MAX_FRICTION`](crate::MAX_FRICTION).
+    #[error("friction coefficient {value:e} is out of the supported range (μ ≤ 1e6)")]
+    UniformFrictionOutOfRange { value: f64 },
+    /// A triangle's friction coefficient exceeds [`MAX_FRICTION`](crate::MAX_FRICTION).
+    #[error("triangle {triangle}: friction coefficient {value:e} is out of the supported range (μ ≤ 1e6)")]
+    FrictionOutOfRange { triangle: usize, value: f64 },
 }
 
 /// An orthonormal frame of a plane: **e**₁, **e**₂ in the plane, **n** = **e**₁ × **e**₂ its
@@ -176,11 +183,19 @@ impl FaceSet {
                 v.clone()
             }
         };
-        if let Some(triangle) = friction.iter().position(|m| !(m.is_finite() && *m >= 0.0)) {
-            return Err(FaceError::InvalidFriction {
-                triangle,
-                value: friction[triangle],
-            });
+        for (triangle, &value) in friction.iter().enumerate() {
+            match (check_friction(value), &options.friction) {
+                (Ok(()), _) => {}
+                (Err(FrictionProblem::Invalid), _) => {
+                    return Err(FaceError::InvalidFriction { triangle, value })
+                }
+                (Err(FrictionProblem::TooLarge), MeshFriction::Uniform(_)) => {
+                    return Err(FaceError::UniformFrictionOutOfRange { value })
+                }
+                (Err(FrictionProblem::TooLarge), MeshFriction::PerTriangle(_)) => {
+                    return Err(FaceError::FrictionOutOfRange { triangle, value })
+                }
+            }
         }
         // Relative to the size, plus a term for the coordinates' own rounding (float32 files far
         // from the origin: ~6·10⁻⁸ of the coordinate per rounding).
