@@ -11,7 +11,7 @@ use fcgrasp::planar::{plan, Edge, Friction, Grasp, Plan, PlanOptions, Polygon};
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 
-use support::closure::check_regions;
+use support::closure::{check_regions, check_regions_with};
 use support::lp::{reference_pair, reference_segments};
 
 fn v(x: f64, y: f64) -> DVec2 {
@@ -446,6 +446,49 @@ fn nearly_touching(gaps: &[f64]) {
             close(g.min_width(), mu * gap, 1e-9 * gap + 1e-14),
             "gap {gap:e}: {g:?}"
         );
+    }
+}
+
+#[test]
+fn a_very_long_nearly_parallel_edge_gives_verified_grasps() {
+    // Issue 10: the trapezoid (0, 0), (x, 0), (4, 2), (0, 2). Its long edge is within 2/x rad of
+    // the bottom; at x = 10⁹ the grasp between them ends at (5, 2), computed from the far end
+    // (10⁹, 0), and the verifier's rounding slack, taken from the points alone, rejected it
+    // ("this is a bug"). Both grasps hold: bottom–top (width μ·2 = 1, parallel) and bottom–long
+    // edge (width → 1 as x grows).
+    for x in [1e6, 1e8, 1e9, 3e9] {
+        let trapezoid = polygon(
+            &[v(0.0, 0.0), v(x, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
+            &[],
+            0.5,
+        );
+        let n = trapezoid.edges().len();
+        let result = plan(
+            &trapezoid,
+            &PlanOptions {
+                top_k: n * n,
+                ..PlanOptions::default()
+            },
+        );
+        assert_eq!(result.stats.rejected_by_verification, 0, "x = {x:e}");
+        let widths: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
+        assert_eq!(widths.len(), 2, "x = {x:e}: {widths:?}");
+        assert!(close(widths[0], 1.0, 1e-12), "x = {x:e}: {widths:?}");
+        assert!(close(widths[1], 1.0, 1e-5), "x = {x:e}: {widths:?}");
+        for g in &result.grasps {
+            let c = &g.contacts;
+            let (ei, ej) = (&trapezoid.edges()[c[0].edge], &trapezoid.edges()[c[1].edge]);
+            check_regions_with(
+                g.kind,
+                ei,
+                (c[0].start, c[0].end),
+                ej,
+                (c[1].start, c[1].end),
+                1e-9 * trapezoid.scale(),
+                8.0 * f64::EPSILON * x,
+            )
+            .unwrap_or_else(|e| panic!("x = {x:e}: {g:?}: {e}"));
+        }
     }
 }
 

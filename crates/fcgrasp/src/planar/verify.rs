@@ -64,11 +64,24 @@ pub fn is_force_closure_closed(
     cone_q: &FrictionCone,
     rel_tol: f64,
 ) -> bool {
+    closed_with_rounding(kind, p, cone_p, q, cone_q, rel_tol, max_abs(&[p, q]))
+}
+
+/// [`is_force_closure_closed`] with the rounding slack of coordinates up to magnitude `m`.
+fn closed_with_rounding(
+    kind: GraspKind,
+    p: DVec2,
+    cone_p: &FrictionCone,
+    q: DVec2,
+    cone_q: &FrictionCone,
+    rel_tol: f64,
+    m: f64,
+) -> bool {
     let w = match kind {
         GraspKind::Squeeze => q - p,
         GraspKind::Expand => p - q,
     };
-    let abs = rounding_slack(max_abs(&[p, q]));
+    let abs = rounding_slack(m);
     let within = |cone: &FrictionCone, w: DVec2| {
         let slack = rel_tol * w.length() + (1.0 + cone.mu) * abs;
         cone.margin(w) >= -slack && cone.normal.dot(w) >= -slack
@@ -91,8 +104,12 @@ pub enum VerificationFailure {
 pub fn verify_grasp(polygon: &Polygon, grasp: &Grasp) -> Result<(), VerificationFailure> {
     let mut samples = [[DVec2::ZERO; 3]; 2];
     let mut cones = [FrictionCone::new(DVec2::X, 0.0); 2];
+    // The region ends are computed from their edges' ends, so they carry the rounding of those
+    // coordinates (an edge 10⁹ long ends a region near its far end within ~10⁻⁷).
+    let mut magnitude = 0.0f64;
     for (c, region) in grasp.contacts.iter().enumerate() {
         let edge = &polygon.edges()[region.edge];
+        magnitude = magnitude.max(max_abs(&[edge.tail, edge.head, region.start, region.end]));
         let tol = 1e-9 * polygon.scale() + rounding_slack(max_abs(&[edge.tail, edge.head]));
         for p in [region.start, region.end] {
             let t = edge.param_of(p);
@@ -109,7 +126,15 @@ pub fn verify_grasp(polygon: &Polygon, grasp: &Grasp) -> Result<(), Verification
             let ok = if i == 1 || j == 1 {
                 is_force_closure(grasp.kind, p, &cones[0], q, &cones[1])
             } else {
-                is_force_closure_closed(grasp.kind, p, &cones[0], q, &cones[1], BOUNDARY_REL_TOL)
+                closed_with_rounding(
+                    grasp.kind,
+                    p,
+                    &cones[0],
+                    q,
+                    &cones[1],
+                    BOUNDARY_REL_TOL,
+                    magnitude,
+                )
             };
             if !ok {
                 return Err(VerificationFailure::NotForceClosure { i, j });
