@@ -59,6 +59,10 @@ pub struct SearchArgs {
     /// meshes) can reach without hitting the object.
     #[arg(long)]
     pub reachable_only: bool,
+    /// Smallest region width reported, absolute (in the file's units): grasps whose narrower
+    /// region is not wider are discarded and counted [default: 1e-10 × the object's size].
+    #[arg(long, value_name = "W", value_parser = parse_min_width, allow_negative_numbers = true)]
+    pub min_width: Option<f64>,
 }
 
 /// Gripper limits; unset means unconstrained. Checked by `fcgrasp::Gripper::try_new`.
@@ -98,6 +102,7 @@ impl SearchArgs {
             gripper,
             reachable_only: self.reachable_only,
             torsion,
+            min_width: self.min_width,
         }
     }
 
@@ -118,6 +123,7 @@ impl SearchArgs {
             reachable_only: self.reachable_only,
             kinds: self.kind.filter(),
             method: self.method(),
+            min_width: self.min_width,
         }
     }
 }
@@ -262,6 +268,15 @@ fn parse_number(s: &str) -> Result<f64, String> {
     s.trim()
         .parse()
         .map_err(|_| format!("{s:?} is not a number"))
+}
+
+fn parse_min_width(s: &str) -> Result<f64, String> {
+    let w = parse_number(s)?;
+    if w.is_finite() && w >= 0.0 {
+        Ok(w)
+    } else {
+        Err(format!("--min-width {s} must be finite and non-negative"))
+    }
 }
 
 fn parse_mu(s: &str) -> Result<f64, String> {

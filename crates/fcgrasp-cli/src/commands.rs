@@ -9,6 +9,7 @@ use fcgrasp::spatial;
 use fcgrasp::spatial::{
     plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh, DEFAULT_TORSION,
 };
+use fcgrasp::NarrowGrasps;
 use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
 use fcgrasp_io::{
     json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, write_scene_ply, MeshFormat,
@@ -18,7 +19,7 @@ use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAU
 use crate::demo;
 use crate::error::CliError;
 use crate::gripper::resolve_gripper;
-use crate::report::{mesh_plan_text, plan_text};
+use crate::report::{mesh_plan_text, narrow_sentence, plan_text};
 
 /// Runs one command.
 pub fn run(cli: Cli) -> Result<(), CliError> {
@@ -277,9 +278,26 @@ fn report_mesh(
     let triangles = mesh.triangles().len();
     let text = match format {
         FormatArg::Text => mesh_plan_text(title, result, mesh.scale(), triangles, options),
-        FormatArg::Json => json_text(&mesh_plan_json(result, triangles, mesh.notes())),
+        FormatArg::Json => {
+            note_narrow(
+                title,
+                &result.stats.narrow,
+                result.stats.min_width,
+                result.grasps.len(),
+                options.top_k,
+            );
+            json_text(&mesh_plan_json(result, triangles, mesh.notes()))
+        }
     };
     stdout_text(&text)
+}
+
+/// With JSON on standard output (whose document has no place for it), says on standard error
+/// that grasps narrower than the minimum width were discarded, when the plan is not full.
+fn note_narrow(title: &str, narrow: &NarrowGrasps, min_width: f64, found: usize, top_k: usize) {
+    if let Some(sentence) = narrow_sentence(*narrow, min_width, found, top_k) {
+        stderr_line(&format!("fcgrasp: note: {title}: {sentence}"));
+    }
 }
 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
@@ -325,7 +343,16 @@ fn report(
 ) -> Result<(), CliError> {
     let text = match format {
         FormatArg::Text => plan_text(title, result, polygon.scale(), options),
-        FormatArg::Json => json_text(&plan_json(result, polygon.notes())),
+        FormatArg::Json => {
+            note_narrow(
+                title,
+                &result.stats.narrow,
+                result.stats.min_width,
+                result.grasps.len(),
+                options.top_k,
+            );
+            json_text(&plan_json(result, polygon.notes()))
+        }
     };
     stdout_text(&text)
 }

@@ -7,7 +7,7 @@
 use std::fmt::Write as _;
 
 use fcgrasp::{planar, spatial};
-use fcgrasp::{DVec2, DVec3, Grasp, GraspQuality, Gripper, Ranking, Reach, Region};
+use fcgrasp::{DVec2, DVec3, Grasp, GraspQuality, Gripper, NarrowGrasps, Ranking, Reach, Region};
 use fcgrasp_draw::{finger_name, gripper_summary, no_grasp_within, ranking_name};
 use fcgrasp_io::fmt_num;
 
@@ -173,7 +173,28 @@ struct Report<'a> {
     extra: Vec<Option<String>>,
     /// The key to the table, two lines.
     key: [&'a str; 2],
+    /// Grasps discarded as narrower than the minimum width, if the plan is not full.
+    narrow: Option<String>,
     stats: String,
+}
+
+/// What the search discarded as too narrow, for people, when it matters: the plan holds fewer
+/// grasps than asked for and some were discarded. `None` otherwise.
+pub fn narrow_sentence(
+    narrow: NarrowGrasps,
+    min_width: f64,
+    found: usize,
+    top_k: usize,
+) -> Option<String> {
+    (narrow.count > 0 && found < top_k).then(|| {
+        let (n, s) = (narrow.count, if narrow.count == 1 { "" } else { "s" });
+        format!(
+            "{n} force-closure grasp{s} with a region not wider than the minimum width {} {} discarded, the widest {} wide (--min-width sets the limit)",
+            fmt_num(min_width),
+            if n == 1 { "was" } else { "were" },
+            fmt_num(narrow.widest)
+        )
+    })
 }
 
 impl Report<'_> {
@@ -181,8 +202,16 @@ impl Report<'_> {
         let mut out = String::new();
         let title = self.title;
         if self.rows.is_empty() {
-            let sentence = no_grasp_within(self.gripper, self.reachable_only);
-            let _ = writeln!(out, "{title}: {sentence}");
+            match &self.narrow {
+                // Not "no grasp exists": some do, only narrower than the limit.
+                Some(narrow) => {
+                    let _ = writeln!(out, "{title}: no force-closure grasp reported: {narrow}");
+                }
+                None => {
+                    let sentence = no_grasp_within(self.gripper, self.reachable_only);
+                    let _ = writeln!(out, "{title}: {sentence}");
+                }
+            }
         } else {
             let n = self.rows.len();
             let _ = writeln!(
@@ -217,6 +246,9 @@ impl Report<'_> {
             let _ = writeln!(out);
             for key in self.key {
                 let _ = writeln!(out, "{key}");
+            }
+            if let Some(narrow) = &self.narrow {
+                let _ = writeln!(out, "{narrow}");
             }
         }
         let _ = writeln!(out, "{}", self.stats);
@@ -298,6 +330,7 @@ pub fn plan_text(
         }),
         quality: grasp_quality(&plan.grasps, |o| obstacle_text(o, scale)),
         extra: vec![None; plan.grasps.len()],
+        narrow: narrow_sentence(s.narrow, s.min_width, plan.grasps.len(), options.top_k),
         key: [
             "Each fingertip may be placed anywhere in its region (ring 0 = outer boundary, ring r = hole r-1; \
              edge k runs from vertex k to k+1).",
@@ -372,6 +405,7 @@ pub fn mesh_plan_text(
                 Some(format!("triangles {a} | {b}"))
             })
             .collect(),
+        narrow: narrow_sentence(s.narrow, s.min_width, plan.grasps.len(), options.top_k),
         key: [
             "Each fingertip may be placed anywhere on its region (a segment on the planar face; \
              normal = outward unit normal of the face, triangles = its input triangles, from 0).",

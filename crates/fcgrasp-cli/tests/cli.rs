@@ -1934,3 +1934,50 @@ fn pictures_show_finger_disks_sweeps_and_obstacles() {
         - xs.iter().cloned().fold(f64::INFINITY, f64::min);
     assert!(extent > 150.0, "the object is {extent} px wide");
 }
+
+#[test]
+fn narrow_grasps_are_reported_as_discarded_and_min_width_brings_them_back() {
+    // Issue 10: the width-1 grasps of this trapezoid are below the default minimum width
+    // (1e-10 × its size); the report says so instead of "no grasp exists".
+    let dir = scratch("narrow_grasps");
+    let file = write(
+        &dir,
+        "trapezoid.json",
+        br#"{"outer":[[0,0],[1e10,0],[4,2],[0,2]]}"#,
+    );
+    let out = run(&["plan", &file]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = stdout(&out);
+    assert!(!text.contains(NO_GRASP), "{text}");
+    assert!(
+        text.starts_with(&format!(
+            "{file}: no force-closure grasp reported: 2 force-closure grasps with a region not wider than the minimum width 1 were discarded, the widest 1 wide (--min-width sets the limit)\n"
+        )),
+        "{text}"
+    );
+    // JSON: the same sentence on standard error.
+    let out = run(&["plan", &file, "--format", "json"]);
+    assert_eq!(json(&out)["grasps"].as_array().unwrap().len(), 0);
+    assert!(
+        stderr(&out).contains("2 force-closure grasps with a region not wider than the minimum width 1 were discarded"),
+        "{}",
+        stderr(&out)
+    );
+    // An absolute minimum width reports them.
+    let doc = plan_json(&file, &["--min-width", "0.5"]);
+    let grasps = doc["grasps"].as_array().unwrap();
+    assert_eq!(grasps.len(), 2);
+    assert_eq!(grasps[0]["min_width"], 1.0);
+    // Bad values are usage errors.
+    for bad in ["-1", "inf", "NaN"] {
+        let out = run(&["plan", &file, "--min-width", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(
+            stderr(&out).contains(&format!(
+                "--min-width {bad} must be finite and non-negative"
+            )),
+            "{}",
+            stderr(&out)
+        );
+    }
+}

@@ -45,6 +45,6 @@ mod test_rng;
 pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};
 pub use model::{
-    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, Ranking, Reach, Region,
-    SearchMethod, MAX_FRICTION, MIN_WIDTH_REL,
+    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, NarrowGrasps, Ranking,
+    Reach, Region, SearchMethod, MAX_FRICTION, MIN_WIDTH_REL,
 };

@@ -707,3 +707,56 @@ fn far_from_origin(offsets: &[f64]) {
         }
     }
 }
+
+#[test]
+fn grasps_narrower_than_the_minimum_width_are_counted_not_hidden() {
+    // Issue 10: at x = 10¹⁰ the relative minimum width (10⁻¹⁰ × scale ≈ 1) discards both
+    // width-1 grasps; the plan says so, and an absolute minimum width brings them back.
+    let trapezoid = polygon(
+        &[v(0.0, 0.0), v(1e10, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
+        &[],
+        0.5,
+    );
+    for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+        let options = PlanOptions {
+            method,
+            ..PlanOptions::default()
+        };
+        let hidden = plan(&trapezoid, &options);
+        assert!(hidden.grasps.is_empty());
+        assert!(close(
+            hidden.stats.min_width,
+            MIN_WIDTH_REL * trapezoid.scale(),
+            0.0
+        ));
+        assert_eq!(hidden.stats.narrow.count, 2, "{:?}", hidden.stats);
+        assert!(
+            close(hidden.stats.narrow.widest, 1.0, 1e-5),
+            "{:?}",
+            hidden.stats
+        );
+        let shown = plan(
+            &trapezoid,
+            &PlanOptions {
+                min_width: Some(0.5),
+                ..options
+            },
+        );
+        assert_eq!(shown.stats.rejected_by_verification, 0);
+        assert_eq!(shown.grasps.len(), 2);
+        assert_eq!(shown.stats.narrow.count, 0);
+        let parallel = &shown.grasps[0];
+        assert_eq!(
+            (parallel.contacts[0].edge, parallel.contacts[1].edge),
+            (0, 2)
+        );
+        assert!(close(parallel.min_width(), 1.0, 1e-12), "{parallel:?}");
+    }
+    // Regions of zero width (a wedge too wide to pinch, touching at its vertex) are not counted.
+    let square = polygon(
+        &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)],
+        &[],
+        0.5,
+    );
+    assert_eq!(plan(&square, &PlanOptions::default()).stats.narrow.count, 0);
+}

@@ -307,3 +307,33 @@ fn friction_beyond_the_limit_is_rejected_in_both_dimensions() {
         "triangle 7: friction coefficient 2e6 is out of the supported range (μ ≤ 1e6)"
     );
 }
+
+#[test]
+fn mesh_grasps_narrower_than_the_minimum_width_are_counted() {
+    // The unit cube at μ = 0.5: three grasps of width 0.5. With the minimum width at 0.5 they
+    // are discarded and counted; just below, they are reported.
+    let faces = FaceSet::build(&cube(1.0).unwrap(), &FaceOptions::default()).unwrap();
+    for method in [
+        fcgrasp::SearchMethod::Exhaustive,
+        fcgrasp::SearchMethod::Pruned,
+    ] {
+        let with = |min_width| {
+            spatial::plan(
+                &faces,
+                &spatial::PlanOptions {
+                    method,
+                    min_width: Some(min_width),
+                    ..spatial::PlanOptions::default()
+                },
+            )
+        };
+        let hidden = with(0.5);
+        assert!(hidden.grasps.is_empty());
+        assert_eq!(hidden.stats.min_width, 0.5);
+        assert_eq!(hidden.stats.narrow.count, 3, "{:?}", hidden.stats);
+        assert!((hidden.stats.narrow.widest - 0.5).abs() <= 1e-12);
+        let shown = with(0.4999);
+        assert_eq!(shown.grasps.len(), 3);
+        assert_eq!(shown.stats.narrow.count, 0);
+    }
+}

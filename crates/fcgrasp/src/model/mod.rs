@@ -22,8 +22,10 @@ pub use options::{SearchMethod, MIN_WIDTH_REL};
 pub use quality::GraspQuality;
 pub use ranking::Ranking;
 pub use reach::Reach;
+pub use top_k::NarrowGrasps;
 
 pub(crate) use aperture::{scale_about_centre, trim_factor, trim_factor_2d};
 pub(crate) use friction::{check_friction, FrictionProblem};
+pub(crate) use options::resolve_min_width;
 pub(crate) use ranking::{RankKey, Ranked};
 pub(crate) use top_k::TopK;

@@ -4,6 +4,29 @@ use std::cmp::Ordering;
 
 use crate::model::Ranked;
 
+/// Force-closure grasps a search found but did not report because their smaller region width
+/// did not exceed the search's minimum width (regions of zero width are not counted: they exist
+/// only in exact arithmetic). Counted per solved pair and kind, after the kind filter and the
+/// aperture trim. When the plan holds fewer grasps than asked for, every pair that can hold a
+/// grasp was solved, so the figures are the same for every search method and thread count;
+/// otherwise pairs that could not enter the top K may have been skipped unsolved.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NarrowGrasps {
+    /// How many were discarded.
+    pub count: u64,
+    /// The largest smaller width among them (0 when none).
+    pub widest: f64,
+}
+
+impl NarrowGrasps {
+    fn add(self, other: NarrowGrasps) -> NarrowGrasps {
+        NarrowGrasps {
+            count: self.count + other.count,
+            widest: self.widest.max(other.widest),
+        }
+    }
+}
+
 /// The best `k` candidates seen so far, best first, under [`Ranked::rank_cmp`].
 ///
 /// Workers each fill one and [`TopK::merge`] them; because the order is total, the result does
@@ -12,6 +35,9 @@ use crate::model::Ranked;
 pub(crate) struct TopK<C> {
     k: usize,
     items: Vec<C>,
+    /// The grasps discarded as too narrow, which the list carries along so that workers' tallies
+    /// merge with their candidates.
+    narrow: NarrowGrasps,
 }
 
 impl<C: Ranked> TopK<C> {
@@ -19,7 +45,22 @@ impl<C: Ranked> TopK<C> {
         TopK {
             k,
             items: Vec::with_capacity(k.min(1024) + 1),
+            narrow: NarrowGrasps::default(),
         }
+    }
+
+    /// Records a grasp discarded because its smaller width `width` (> 0) did not exceed the
+    /// minimum width.
+    pub fn note_narrow(&mut self, width: f64) {
+        self.narrow = self.narrow.add(NarrowGrasps {
+            count: 1,
+            widest: width,
+        });
+    }
+
+    /// The grasps discarded as too narrow so far.
+    pub fn narrow(&self) -> NarrowGrasps {
+        self.narrow
     }
 
     /// The K-th best smaller width so far, or −∞ while fewer than K are held.
@@ -69,6 +110,7 @@ impl<C: Ranked> TopK<C> {
     }
 
     pub fn merge(mut self, other: TopK<C>) -> TopK<C> {
+        self.narrow = self.narrow.add(other.narrow);
         for c in other.items {
             self.push(c);
         }

@@ -105,6 +105,37 @@ impl PairSolution {
     }
 }
 
+/// What one edge-pair solve found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PairOutcome {
+    /// The optimal regions, the smaller wider than the minimum width.
+    Grasp(PairSolution),
+    /// Optimal regions exist, but the smaller is only `width` wide, 0 < `width` ≤ the minimum
+    /// width.
+    Narrow { kind: GraspKind, width: f64 },
+    /// No force-closure grasp with regions of positive width.
+    None,
+}
+
+impl PairOutcome {
+    /// The solution, if it is wide enough.
+    pub fn grasp(self) -> Option<PairSolution> {
+        match self {
+            PairOutcome::Grasp(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The smaller region width of a grasp or a narrow one (0 for none).
+    fn width(&self) -> f64 {
+        match self {
+            PairOutcome::Grasp(s) => s.min_width(),
+            PairOutcome::Narrow { width, .. } => *width,
+            PairOutcome::None => 0.0,
+        }
+    }
+}
+
 /// Standard configuration of an edge pair (Definition 2).
 #[derive(Clone, Copy, Debug)]
 struct Standard {
@@ -138,26 +169,38 @@ struct Standard {
 /// recomputed from the rounded half edges, which could put it strictly inside both halves again
 /// and split without end).
 pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
+    solve_edge_pair_outcome(e1, e2, min_width).grasp()
+}
+
+/// As [`solve_edge_pair`], but telling a grasp too narrow for `min_width` from none at all.
+pub fn solve_edge_pair_outcome(e1: &Edge, e2: &Edge, min_width: f64) -> PairOutcome {
     if !criterion_1(e1, e2) {
-        return None;
+        return PairOutcome::None;
     }
-    let std = match standard_configuration(e1, e2) {
-        Configuration::Standard(s) => s,
-        Configuration::NoGrasp => return None,
-        Configuration::Crossing { alpha, beta } => {
-            return solve_crossing(e1, e2, alpha, beta, min_width)
-        }
-    };
-    solve_standard(&std, e1, e2, min_width)
+    match standard_configuration(e1, e2) {
+        Configuration::Standard(std) => solve_standard(&std, e1, e2, min_width),
+        Configuration::NoGrasp => PairOutcome::None,
+        Configuration::Crossing { alpha, beta } => solve_crossing(e1, e2, alpha, beta, min_width),
+    }
 }
 
 /// The closed form (Sections V-A to V-D) on a pair already in standard configuration.
-fn solve_standard(std: &Standard, e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
+fn solve_standard(std: &Standard, e1: &Edge, e2: &Edge, min_width: f64) -> PairOutcome {
     let (e_p, e_q) = if std.p_is_first { (e1, e2) } else { (e2, e1) };
-    let (s_p, s_q) = optimal_regions(std, e_p, e_q)?;
+    let Some((s_p, s_q)) = optimal_regions(std, e_p, e_q) else {
+        return PairOutcome::None;
+    };
     let (mut s_p, mut s_q) = (clamp(s_p, std.d_p), clamp(s_q, std.d_q));
-    if (s_p.1 - s_p.0).min(s_q.1 - s_q.0) <= min_width {
-        return None;
+    let width = (s_p.1 - s_p.0).min(s_q.1 - s_q.0);
+    if width <= min_width {
+        return if width > 0.0 {
+            PairOutcome::Narrow {
+                kind: std.kind,
+                width,
+            }
+        } else {
+            PairOutcome::None
+        };
     }
     let mut unique = true;
     if std.parallel {
@@ -187,7 +230,7 @@ fn solve_standard(std: &Standard, e1: &Edge, e2: &Edge, min_width: f64) -> Optio
     } else {
         [on_q, on_p]
     };
-    Some(PairSolution {
+    PairOutcome::Grasp(PairSolution {
         kind: std.kind,
         intervals,
         unique,
@@ -411,13 +454,7 @@ fn clamp((a, b): Interval, d: f64) -> Interval {
 /// meet at the split point, which is an end of both halves: the half-edge pairs are configured
 /// with O at those ends (`alpha`, `beta` ∈ {0, d}) and solved by the closed form directly. They
 /// never cross, so this makes at most four closed-form solves and no further split.
-fn solve_crossing(
-    e1: &Edge,
-    e2: &Edge,
-    alpha: f64,
-    beta: f64,
-    min_width: f64,
-) -> Option<PairSolution> {
+fn solve_crossing(e1: &Edge, e2: &Edge, alpha: f64, beta: f64, min_width: f64) -> PairOutcome {
     let cross = e1.dir.perp_dot(e2.dir);
     // Each half with its offset along the parent and the parameter of O on it.
     let halves = |e: &Edge, split: f64| -> [Option<(Edge, f64, f64)>; 2] {
@@ -431,30 +468,36 @@ fn solve_crossing(
         ]
     };
     let mut best: Option<PairSolution> = None;
+    // The widest narrow result, reported when no half-edge pair gives a grasp.
+    let mut narrow = PairOutcome::None;
     for (h1, off1, o_on_1) in halves(e1, alpha).into_iter().flatten() {
         for (h2, off2, o_on_2) in halves(e2, beta).into_iter().flatten() {
             let Configuration::Standard(std) = configuration_at(&h1, &h2, cross, o_on_1, o_on_2)
             else {
                 continue;
             };
-            if let Some(sol) = solve_standard(&std, &h1, &h2, min_width) {
-                let shifted = PairSolution {
-                    intervals: [
-                        (sol.intervals[0].0 + off1, sol.intervals[0].1 + off1),
-                        (sol.intervals[1].0 + off2, sol.intervals[1].1 + off2),
-                    ],
-                    ..sol
-                };
-                let better = best.is_none_or(|b| {
-                    (shifted.min_width(), shifted.max_width()) > (b.min_width(), b.max_width())
-                });
-                if better {
-                    best = Some(shifted);
+            match solve_standard(&std, &h1, &h2, min_width) {
+                PairOutcome::Grasp(sol) => {
+                    let shifted = PairSolution {
+                        intervals: [
+                            (sol.intervals[0].0 + off1, sol.intervals[0].1 + off1),
+                            (sol.intervals[1].0 + off2, sol.intervals[1].1 + off2),
+                        ],
+                        ..sol
+                    };
+                    let better = best.is_none_or(|b| {
+                        (shifted.min_width(), shifted.max_width()) > (b.min_width(), b.max_width())
+                    });
+                    if better {
+                        best = Some(shifted);
+                    }
                 }
+                n @ PairOutcome::Narrow { .. } if n.width() > narrow.width() => narrow = n,
+                _ => {}
             }
         }
     }
-    best
+    best.map_or(narrow, PairOutcome::Grasp)
 }
 
 #[cfg(test)]

@@ -38,6 +38,7 @@ use std::collections::BinaryHeap;
 use rayon::prelude::*;
 
 use crate::model::GraspKind;
+use crate::model::NarrowGrasps;
 use crate::model::{Ranked, Ranking, TopK};
 use crate::planar::search::{evaluate, Candidate, SearchContext};
 use crate::planar::PairSolution;
@@ -146,14 +147,14 @@ fn bound_loses(
 
 /// Same result as the exhaustive search; returns the ranked candidates and the number of pairs
 /// given to the closed form.
-pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
+pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, NarrowGrasps, u64) {
     let edges = ctx.polygon.edges();
     // The length bounds only hold for the width ranking; other rankings scan every pair that the
     // angular index admits.
     let bounded = ctx.rank == Ranking::Width;
     let n = edges.len();
     if k == 0 || n < 2 {
-        return (Vec::new(), 0);
+        return (Vec::new(), NarrowGrasps::default(), 0);
     }
     // Angles are needed only for visited edges: computed lazily, O(V) trigonometry.
     let angle_of = |e: usize| edges[e].dir.y.atan2(edges[e].dir.x);
@@ -232,7 +233,8 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
         }
         block_size = (block_size * 2).min(MAX_BLOCK);
     }
-    (top.into_sorted(), evaluated)
+    let narrow = top.narrow();
+    (top.into_sorted(), narrow, evaluated)
 }
 
 #[cfg(test)]

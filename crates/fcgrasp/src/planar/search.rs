@@ -7,12 +7,14 @@ use rayon::prelude::*;
 use crate::model::trim_factor_2d;
 use crate::model::GraspQuality;
 use crate::model::Gripper;
-use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
+use crate::model::{
+    resolve_min_width, KindFilter, NarrowGrasps, RankKey, Ranked, Ranking, SearchMethod, TopK,
+};
 use crate::planar::quality::grasp_quality;
 use crate::planar::verify_grasp;
 use crate::planar::Polygon;
 use crate::planar::{check_reach, Reach};
-use crate::planar::{solve_edge_pair, PairSolution};
+use crate::planar::{solve_edge_pair_outcome, PairOutcome, PairSolution};
 use crate::planar::{ContactRegion, Grasp};
 
 /// Options of [`plan`].
@@ -27,6 +29,10 @@ pub struct PlanOptions {
     pub gripper: Gripper,
     /// Keep only grasps the fingers can reach.
     pub reachable_only: bool,
+    /// Regions whose smaller width does not exceed this (absolute) are not reported; they are
+    /// counted in [`SearchStats::narrow`]. `None`: [`MIN_WIDTH_REL`](crate::MIN_WIDTH_REL) × the polygon's scale. A
+    /// negative or NaN value counts as 0.
+    pub min_width: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -38,6 +44,7 @@ impl Default for PlanOptions {
             rank: Ranking::Width,
             gripper: Gripper::default(),
             reachable_only: false,
+            min_width: None,
         }
     }
 }
@@ -53,6 +60,10 @@ pub struct SearchStats {
     pub pairs_evaluated: u64,
     /// Grasps dropped because the independent check rejected them (a bug if ever non-zero).
     pub rejected_by_verification: usize,
+    /// The minimum region width the search applied (absolute).
+    pub min_width: f64,
+    /// Grasps found but not reported because they were not wider than `min_width`.
+    pub narrow: NarrowGrasps,
     /// Wall-clock time of the search.
     pub elapsed: Duration,
 }
@@ -108,12 +119,12 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
     let ctx = SearchContext {
         polygon,
         kinds: options.kinds,
-        min_width: MIN_WIDTH_REL * polygon.scale(),
+        min_width: resolve_min_width(options.min_width, polygon.scale()),
         rank: options.rank,
         gripper: options.gripper,
         reachable_only: options.reachable_only,
     };
-    let (top, evaluated) = match options.method {
+    let (top, narrow, evaluated) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx, options.top_k),
         SearchMethod::Pruned => crate::planar::pruned::search(&ctx, options.top_k),
     };
@@ -137,6 +148,8 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
             edge_pairs: (n as u64) * (n as u64).saturating_sub(1) / 2,
             pairs_evaluated: evaluated,
             rejected_by_verification: rejected,
+            min_width: ctx.min_width,
+            narrow,
             elapsed: start.elapsed(),
         },
     }
@@ -147,12 +160,14 @@ pub fn plan(polygon: &Polygon, options: &PlanOptions) -> Plan {
 #[inline]
 pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<Candidate>) {
     let edges = ctx.polygon.edges();
-    let Some(mut solution) = solve_edge_pair(&edges[i], &edges[j], ctx.min_width) else {
-        return;
+    let mut solution = match solve_edge_pair_outcome(&edges[i], &edges[j], ctx.min_width) {
+        PairOutcome::Grasp(s) if ctx.kinds.admits(s.kind) => s,
+        PairOutcome::Narrow { kind, width } if ctx.kinds.admits(kind) => {
+            top.note_narrow(width);
+            return;
+        }
+        _ => return,
     };
-    if !ctx.kinds.admits(solution.kind) {
-        return;
-    }
     if ctx.gripper.limits_aperture() {
         let seg = |e: usize, (a, b): (f64, f64)| (edges[e].at(a), edges[e].at(b));
         let Some(lambda) = trim_factor_2d(
@@ -169,6 +184,9 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<C
                 (c - lambda * h, c + lambda * h)
             });
             if solution.min_width() <= ctx.min_width {
+                if solution.min_width() > 0.0 {
+                    top.note_narrow(solution.min_width());
+                }
                 return;
             }
         }
@@ -216,7 +234,7 @@ fn centre_quality(ctx: &SearchContext, c: &Candidate) -> GraspQuality {
 
 /// Every pair i < j, in parallel over i; the result is independent of the thread count because
 /// the ranking is a total order.
-fn exhaustive(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
+fn exhaustive(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, NarrowGrasps, u64) {
     let n = ctx.polygon.edges().len();
     let top = (0..n)
         .into_par_iter()
@@ -231,7 +249,8 @@ fn exhaustive(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, u64) {
         )
         .reduce(|| TopK::new(k), TopK::merge);
     let pairs = (n as u64) * (n as u64).saturating_sub(1) / 2;
-    (top.into_sorted(), pairs)
+    let narrow = top.narrow();
+    (top.into_sorted(), narrow, pairs)
 }
 
 /// Turns a solved pair into world-space contact regions in the input's terms, with quality

@@ -74,8 +74,8 @@ use glam::{DVec2, DVec3};
 use crate::geom::convex_diameter;
 use crate::geom::{clip_half_plane, intersect_convex, signed_area2};
 use crate::model::GraspKind;
-use crate::planar::solve_edge_pair;
 use crate::planar::Edge;
+use crate::planar::{solve_edge_pair_outcome, PairOutcome};
 use crate::spatial::FrictionCone;
 use crate::spatial::{ConvexPiece, PlanarFace};
 
@@ -111,12 +111,15 @@ impl PieceGrasp {
 }
 
 /// Counters of one piece pair (for search statistics).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PairCounters {
     /// Segment pairs handed to the planar closed form.
     pub segment_pairs: u32,
     /// Results that needed shrinking after the rounding check.
     pub shrunk: u32,
+    /// Per kind (squeeze, expand) with no result: the smaller width of the widest segment-pair
+    /// result that was not wider than the minimum width (0 when none).
+    pub narrow: [f64; 2],
 }
 
 /// Necessary Criterion 1 in 3-D: ∠(−**n**_A, **n**_B) < φ_A + φ_B (equivalently θ > ψ_A + ψ_B).
@@ -230,6 +233,7 @@ pub fn solve_piece_pair(
         w.length_squared() > 0.0 && angle_below(w, -na, mua) && angle_below(w, nb, mub)
     };
     let mut fallback_done = false;
+    let mut narrow = [0.0f64; 2];
     let mut k = 0;
     while k < directions.len() || !fallback_done {
         if k == directions.len() {
@@ -306,10 +310,21 @@ pub fn solve_piece_pair(
                 let (a1, b1) = (fa.frame.to_space(part[i]), fa.frame.to_space(part[j]));
                 let (a2, b2) = (a1 + lambda(part[i]) * g, b1 + lambda(part[j]) * g);
                 counters.segment_pairs += 1;
-                let Some(found) =
-                    solve_segment_pair([a1, b1], cone_a, [a2, b2], cone_b, min_width, tol)
-                else {
-                    continue;
+                let found = match segment_pair_outcome(
+                    [a1, b1],
+                    cone_a,
+                    [a2, b2],
+                    cone_b,
+                    min_width,
+                    tol,
+                ) {
+                    Ok(found) => found,
+                    Err(Some((kind, width))) => {
+                        let slot = &mut narrow[usize::from(kind == GraspKind::Expand)];
+                        *slot = slot.max(width);
+                        continue;
+                    }
+                    Err(None) => continue,
                 };
                 let Some(settled) = settle(found, cone_a, cone_b, min_width, counters) else {
                     continue;
@@ -319,6 +334,11 @@ pub fn solve_piece_pair(
                     *slot = Some(settled);
                 }
             }
+        }
+    }
+    for k in 0..2 {
+        if best[k].is_none() {
+            counters.narrow[k] = narrow[k];
         }
     }
     best
@@ -656,22 +676,36 @@ pub fn solve_segment_pair(
     min_width: f64,
     tol: f64,
 ) -> Option<PieceGrasp> {
+    segment_pair_outcome(s1, c1, s2, c2, min_width, tol).ok()
+}
+
+/// As [`solve_segment_pair`]; `Err(Some((kind, width)))` when the regions exist but the smaller
+/// is only `width` (> 0, ≤ `min_width`) wide.
+fn segment_pair_outcome(
+    s1: [DVec3; 2],
+    c1: FrictionCone,
+    s2: [DVec3; 2],
+    c2: FrictionCone,
+    min_width: f64,
+    tol: f64,
+) -> Result<PieceGrasp, Option<(GraspKind, f64)>> {
     let (l1, l2) = (s1[0].distance(s1[1]), s2[0].distance(s2[1]));
     if !(l1 > 0.0 && l2 > 0.0) {
-        return None;
+        return Err(None);
     }
     let u1 = (s1[1] - s1[0]) / l1;
     let spans = [s2[1] - s2[0], s2[0] - s1[0], s2[1] - s1[0]];
     let cross = spans
         .iter()
         .map(|w| u1.cross(*w))
-        .max_by(|x, y| x.length_squared().total_cmp(&y.length_squared()))?;
+        .max_by(|x, y| x.length_squared().total_cmp(&y.length_squared()))
+        .ok_or(None)?;
     if cross.length() <= 1e-12 * (l1 + l2) {
-        return None; // collinear
+        return Err(None); // collinear
     }
     let nu = cross.normalize();
     if nu.dot(s2[0] - s1[0]).abs() > tol || nu.dot(s2[1] - s1[0]).abs() > tol {
-        return None;
+        return Err(None);
     }
     let (ex, ey) = (u1, nu.cross(u1));
     let to2d = |x: DVec3| DVec2::new((x - s1[0]).dot(ex), (x - s1[0]).dot(ey));
@@ -681,7 +715,7 @@ pub fn solve_segment_pair(
         let s = cone.axis.dot(nu);
         let mu2 = cone.mu * cone.mu * (1.0 - s * s) - s * s;
         if mu2.is_nan() || mu2 <= 0.0 {
-            return None;
+            return Err(None);
         }
         let v = cone.axis - s * nu;
         let v2 = DVec2::new(v.dot(ex), v.dot(ey));
@@ -692,10 +726,14 @@ pub fn solve_segment_pair(
         } else {
             (tail, head)
         };
-        edges[k] = Some(Edge::try_from_points(t, h, mu2.sqrt())?);
+        edges[k] = Some(Edge::try_from_points(t, h, mu2.sqrt()).ok_or(None)?);
     }
-    let (e1, e2) = (edges[0]?, edges[1]?);
-    let sol = solve_edge_pair(&e1, &e2, min_width)?;
+    let (e1, e2) = (edges[0].ok_or(None)?, edges[1].ok_or(None)?);
+    let sol = match solve_edge_pair_outcome(&e1, &e2, min_width) {
+        PairOutcome::Grasp(sol) => sol,
+        PairOutcome::Narrow { kind, width } => return Err(Some((kind, width))),
+        PairOutcome::None => return Err(None),
+    };
     let mut regions = [[DVec3::ZERO; 2]; 2];
     for (k, (seg, edge)) in [(s1, e1), (s2, e2)].into_iter().enumerate() {
         let (lo, hi) = sol.intervals[k];
@@ -709,7 +747,7 @@ pub fn solve_segment_pair(
         };
         regions[k] = [from + (lo * f) * dir, from + (hi * f) * dir];
     }
-    Some(PieceGrasp {
+    Ok(PieceGrasp {
         kind: sol.kind,
         regions,
         unique: sol.unique,

@@ -72,8 +72,11 @@ use rayon::prelude::*;
 
 use crate::model::GraspQuality;
 use crate::model::Gripper;
+use crate::model::{
+    resolve_min_width, GraspKind, KindFilter, NarrowGrasps, RankKey, Ranked, Ranking, SearchMethod,
+    TopK,
+};
 use crate::model::{scale_about_centre, trim_factor};
-use crate::model::{KindFilter, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
 use crate::spatial::quality::{
     axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, grasp_quality,
     mu_required, FacetType, SoftContact,
@@ -110,6 +113,10 @@ pub struct PlanOptions {
     /// |τₙ| ≤ γ·fₙ with γ = κ·μ·L (μ the face's friction, L the shell's maximum radius). Only the
     /// ε measure depends on it; force closure itself holds for any γ > 0 (Theorem 3).
     pub torsion: f64,
+    /// Regions whose smaller width does not exceed this (absolute) are not reported; they are
+    /// counted in [`SearchStats::narrow`]. `None`: [`MIN_WIDTH_REL`](crate::MIN_WIDTH_REL) × the mesh scale. A
+    /// negative or NaN value counts as 0.
+    pub min_width: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -122,6 +129,7 @@ impl Default for PlanOptions {
             gripper: Gripper::default(),
             reachable_only: false,
             torsion: DEFAULT_TORSION,
+            min_width: None,
         }
     }
 }
@@ -142,6 +150,11 @@ pub struct SearchStats {
     pub shrunk: u64,
     /// Grasps dropped because the independent check rejected them (a bug if ever non-zero).
     pub rejected_by_verification: usize,
+    /// The minimum region width the search applied (absolute).
+    pub min_width: f64,
+    /// Grasps found but not reported because they were not wider than `min_width` (per piece
+    /// pair and kind).
+    pub narrow: NarrowGrasps,
     pub elapsed: Duration,
 }
 
@@ -265,7 +278,7 @@ fn evaluate(
     let options = ctx.options;
     let (a, b) = (a.min(b), a.max(b));
     let (pa, pb) = (&faces.pieces[a], &faces.pieces[b]);
-    let min_width = MIN_WIDTH_REL * faces.scale;
+    let min_width = resolve_min_width(options.min_width, faces.scale);
     let tol = DISTANCE_REL * faces.scale;
     let mut counters = PairCounters::default();
     let found = solve_piece_pair(
@@ -281,6 +294,14 @@ fn evaluate(
     tally.evaluated += 1;
     tally.segment_pairs += u64::from(counters.segment_pairs);
     tally.shrunk += u64::from(counters.shrunk);
+    for (kind, width) in [GraspKind::Squeeze, GraspKind::Expand]
+        .into_iter()
+        .zip(counters.narrow)
+    {
+        if width > 0.0 && options.kinds.admits(kind) {
+            top.note_narrow(width);
+        }
+    }
     let gripper = &options.gripper;
     for mut grasp in found.into_iter().flatten() {
         if !options.kinds.admits(grasp.kind) {
@@ -294,6 +315,9 @@ fn evaluate(
             if lambda < 1.0 {
                 grasp.regions = grasp.regions.map(|r| scale_about_centre(r, lambda));
                 if grasp.min_width() <= min_width {
+                    if grasp.min_width() > 0.0 {
+                        top.note_narrow(grasp.min_width());
+                    }
                     continue;
                 }
             }
@@ -376,6 +400,7 @@ pub fn plan(faces: &FaceSet, options: &PlanOptions) -> Plan {
         SearchMethod::Pruned => pruned(&ctx),
     };
     let mut rejected = 0;
+    let narrow = top.narrow();
     let grasps = top
         .into_sorted()
         .iter()
@@ -397,6 +422,8 @@ pub fn plan(faces: &FaceSet, options: &PlanOptions) -> Plan {
             segment_pairs: tally.segment_pairs,
             shrunk: tally.shrunk,
             rejected_by_verification: rejected,
+            min_width: resolve_min_width(options.min_width, faces.scale),
+            narrow,
             elapsed: start.elapsed(),
         },
     }
