@@ -158,7 +158,7 @@ fn noisy_cubes_and_l_plates_plan_and_verify() {
         ("cube", cuboid(DVec3::ONE)),
         ("L-plate", extrude(&l_outline(), 0.5)),
     ];
-    let mut rng = Rng(0x5eed_0f_c0be);
+    let mut rng = Rng(0x005e_ed0f_c0be);
     for seed in 0..300 {
         for (name, raw) in &shapes {
             let mu = [0.5, 1.0, 2.0, 5.0][seed % 4];

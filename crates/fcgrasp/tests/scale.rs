@@ -32,7 +32,8 @@ fn rectangle(s: f64) -> Result<Polygon, PolygonError> {
 /// What a planar grasp is, with lengths divided by `s`.
 type PlanarKey = (GraspKind, [usize; 2], [[DVec2; 2]; 2], [f64; 2], [f64; 4]);
 
-fn planar_keys(poly: &Polygon, s: f64) -> Vec<PlanarKey> {
+/// The top 50 of `poly`, nothing rejected.
+fn plan_polygon_50(poly: &Polygon) -> planar::Plan {
     let result = planar::plan(
         poly,
         &planar::PlanOptions {
@@ -40,8 +41,12 @@ fn planar_keys(poly: &Polygon, s: f64) -> Vec<PlanarKey> {
             ..planar::PlanOptions::default()
         },
     );
-    assert_eq!(result.stats.rejected_by_verification, 0, "s = {s:e}");
+    assert_eq!(result.stats.rejected_by_verification, 0);
     result
+}
+
+fn planar_keys(poly: &Polygon, s: f64) -> Vec<PlanarKey> {
+    plan_polygon_50(poly)
         .grasps
         .iter()
         .map(|g| {
@@ -140,7 +145,8 @@ fn cube(s: f64) -> Result<TriangleMesh, MeshError> {
 /// What a spatial grasp is, with lengths divided by `s`.
 type SpatialKey = (GraspKind, [usize; 2], [[DVec3; 2]; 2], [f64; 2], [f64; 4]);
 
-fn spatial_keys(mesh: &TriangleMesh, mu: f64, s: f64) -> Vec<SpatialKey> {
+/// The faces of `mesh` at friction `mu` and their top 50, nothing rejected.
+fn plan_mesh_50(mesh: &TriangleMesh, mu: f64) -> (FaceSet, spatial::Plan) {
     let faces = FaceSet::build(
         mesh,
         &FaceOptions {
@@ -156,7 +162,13 @@ fn spatial_keys(mesh: &TriangleMesh, mu: f64, s: f64) -> Vec<SpatialKey> {
             ..spatial::PlanOptions::default()
         },
     );
-    assert_eq!(result.stats.rejected_by_verification, 0, "s = {s:e}");
+    assert_eq!(result.stats.rejected_by_verification, 0, "μ = {mu}");
+    (faces, result)
+}
+
+fn spatial_keys(mesh: &TriangleMesh, mu: f64, s: f64) -> Vec<SpatialKey> {
+    let (faces, result) = plan_mesh_50(mesh, mu);
+    assert!(!result.grasps.is_empty(), "s = {s:e}");
     result
         .grasps
         .iter()
@@ -225,14 +237,7 @@ fn high_friction_up_to_the_limit_follows_the_closed_forms() {
     // The cube: opposite faces min(μ, √2) = √2; adjacent faces are a 90° wedge like the corner.
     for mu in [10.0, 1e3, 1e5, MAX_FRICTION] {
         let poly = rectangle_with(1.0, mu).unwrap();
-        let result = planar::plan(
-            &poly,
-            &planar::PlanOptions {
-                top_k: 50,
-                ..planar::PlanOptions::default()
-            },
-        );
-        assert_eq!(result.stats.rejected_by_verification, 0, "μ = {mu}");
+        let result = plan_polygon_50(&poly);
         let widths: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
         let corner = 2.0 - 2.0 / mu;
         let expected = [4.0, 2.0, corner, corner, corner, corner];
@@ -244,22 +249,7 @@ fn high_friction_up_to_the_limit_follows_the_closed_forms() {
             planar::verify_grasp(&poly, g).unwrap();
         }
 
-        let faces = FaceSet::build(
-            &cube(1.0).unwrap(),
-            &FaceOptions {
-                friction: MeshFriction::Uniform(mu),
-                ..FaceOptions::default()
-            },
-        )
-        .unwrap();
-        let result = spatial::plan(
-            &faces,
-            &spatial::PlanOptions {
-                top_k: 50,
-                ..spatial::PlanOptions::default()
-            },
-        );
-        assert_eq!(result.stats.rejected_by_verification, 0, "μ = {mu}");
+        let (faces, result) = plan_mesh_50(&cube(1.0).unwrap(), mu);
         assert_eq!(result.grasps.len(), 15, "μ = {mu}");
         for (k, g) in result.grasps.iter().enumerate() {
             spatial::verify_grasp(&faces, g).unwrap();
