@@ -59,6 +59,10 @@ pub struct SearchArgs {
     /// meshes) can reach without hitting the object.
     #[arg(long)]
     pub reachable_only: bool,
+    /// Smallest region width reported, absolute (in the file's units): grasps whose narrower
+    /// region is not wider are discarded and counted [default: 1e-10 × the object's size].
+    #[arg(long, value_name = "W", value_parser = parse_min_width, allow_negative_numbers = true)]
+    pub min_width: Option<f64>,
 }
 
 /// Gripper limits; unset means unconstrained. Checked by `fcgrasp::Gripper::try_new`.
@@ -98,6 +102,7 @@ impl SearchArgs {
             reachable_only: self.reachable_only,
             torsion,
             threads: self.threads.and_then(|n| NonZeroUsize::new(n as usize)),
+            min_width: self.min_width,
         }
     }
 }
@@ -108,7 +113,7 @@ pub struct PlanArgs {
     /// or binary, .off, .ply).
     pub file: PathBuf,
     /// Friction coefficient μ of every edge (of a mesh: every face), used where the file gives
-    /// none [default: 0.5].
+    /// none, 0 ≤ μ ≤ 1e6 [default: 0.5].
     #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
     pub friction: Option<f64>,
     /// Also draw the object and the grasps to this SVG file.
@@ -244,14 +249,27 @@ fn parse_number(s: &str) -> Result<f64, String> {
         .map_err(|_| format!("{s:?} is not a number"))
 }
 
+fn parse_min_width(s: &str) -> Result<f64, String> {
+    let w = parse_number(s)?;
+    if w.is_finite() && w >= 0.0 {
+        Ok(w)
+    } else {
+        Err(format!("--min-width {s} must be finite and non-negative"))
+    }
+}
+
 fn parse_mu(s: &str) -> Result<f64, String> {
     let mu = parse_number(s)?;
-    if mu.is_finite() && mu >= 0.0 {
-        Ok(mu)
-    } else {
+    if !(mu.is_finite() && mu >= 0.0) {
         Err(format!(
             "friction coefficient {s} must be finite and non-negative"
         ))
+    } else if mu > fcgrasp::MAX_FRICTION {
+        Err(format!(
+            "friction coefficient {s} is out of the supported range (μ ≤ 1e6)"
+        ))
+    } else {
+        Ok(mu)
     }
 }
 
@@ -276,6 +294,11 @@ mod tests {
         assert!(parse_mu("inf").is_err());
         assert!(parse_mu("NaN").is_err());
         assert!(parse_mu("abc").is_err());
+        assert_eq!(parse_mu("1e6"), Ok(1e6));
+        assert_eq!(
+            parse_mu("1e16"),
+            Err("friction coefficient 1e16 is out of the supported range (μ ≤ 1e6)".into())
+        );
     }
 
     /// `fcgrasp plan FILE EXTRA…`, parsed.

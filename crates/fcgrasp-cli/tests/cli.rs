@@ -197,6 +197,16 @@ fn every_polygon_error_variant() {
             "friction coefficient inf must be finite and non-negative",
         ),
         (
+            "friction_out_of_range",
+            format!("{{\"outer\": {square}, \"friction\": {{\"outer\": [0.5, 0.5, 1e7, 0.5]}}}}"),
+            "ring 0, edge 2: friction coefficient 1e7 is out of the supported range (μ ≤ 1e6)",
+        ),
+        (
+            "uniform_friction_out_of_range",
+            format!("{{\"outer\": {square}, \"friction\": 1e16}}"),
+            "friction coefficient 1e16 is out of the supported range (μ ≤ 1e6)",
+        ),
+        (
             "coordinate_out_of_range",
             "{\"outer\": [[0,0],[1e121,0],[0,1]]}".to_string(),
             "ring 0, vertex 1: coordinate 1e121 is out of the supported range (|x| ≤ 1e120)",
@@ -244,9 +254,10 @@ fn every_polygon_error_variant() {
 #[test]
 fn usage_errors_exit_2() {
     let square = data("square.json");
-    let cases: [&[&str]; 9] = [
+    let cases: [&[&str]; 10] = [
         &["plan"],
         &["plan", &square, "--friction", "-1"],
+        &["plan", &square, "--friction", "1e16"],
         &["plan", &square, "--friction", "lots"],
         &["plan", &square, "--kind", "pinch"],
         &["plan", &square, "--format", "xml"],
@@ -265,6 +276,13 @@ fn usage_errors_exit_2() {
     let out = run(&["plan", &square, "--friction", "-1"]);
     assert!(
         stderr(&out).contains("friction coefficient -1 must be finite and non-negative"),
+        "{}",
+        stderr(&out)
+    );
+    let out = run(&["plan", &square, "--friction", "1.4e154"]);
+    assert!(
+        stderr(&out)
+            .contains("friction coefficient 1.4e154 is out of the supported range (μ ≤ 1e6)"),
         "{}",
         stderr(&out)
     );
@@ -1831,4 +1849,51 @@ fn pictures_show_finger_disks_sweeps_and_obstacles() {
     let extent = xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
         - xs.iter().cloned().fold(f64::INFINITY, f64::min);
     assert!(extent > 150.0, "the object is {extent} px wide");
+}
+
+#[test]
+fn narrow_grasps_are_reported_as_discarded_and_min_width_brings_them_back() {
+    // Issue 10: the width-1 grasps of this trapezoid are below the default minimum width
+    // (1e-10 × its size); the report says so instead of "no grasp exists".
+    let dir = scratch("narrow_grasps");
+    let file = write(
+        &dir,
+        "trapezoid.json",
+        br#"{"outer":[[0,0],[1e10,0],[4,2],[0,2]]}"#,
+    );
+    let out = run(&["plan", &file]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = stdout(&out);
+    assert!(!text.contains(NO_GRASP), "{text}");
+    assert!(
+        text.starts_with(&format!(
+            "{file}: no force-closure grasp reported: 2 force-closure grasps with a region not wider than the minimum width 1 were discarded, the widest 1 wide (--min-width sets the limit)\n"
+        )),
+        "{text}"
+    );
+    // JSON: the same sentence on standard error.
+    let out = run(&["plan", &file, "--format", "json"]);
+    assert_eq!(json(&out)["grasps"].as_array().unwrap().len(), 0);
+    assert!(
+        stderr(&out).contains("2 force-closure grasps with a region not wider than the minimum width 1 were discarded"),
+        "{}",
+        stderr(&out)
+    );
+    // An absolute minimum width reports them.
+    let doc = plan_json(&file, &["--min-width", "0.5"]);
+    let grasps = doc["grasps"].as_array().unwrap();
+    assert_eq!(grasps.len(), 2);
+    assert_eq!(grasps[0]["min_width"], 1.0);
+    // Bad values are usage errors.
+    for bad in ["-1", "inf", "NaN"] {
+        let out = run(&["plan", &file, "--min-width", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(
+            stderr(&out).contains(&format!(
+                "--min-width {bad} must be finite and non-negative"
+            )),
+            "{}",
+            stderr(&out)
+        );
+    }
 }

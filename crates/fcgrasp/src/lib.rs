@@ -45,7 +45,7 @@ mod test_rng;
 pub use geom::Orientation;
 pub use glam::{DVec2, DVec3};
 pub use model::{
-    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, OptionError, Plan,
-    PlanOptions, Point, Ranking, Reach, Region, SearchMethod, Sweep, Torsion, Widths,
-    MIN_WIDTH_REL,
+    Grasp, GraspKind, GraspQuality, Gripper, GripperError, KindFilter, NarrowGrasps, OptionError,
+    Plan, PlanOptions, Point, Ranking, Reach, Region, SearchMethod, Sweep, Torsion, Widths,
+    MAX_FRICTION, MIN_WIDTH_REL,
 };

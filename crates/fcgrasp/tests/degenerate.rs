@@ -13,7 +13,7 @@ use fcgrasp::Widths;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 
-use support::closure::{check_grasp, check_regions};
+use support::closure::{check_grasp, check_regions, check_regions_with};
 use support::lp::{reference_pair, reference_segments};
 
 const fn v(x: f64, y: f64) -> DVec2 {
@@ -250,6 +250,45 @@ fn near_parallel_edges_are_continuous_with_parallel_ones() {
 }
 
 #[test]
+fn near_antiparallel_crossing_edges_split_once() {
+    // From the noisy cube of issue 10 (a face-pair plane of `spatial::search`): two nearly
+    // anti-parallel, overlapping segments cross at α ≈ d₁ − 1.6·10⁻⁸. The split point rounds onto
+    // the half edges so that, recomputed from them, the crossing lay strictly inside both halves
+    // again (1.25·10⁻⁹·d from their ends, above `SNAP_REL`), and the split recursed ~18,700 deep
+    // until the stack overflowed. Now the halves are solved with O at their ends.
+    let e1 = edge(v(-0.0, 0.0), v(0.3333333449609035, 0.0), 5.0);
+    let e2 = edge(
+        v(0.3333333449609035, 7.850462676051819e-17),
+        v(2.7462982734594317e-18, -1.6161837788824023e-9),
+        5.0,
+    );
+    for (a, b) in [(&e1, &e2), (&e2, &e1)] {
+        for mu in [0.1, 1.0, 5.0] {
+            let (a, b) = (Edge { friction: mu, ..*a }, Edge { friction: mu, ..*b });
+            let sol = solve_edge_pair(&a, &b, 1e-12).expect("expand grasp");
+            // At x = 0 the segments are 1.616·10⁻⁹ apart, and e₁ lies inside the hole side of
+            // e₂ there: an expand of width μ times that gap, at the end where the gap is widest.
+            assert_eq!(sol.kind, GraspKind::Expand);
+            let gap = 1.6161837788824023e-9;
+            assert!(
+                close(sol.min_width(), mu * gap, 1e-6 * mu * gap),
+                "μ = {mu}: {sol:?}"
+            );
+            let [(a0, a1), (b0, b1)] = sol.intervals;
+            check_regions(
+                sol.kind,
+                &a,
+                (a.at(a0), a.at(a1)),
+                &b,
+                (b.at(b0), b.at(b1)),
+                1e-12,
+            )
+            .unwrap_or_else(|e| panic!("μ = {mu}: {e}"));
+        }
+    }
+}
+
+#[test]
 fn adjacent_edges_pinch_a_wedge_iff_its_angle_is_below_twice_the_friction_angle() {
     // Isosceles triangle with apex angle θ at the origin; the two sides meet there.
     for theta_deg in [10.0f64, 30.0, 60.0, 89.0, 120.0] {
@@ -417,6 +456,49 @@ fn nearly_touching(gaps: &[f64]) {
             wall_grasp,
             &case,
         );
+    }
+}
+
+#[test]
+fn a_very_long_nearly_parallel_edge_gives_verified_grasps() {
+    // Issue 10: the trapezoid (0, 0), (x, 0), (4, 2), (0, 2). Its long edge is within 2/x rad of
+    // the bottom; at x = 10⁹ the grasp between them ends at (5, 2), computed from the far end
+    // (10⁹, 0), and the verifier's rounding slack, taken from the points alone, rejected it
+    // ("this is a bug"). Both grasps hold: bottom–top (width μ·2 = 1, parallel) and bottom–long
+    // edge (width → 1 as x grows).
+    for x in [1e6, 1e8, 1e9, 3e9] {
+        let trapezoid = polygon(
+            &[v(0.0, 0.0), v(x, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
+            &[],
+            0.5,
+        );
+        let n = trapezoid.edges().len();
+        let result = plan(
+            &trapezoid,
+            &PlanOptions {
+                top_k: n * n,
+                ..PlanOptions::default()
+            },
+        );
+        assert_eq!(result.stats.rejected_by_verification, 0, "x = {x:e}");
+        let widths: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
+        assert_eq!(widths.len(), 2, "x = {x:e}: {widths:?}");
+        assert!(close(widths[0], 1.0, 1e-12), "x = {x:e}: {widths:?}");
+        assert!(close(widths[1], 1.0, 1e-5), "x = {x:e}: {widths:?}");
+        for g in &result.grasps {
+            let c = &g.contacts;
+            let (ei, ej) = (&trapezoid.edges()[c[0].edge], &trapezoid.edges()[c[1].edge]);
+            check_regions_with(
+                g.kind,
+                ei,
+                (c[0].start, c[0].end),
+                ej,
+                (c[1].start, c[1].end),
+                1e-9 * trapezoid.scale(),
+                8.0 * f64::EPSILON * x,
+            )
+            .unwrap_or_else(|e| panic!("x = {x:e}: {g:?}: {e}"));
+        }
     }
 }
 
@@ -613,4 +695,57 @@ fn far_from_origin(offsets: &[f64]) {
             }
         }
     }
+}
+
+#[test]
+fn grasps_narrower_than_the_minimum_width_are_counted_not_hidden() {
+    // Issue 10: at x = 10¹⁰ the relative minimum width (10⁻¹⁰ × scale ≈ 1) discards both
+    // width-1 grasps; the plan says so, and an absolute minimum width brings them back.
+    let trapezoid = polygon(
+        &[v(0.0, 0.0), v(1e10, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
+        &[],
+        0.5,
+    );
+    for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+        let options = PlanOptions {
+            method,
+            ..PlanOptions::default()
+        };
+        let hidden = plan(&trapezoid, &options);
+        assert!(hidden.grasps.is_empty());
+        assert!(close(
+            hidden.stats.min_width,
+            MIN_WIDTH_REL * trapezoid.scale(),
+            0.0
+        ));
+        assert_eq!(hidden.stats.narrow.count, 2, "{:?}", hidden.stats);
+        assert!(
+            close(hidden.stats.narrow.widest, 1.0, 1e-5),
+            "{:?}",
+            hidden.stats
+        );
+        let shown = plan(
+            &trapezoid,
+            &PlanOptions {
+                min_width: Some(0.5),
+                ..options
+            },
+        );
+        assert_eq!(shown.stats.rejected_by_verification, 0);
+        assert_eq!(shown.grasps.len(), 2);
+        assert_eq!(shown.stats.narrow.count, 0);
+        let parallel = &shown.grasps[0];
+        assert_eq!(
+            (parallel.contacts[0].edge, parallel.contacts[1].edge),
+            (0, 2)
+        );
+        assert!(close(parallel.min_width(), 1.0, 1e-12), "{parallel:?}");
+    }
+    // Regions of zero width (a wedge too wide to pinch, touching at its vertex) are not counted.
+    let square = polygon(
+        &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)],
+        &[],
+        0.5,
+    );
+    assert_eq!(plan(&square, &PlanOptions::default()).stats.narrow.count, 0);
 }

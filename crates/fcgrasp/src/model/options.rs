@@ -10,6 +10,17 @@ use crate::model::{Gripper, KindFilter, Ranking};
 /// exists only in exact arithmetic (e.g. at a single vertex).
 pub const MIN_WIDTH_REL: f64 = 1e-10;
 
+/// The minimum region width of a search: `min_width` when it is given, finite and ≥ 0 (a
+/// negative or NaN value counts as 0 and ∞ as ∞, it is never an error), else
+/// [`MIN_WIDTH_REL`] × `scale`.
+pub(crate) fn resolve_min_width(min_width: Option<f64>, scale: f64) -> f64 {
+    match min_width {
+        Some(w) if w >= 0.0 => w,
+        Some(_) => 0.0,
+        None => MIN_WIDTH_REL * scale,
+    }
+}
+
 /// How edge pairs are enumerated. Both return the same ranked grasps.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -104,6 +115,10 @@ pub struct PlanOptions {
     /// core). Results never depend on it. If the operating system refuses a pool of that size,
     /// the search runs in the current pool and [`PlanOptions::threads`] is only a request.
     pub threads: Option<NonZeroUsize>,
+    /// Regions whose smaller width does not exceed this (absolute) are not reported; they are
+    /// counted in the search's stats (`narrow`). `None`: [`MIN_WIDTH_REL`] × the object's
+    /// scale. A negative or NaN value counts as 0.
+    pub min_width: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -117,6 +132,7 @@ impl Default for PlanOptions {
             reachable_only: false,
             torsion: Torsion::DEFAULT,
             threads: None,
+            min_width: None,
         }
     }
 }

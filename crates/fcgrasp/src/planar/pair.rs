@@ -93,6 +93,37 @@ impl Widths for PairSolution {
     }
 }
 
+/// What one edge-pair solve found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PairOutcome {
+    /// The optimal regions, the smaller wider than the minimum width.
+    Grasp(PairSolution),
+    /// Optimal regions exist, but the smaller is only `width` wide, 0 < `width` ≤ the minimum
+    /// width.
+    Narrow { kind: GraspKind, width: f64 },
+    /// No force-closure grasp with regions of positive width.
+    None,
+}
+
+impl PairOutcome {
+    /// The solution, if it is wide enough.
+    pub fn grasp(self) -> Option<PairSolution> {
+        match self {
+            PairOutcome::Grasp(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The smaller region width of a grasp or a narrow one (0 for none).
+    fn width(&self) -> f64 {
+        match self {
+            PairOutcome::Grasp(s) => s.min_width(),
+            PairOutcome::Narrow { width, .. } => *width,
+            PairOutcome::None => 0.0,
+        }
+    }
+}
+
 /// Standard configuration of an edge pair (Definition 2).
 #[derive(Clone, Copy, Debug)]
 struct Standard {
@@ -116,24 +147,48 @@ struct Standard {
 /// The optimal independent regions of contact of edges `e1` and `e2`, or `None` if no
 /// force-closure grasp with both widths above `min_width` exists on them.
 ///
-/// The two edges may come from any rings; they must not cross (if they do, both are split at the
-/// crossing and the best of the four half-edge pairs is returned, docs/DERIVATION.md §3.3).
+/// The two edges may come from any rings; they need not be disjoint: if their lines meet strictly
+/// inside both, both are split at the crossing and the best of the four half-edge pairs is
+/// returned (docs/DERIVATION.md §2.5).
+///
+/// Termination: there is no recursion and no loop with a data-dependent bound. A pair is either
+/// solved in closed form, or it crosses and each of its at most four half-edge pairs is solved in
+/// closed form with the crossing placed at the halves' shared ends by construction (never
+/// recomputed from the rounded half edges, which could put it strictly inside both halves again
+/// and split without end).
 pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolution> {
+    solve_edge_pair_outcome(e1, e2, min_width).grasp()
+}
+
+/// As [`solve_edge_pair`], but telling a grasp too narrow for `min_width` from none at all.
+pub fn solve_edge_pair_outcome(e1: &Edge, e2: &Edge, min_width: f64) -> PairOutcome {
     if !criterion_1(e1, e2) {
-        return None;
+        return PairOutcome::None;
     }
-    let std = match standard_configuration(e1, e2) {
-        Configuration::Standard(s) => s,
-        Configuration::NoGrasp => return None,
-        Configuration::Crossing { alpha, beta } => {
-            return solve_crossing(e1, e2, alpha, beta, min_width)
-        }
-    };
+    match standard_configuration(e1, e2) {
+        Configuration::Standard(std) => solve_standard(&std, e1, e2, min_width),
+        Configuration::NoGrasp => PairOutcome::None,
+        Configuration::Crossing { alpha, beta } => solve_crossing(e1, e2, alpha, beta, min_width),
+    }
+}
+
+/// The closed form (Sections V-A to V-D) on a pair already in standard configuration.
+fn solve_standard(std: &Standard, e1: &Edge, e2: &Edge, min_width: f64) -> PairOutcome {
     let (e_p, e_q) = if std.p_is_first { (e1, e2) } else { (e2, e1) };
-    let (s_p, s_q) = optimal_regions(&std, e_p, e_q)?;
+    let Some((s_p, s_q)) = optimal_regions(std, e_p, e_q) else {
+        return PairOutcome::None;
+    };
     let (mut s_p, mut s_q) = (clamp(s_p, std.d_p), clamp(s_q, std.d_q));
-    if (s_p.1 - s_p.0).min(s_q.1 - s_q.0) <= min_width {
-        return None;
+    let width = (s_p.1 - s_p.0).min(s_q.1 - s_q.0);
+    if width <= min_width {
+        return if width > 0.0 {
+            PairOutcome::Narrow {
+                kind: std.kind,
+                width,
+            }
+        } else {
+            PairOutcome::None
+        };
     }
     let mut unique = true;
     if std.parallel {
@@ -163,7 +218,7 @@ pub fn solve_edge_pair(e1: &Edge, e2: &Edge, min_width: f64) -> Option<PairSolut
     } else {
         [on_q, on_p]
     };
-    Some(PairSolution {
+    PairOutcome::Grasp(PairSolution {
         kind: std.kind,
         intervals,
         unique,
@@ -202,6 +257,12 @@ fn standard_configuration(e1: &Edge, e2: &Edge) -> Configuration {
     let w = e2.tail - e1.tail;
     let alpha = snap(w.perp_dot(e2.dir) / cross, e1.length);
     let beta = snap(w.perp_dot(e1.dir) / cross, e2.length);
+    configuration_at(e1, e2, cross, alpha, beta)
+}
+
+/// The configuration of two non-parallel edges (`cross` = **u**₁ × **u**₂) whose lines meet at
+/// parameter `alpha` on `e1` and `beta` on `e2`.
+fn configuration_at(e1: &Edge, e2: &Edge, cross: f64, alpha: f64, beta: f64) -> Configuration {
     if (alpha <= 0.0 && beta <= 0.0) || (alpha >= e1.length && beta >= e2.length) {
         return Configuration::NoGrasp; // Criterion 2
     }
@@ -375,48 +436,56 @@ fn clamp((a, b): Interval, d: f64) -> Interval {
 }
 
 /// Edges whose lines cross inside both (impossible in a simple polygon): split both at O and keep
-/// the best result (docs/DERIVATION.md §3.3).
-fn solve_crossing(
-    e1: &Edge,
-    e2: &Edge,
-    alpha: f64,
-    beta: f64,
-    min_width: f64,
-) -> Option<PairSolution> {
-    let o1 = e1.at(alpha);
-    let o2 = e2.at(beta);
-    let halves = |e: &Edge, o: DVec2, split: f64| -> [(Option<Edge>, f64); 2] {
-        let mut a = Edge::try_from_points(e.tail, o, e.friction);
-        let mut b = Edge::try_from_points(o, e.head, e.friction);
-        for h in [&mut a, &mut b].into_iter().flatten() {
-            h.dir = e.dir; // keep the exact direction of the parent edge
-        }
-        [(a, 0.0), (b, split)]
+/// the best result (docs/DERIVATION.md §2.5).
+///
+/// Each half keeps its parent's exact direction, so the halves' lines are the parents' lines and
+/// meet at the split point, which is an end of both halves: the half-edge pairs are configured
+/// with O at those ends (`alpha`, `beta` ∈ {0, d}) and solved by the closed form directly. They
+/// never cross, so this makes at most four closed-form solves and no further split.
+fn solve_crossing(e1: &Edge, e2: &Edge, alpha: f64, beta: f64, min_width: f64) -> PairOutcome {
+    let cross = e1.dir.perp_dot(e2.dir);
+    // Each half with its offset along the parent and the parameter of O on it.
+    let halves = |e: &Edge, split: f64| -> [Option<(Edge, f64, f64)>; 2] {
+        let o = e.at(split);
+        let half = |tail: DVec2, head: DVec2| {
+            Edge::try_from_points(tail, head, e.friction).map(|h| Edge { dir: e.dir, ..h })
+        };
+        [
+            half(e.tail, o).map(|h| (h, 0.0, h.length)),
+            half(o, e.head).map(|h| (h, split, 0.0)),
+        ]
     };
     let mut best: Option<PairSolution> = None;
-    for (h1, off1) in halves(e1, o1, alpha) {
-        for (h2, off2) in halves(e2, o2, beta) {
-            let (Some(h1), Some(h2)) = (h1, h2) else {
+    // The widest narrow result, reported when no half-edge pair gives a grasp.
+    let mut narrow = PairOutcome::None;
+    for (h1, off1, o_on_1) in halves(e1, alpha).into_iter().flatten() {
+        for (h2, off2, o_on_2) in halves(e2, beta).into_iter().flatten() {
+            let Configuration::Standard(std) = configuration_at(&h1, &h2, cross, o_on_1, o_on_2)
+            else {
                 continue;
             };
-            if let Some(sol) = solve_edge_pair(&h1, &h2, min_width) {
-                let shifted = PairSolution {
-                    intervals: [
-                        (sol.intervals[0].0 + off1, sol.intervals[0].1 + off1),
-                        (sol.intervals[1].0 + off2, sol.intervals[1].1 + off2),
-                    ],
-                    ..sol
-                };
-                let better = best.is_none_or(|b| {
-                    (shifted.min_width(), shifted.max_width()) > (b.min_width(), b.max_width())
-                });
-                if better {
-                    best = Some(shifted);
+            match solve_standard(&std, &h1, &h2, min_width) {
+                PairOutcome::Grasp(sol) => {
+                    let shifted = PairSolution {
+                        intervals: [
+                            (sol.intervals[0].0 + off1, sol.intervals[0].1 + off1),
+                            (sol.intervals[1].0 + off2, sol.intervals[1].1 + off2),
+                        ],
+                        ..sol
+                    };
+                    let better = best.is_none_or(|b| {
+                        (shifted.min_width(), shifted.max_width()) > (b.min_width(), b.max_width())
+                    });
+                    if better {
+                        best = Some(shifted);
+                    }
                 }
+                n @ PairOutcome::Narrow { .. } if n.width() > narrow.width() => narrow = n,
+                _ => {}
             }
         }
     }
-    best
+    best.map_or(narrow, PairOutcome::Grasp)
 }
 
 #[cfg(test)]

@@ -58,8 +58,11 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::model::GraspQuality;
+use crate::model::{
+    resolve_min_width, GraspKind, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
+    SearchMethod, TopK,
+};
 use crate::model::{scale_about_centre, trim_factor};
-use crate::model::{PlanOptions, RankKey, Ranked, Ranking, SearchMethod, TopK, MIN_WIDTH_REL};
 use crate::spatial::quality::{
     axis_offset, epsilon_hint_bound, epsilon_soft_with_type, epsilon_upper_bound, grasp_quality,
     mu_required, FacetType, SoftContact,
@@ -91,6 +94,11 @@ pub struct SearchStats {
     pub shrunk: u64,
     /// Grasps dropped because the independent check rejected them (a bug if ever non-zero).
     pub rejected_by_verification: usize,
+    /// The minimum region width the search applied (absolute).
+    pub min_width: f64,
+    /// Grasps found but not reported because they were not wider than `min_width` (per piece
+    /// pair and kind).
+    pub narrow: NarrowGrasps,
     pub elapsed: Duration,
 }
 
@@ -209,7 +217,7 @@ fn evaluate(
     let options = ctx.options;
     let (a, b) = (a.min(b), a.max(b));
     let (pa, pb) = (&faces.pieces[a], &faces.pieces[b]);
-    let min_width = MIN_WIDTH_REL * faces.scale;
+    let min_width = resolve_min_width(options.min_width, faces.scale);
     let tol = DISTANCE_REL * faces.scale;
     let mut counters = PairCounters::default();
     let found = solve_piece_pair(
@@ -225,6 +233,14 @@ fn evaluate(
     tally.evaluated += 1;
     tally.segment_pairs += u64::from(counters.segment_pairs);
     tally.shrunk += u64::from(counters.shrunk);
+    for (kind, width) in [GraspKind::Squeeze, GraspKind::Expand]
+        .into_iter()
+        .zip(counters.narrow)
+    {
+        if width > 0.0 && options.kinds.admits(kind) {
+            top.note_narrow(width);
+        }
+    }
     let gripper = &options.gripper;
     for mut grasp in found.into_iter().flatten() {
         if !options.kinds.admits(grasp.kind) {
@@ -239,6 +255,9 @@ fn evaluate(
             if lambda < 1.0 {
                 grasp.regions = grasp.regions.map(|r| scale_about_centre(r, lambda));
                 if grasp.min_width() <= min_width {
+                    if grasp.min_width() > 0.0 {
+                        top.note_narrow(grasp.min_width());
+                    }
                     continue;
                 }
             }
@@ -326,6 +345,7 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
         SearchMethod::Pruned => pruned(&ctx),
     };
     let mut rejected = 0;
+    let narrow = top.narrow();
     let grasps = top
         .into_sorted()
         .iter()
@@ -347,6 +367,8 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
             segment_pairs: tally.segment_pairs,
             shrunk: tally.shrunk,
             rejected_by_verification: rejected,
+            min_width: resolve_min_width(options.min_width, faces.scale),
+            narrow,
             elapsed: start.elapsed(),
         },
     }
