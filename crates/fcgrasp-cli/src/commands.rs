@@ -247,26 +247,33 @@ fn report_mesh(
     format: FormatArg,
 ) -> Result<(), CliError> {
     let triangles = mesh.triangles().len();
-    let text = match format {
-        FormatArg::Text => mesh_plan_text(title, result, mesh.scale(), triangles, options),
-        FormatArg::Json => {
-            note_narrow(
-                title,
-                &result.stats.narrow,
-                result.stats.min_width,
-                result.grasps.len(),
-                options.top_k,
-            );
+    let s = &result.stats;
+    write_report(
+        format,
+        || mesh_plan_text(title, result, mesh.scale(), triangles, options),
+        || {
+            note_narrow(title, s.narrow, s.min_width, result.grasps.len(), options);
             json_text(&mesh_plan_json(result, triangles, mesh.notes()))
-        }
-    };
-    stdout_text(&text)
+        },
+    )
+}
+
+/// Writes a report to standard output: the `text` table or the `json` document.
+fn write_report(
+    format: FormatArg,
+    text: impl FnOnce() -> String,
+    json: impl FnOnce() -> String,
+) -> Result<(), CliError> {
+    stdout_text(&match format {
+        FormatArg::Text => text(),
+        FormatArg::Json => json(),
+    })
 }
 
 /// With JSON on standard output (whose document has no place for it), says on standard error
 /// that grasps narrower than the minimum width were discarded, when the plan is not full.
-fn note_narrow(title: &str, narrow: &NarrowGrasps, min_width: f64, found: usize, top_k: usize) {
-    if let Some(sentence) = narrow_sentence(*narrow, min_width, found, top_k) {
+fn note_narrow(title: &str, narrow: NarrowGrasps, min_width: f64, found: usize, o: &PlanOptions) {
+    if let Some(sentence) = narrow_sentence(narrow, min_width, found, o.top_k) {
         stderr_line(&format!("fcgrasp: note: {title}: {sentence}"));
     }
 }
@@ -312,20 +319,15 @@ fn report(
     options: &PlanOptions,
     format: FormatArg,
 ) -> Result<(), CliError> {
-    let text = match format {
-        FormatArg::Text => plan_text(title, result, polygon.scale(), options),
-        FormatArg::Json => {
-            note_narrow(
-                title,
-                &result.stats.narrow,
-                result.stats.min_width,
-                result.grasps.len(),
-                options.top_k,
-            );
+    let s = &result.stats;
+    write_report(
+        format,
+        || plan_text(title, result, polygon.scale(), options),
+        || {
+            note_narrow(title, s.narrow, s.min_width, result.grasps.len(), options);
             json_text(&plan_json(result, polygon.notes()))
-        }
-    };
-    stdout_text(&text)
+        },
+    )
 }
 
 fn write_file(path: &PathBuf, contents: &str) -> Result<(), CliError> {

@@ -1,5 +1,7 @@
 //! Grasp kinds: how the two fingers load the object.
 
+use crate::model::Point;
+
 /// How the two fingers load the object (paper, Criterion 2 and Fig. 10).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -12,6 +14,17 @@ pub enum GraspKind {
 }
 
 impl GraspKind {
+    /// The direction in which the finger at **p** pushes, its partner at **q**: **q** − **p**
+    /// for a squeeze (towards the partner), **p** − **q** for an expand (away from it). The
+    /// partner pushes the opposite way; the pair is force-closure iff the segment between them
+    /// lies in both friction cones so oriented.
+    pub fn push_direction<P: Point>(self, p: P, q: P) -> P {
+        match self {
+            GraspKind::Squeeze => q - p,
+            GraspKind::Expand => p - q,
+        }
+    }
+
     /// `"squeeze"` or `"expand"`.
     pub fn as_str(self) -> &'static str {
         match self {

@@ -38,10 +38,7 @@ pub fn grasp_quality(
 /// Smallest μ (common to both contacts) making the pair force-closure, or `None` if the segment
 /// does not point into the material at both contacts (no friction suffices).
 pub fn mu_required(kind: GraspKind, p: DVec2, ep: &Edge, q: DVec2, eq: &Edge) -> Option<f64> {
-    let w = match kind {
-        GraspKind::Squeeze => q - p,
-        GraspKind::Expand => p - q,
-    };
+    let w = kind.push_direction(p, q);
     Some(ep.cone().mu_required(w)?.max(eq.cone().mu_required(-w)?))
 }
 

@@ -46,10 +46,7 @@ pub fn is_force_closure(
     q: DVec2,
     cone_q: &FrictionCone,
 ) -> bool {
-    let w = match kind {
-        GraspKind::Squeeze => q - p,
-        GraspKind::Expand => p - q,
-    };
+    let w = kind.push_direction(p, q);
     cone_p.contains_strictly(w) && cone_q.contains_strictly(-w)
 }
 
@@ -65,23 +62,18 @@ pub fn is_force_closure_closed(
     cone_q: &FrictionCone,
     rel_tol: f64,
 ) -> bool {
-    closed_with_rounding(kind, p, cone_p, q, cone_q, rel_tol, max_abs(&[p, q]))
+    let w = kind.push_direction(p, q);
+    closed_with_rounding(w, [cone_p, cone_q], rel_tol, max_abs(&[p, q]))
 }
 
-/// [`is_force_closure_closed`] with the rounding slack of coordinates up to magnitude `m`.
+/// Whether **w** lies in the first closed cone and −**w** in the second, with the rounding slack
+/// of coordinates up to magnitude `m` ([`is_force_closure_closed`]).
 fn closed_with_rounding(
-    kind: GraspKind,
-    p: DVec2,
-    cone_p: &FrictionCone,
-    q: DVec2,
-    cone_q: &FrictionCone,
+    w: DVec2,
+    [cone_p, cone_q]: [&FrictionCone; 2],
     rel_tol: f64,
     m: f64,
 ) -> bool {
-    let w = match kind {
-        GraspKind::Squeeze => q - p,
-        GraspKind::Expand => p - q,
-    };
     let abs = rounding_slack(m);
     let within = |cone: &FrictionCone, w: DVec2| {
         let slack = rel_tol * w.length() + (1.0 + cone.mu) * abs;
@@ -127,15 +119,8 @@ pub fn verify_grasp(polygon: &Polygon, grasp: &Grasp) -> Result<(), Verification
             let ok = if i == 1 || j == 1 {
                 is_force_closure(grasp.kind, p, &cones[0], q, &cones[1])
             } else {
-                closed_with_rounding(
-                    grasp.kind,
-                    p,
-                    &cones[0],
-                    q,
-                    &cones[1],
-                    BOUNDARY_REL_TOL,
-                    magnitude,
-                )
+                let w = grasp.kind.push_direction(p, q);
+                closed_with_rounding(w, [&cones[0], &cones[1]], BOUNDARY_REL_TOL, magnitude)
             };
             if !ok {
                 return Err(VerificationFailure::NotForceClosure { i, j });

@@ -303,14 +303,8 @@ pub fn solve_piece_pair(
                 let (a1, b1) = (fa.frame.to_space(part[i]), fa.frame.to_space(part[j]));
                 let (a2, b2) = (a1 + lambda(part[i]) * g, b1 + lambda(part[j]) * g);
                 counters.segment_pairs += 1;
-                let found = match segment_pair_outcome(
-                    [a1, b1],
-                    cone_a,
-                    [a2, b2],
-                    cone_b,
-                    min_width,
-                    tol,
-                ) {
+                let segments = [([a1, b1], cone_a), ([a2, b2], cone_b)];
+                let found = match segment_pair_outcome(segments, min_width, tol) {
                     Ok(found) => found,
                     Err(Some((kind, width))) => {
                         let slot = &mut narrow[usize::from(kind == GraspKind::Expand)];
@@ -669,16 +663,13 @@ pub fn solve_segment_pair(
     min_width: f64,
     tol: f64,
 ) -> Option<PieceGrasp> {
-    segment_pair_outcome(s1, c1, s2, c2, min_width, tol).ok()
+    segment_pair_outcome([(s1, c1), (s2, c2)], min_width, tol).ok()
 }
 
 /// As [`solve_segment_pair`]; `Err(Some((kind, width)))` when the regions exist but the smaller
 /// is only `width` (> 0, ≤ `min_width`) wide.
 fn segment_pair_outcome(
-    s1: [DVec3; 2],
-    c1: FrictionCone,
-    s2: [DVec3; 2],
-    c2: FrictionCone,
+    [(s1, c1), (s2, c2)]: [([DVec3; 2], FrictionCone); 2],
     min_width: f64,
     tol: f64,
 ) -> Result<PieceGrasp, Option<(GraspKind, f64)>> {

@@ -155,10 +155,7 @@ pub fn grasp_quality(
 /// normal **n**; `None` if a push direction does not point into the material (**v**·(−**n**) ≤ 0,
 /// also when **p** = **q**), where no friction suffices.
 pub fn mu_required(kind: GraspKind, p: DVec3, np: DVec3, q: DVec3, nq: DVec3) -> Option<f64> {
-    let w = match kind {
-        GraspKind::Squeeze => q - p,
-        GraspKind::Expand => p - q,
-    };
+    let w = kind.push_direction(p, q);
     let tan = |v: DVec3, outward: DVec3| {
         let along = -v.dot(outward);
         (along > 0.0).then(|| v.cross(outward).length() / along)

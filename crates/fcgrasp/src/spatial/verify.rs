@@ -64,10 +64,7 @@ pub fn is_force_closure(
     nq: DVec3,
     muq: f64,
 ) -> bool {
-    let w = match kind {
-        GraspKind::Squeeze => q - p,
-        GraspKind::Expand => p - q,
-    };
+    let w = kind.push_direction(p, q);
     in_cone(w, -np, mup, None) && in_cone(-w, -nq, muq, None)
 }
 
