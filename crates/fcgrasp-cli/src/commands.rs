@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use fcgrasp::planar::{plan, Plan, Polygon};
 use fcgrasp::spatial;
-use fcgrasp::spatial::{plan_mesh, scene, FaceOptions, MeshFriction, MeshOptions, TriangleMesh};
+use fcgrasp::spatial::{plan_mesh, scene, FaceOptions, MeshOptions, TriangleMesh};
 use fcgrasp::{NarrowGrasps, PlanOptions, Torsion};
 use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
 use fcgrasp_io::{
@@ -199,10 +199,7 @@ fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
         note(&args.file, &n.to_string());
     }
     let mu = args.friction.unwrap_or(DEFAULT_MU);
-    let face_options = FaceOptions {
-        friction: MeshFriction::Uniform(mu),
-        ..FaceOptions::default()
-    };
+    let face_options = FaceOptions::uniform(mu);
     let (faces, result) =
         plan_mesh(&mesh, &face_options, &options).map_err(|source| CliError::MeshFaces {
             path: args.file.clone(),

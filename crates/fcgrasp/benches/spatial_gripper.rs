@@ -12,22 +12,13 @@
 use std::time::Instant;
 
 use fcgrasp::spatial::shapes::scan_like_sphere;
-use fcgrasp::spatial::{
-    plan, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
-};
+use fcgrasp::spatial::{plan, FaceOptions, FaceSet, MeshOptions, PlanOptions, TriangleMesh};
 use fcgrasp::{Gripper, Ranking, SearchMethod};
 
 fn faces(rings: usize, segments: usize) -> FaceSet {
     let raw = scan_like_sphere(1.0, rings, segments, 0.002, 0.45, 42);
     let mesh = TriangleMesh::try_new(raw.0, raw.1, MeshOptions::default()).expect("closed mesh");
-    FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(0.5),
-            ..FaceOptions::default()
-        },
-    )
-    .expect("faces")
+    FaceSet::build(&mesh, &FaceOptions::uniform(0.5)).expect("faces")
 }
 
 fn main() {

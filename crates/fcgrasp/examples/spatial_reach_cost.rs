@@ -16,7 +16,7 @@ use std::time::Instant;
 use fcgrasp::spatial::shapes::scan_like_sphere;
 use fcgrasp::spatial::{check_reach, Obstacles};
 use fcgrasp::spatial::{
-    plan, ContactRegion, FaceOptions, FaceSet, MeshFriction, MeshOptions, PlanOptions, TriangleMesh,
+    plan, ContactRegion, FaceOptions, FaceSet, MeshOptions, PlanOptions, TriangleMesh,
 };
 use fcgrasp::{GraspKind, Gripper};
 use glam::DVec3;
@@ -41,14 +41,7 @@ fn run(noise: f64, jitter: f64) {
         "{n_tri} triangles; obstacle hierarchy built in {:.1} ms",
         t0.elapsed().as_secs_f64() * 1e3
     );
-    let faces = FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(0.5),
-            ..FaceOptions::default()
-        },
-    )
-    .expect("faces");
+    let faces = FaceSet::build(&mesh, &FaceOptions::uniform(0.5)).expect("faces");
     let grasps = plan(&faces, &PlanOptions::default()).grasps;
     let reps = 200;
     for (label, aperture) in [("default opening", None), ("opening 2.2", Some(2.2))] {

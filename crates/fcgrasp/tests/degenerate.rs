@@ -13,8 +13,9 @@ use fcgrasp::Widths;
 use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 
-use support::closure::{check_grasp, check_regions, check_regions_with};
+use support::closure::{check_grasp, check_intervals, check_regions_with};
 use support::lp::{reference_pair, reference_segments};
+use support::plans::every_grasp;
 
 const fn v(x: f64, y: f64) -> DVec2 {
     DVec2::new(x, y)
@@ -33,16 +34,8 @@ fn polygon(outer: &[DVec2], holes: &[Vec<DVec2>], mu: f64) -> Polygon {
 /// both agree, nothing was rejected and every grasp passes the independent check.
 fn plan_all(poly: &Polygon) -> Plan {
     let n = poly.edges().len();
-    let [result, pruned] = [SearchMethod::Exhaustive, SearchMethod::Pruned].map(|method| {
-        plan(
-            poly,
-            &PlanOptions {
-                top_k: n * n,
-                method,
-                ..PlanOptions::default()
-            },
-        )
-    });
+    let [result, pruned] = [SearchMethod::Exhaustive, SearchMethod::Pruned]
+        .map(|method| plan(poly, &every_grasp(n, method)));
     assert_eq!(result.grasps, pruned.grasps, "exhaustive and pruned differ");
     assert_eq!(result.stats.rejected_by_verification, 0);
     assert_eq!(pruned.stats.rejected_by_verification, 0);
@@ -236,16 +229,8 @@ fn near_parallel_edges_are_continuous_with_parallel_ones() {
             close(sol.min_width(), r.min_width, 1e-9) && close(sol.max_width(), r.max_width, 1e-9),
             "tilt {tilt:e}"
         );
-        let [(a0, a1), (b0, b1)] = sol.intervals;
-        check_regions(
-            sol.kind,
-            &e1,
-            (e1.at(a0), e1.at(a1)),
-            &e2,
-            (e2.at(b0), e2.at(b1)),
-            1e-9,
-        )
-        .unwrap_or_else(|e| panic!("tilt {tilt:e}: {e}"));
+        check_intervals(sol.kind, &e1, &e2, sol.intervals, 1e-9, 0.0)
+            .unwrap_or_else(|e| panic!("tilt {tilt:e}: {e}"));
     }
 }
 
@@ -274,16 +259,8 @@ fn near_antiparallel_crossing_edges_split_once() {
                 close(sol.min_width(), mu * gap, 1e-6 * mu * gap),
                 "μ = {mu}: {sol:?}"
             );
-            let [(a0, a1), (b0, b1)] = sol.intervals;
-            check_regions(
-                sol.kind,
-                &a,
-                (a.at(a0), a.at(a1)),
-                &b,
-                (b.at(b0), b.at(b1)),
-                1e-12,
-            )
-            .unwrap_or_else(|e| panic!("μ = {mu}: {e}"));
+            check_intervals(sol.kind, &a, &b, sol.intervals, 1e-12, 0.0)
+                .unwrap_or_else(|e| panic!("μ = {mu}: {e}"));
         }
     }
 }
@@ -473,13 +450,7 @@ fn a_very_long_nearly_parallel_edge_gives_verified_grasps() {
             0.5,
         );
         let n = trapezoid.edges().len();
-        let result = plan(
-            &trapezoid,
-            &PlanOptions {
-                top_k: n * n,
-                ..PlanOptions::default()
-            },
-        );
+        let result = plan(&trapezoid, &every_grasp(n, SearchMethod::Pruned));
         assert_eq!(result.stats.rejected_by_verification, 0, "x = {x:e}");
         let widths: Vec<f64> = result.grasps.iter().map(|g| g.min_width()).collect();
         assert_eq!(widths.len(), 2, "x = {x:e}: {widths:?}");

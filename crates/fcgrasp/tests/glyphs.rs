@@ -14,6 +14,7 @@ use ttf_parser::{Face, OutlineBuilder};
 
 use support::closure::check_grasp;
 use support::lp::reference_pair;
+use support::plans::every_grasp;
 
 const FONT: &str = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
@@ -299,13 +300,7 @@ fn glyph_grasps_are_expand_inside_holes_and_squeeze_outside() {
     let (outer, holes) = glyph_polygons(&face, 'o').remove(0);
     let poly = Polygon::try_new(outer, holes, Friction::Uniform(0.5)).unwrap();
     let n = poly.edges().len();
-    let result = plan(
-        &poly,
-        &PlanOptions {
-            top_k: n * n,
-            ..PlanOptions::default()
-        },
-    );
+    let result = plan(&poly, &every_grasp(n, SearchMethod::Pruned));
     let kinds: Vec<GraspKind> = result.grasps.iter().map(|g| g.kind).collect();
     assert!(kinds.contains(&GraspKind::Squeeze) && kinds.contains(&GraspKind::Expand));
     for g in &result.grasps {

@@ -8,13 +8,14 @@ mod support;
 use fcgrasp::Region;
 use std::f64::consts::PI;
 
-use fcgrasp::planar::{plan, Grasp, Plan, PlanOptions, Polygon};
+use fcgrasp::planar::{plan, Grasp, Plan, Polygon};
 use fcgrasp::{DVec2, GraspKind, SearchMethod};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 
 use support::closure::check_grasp;
 use support::lp::reference_pair;
+use support::plans::every_grasp;
 use support::shapes::polygon_spec;
 
 fn v(x: f64, y: f64) -> DVec2 {
@@ -23,14 +24,7 @@ fn v(x: f64, y: f64) -> DVec2 {
 
 fn plan_all(poly: &Polygon, method: SearchMethod) -> Plan {
     let n = poly.edges().len();
-    let result = plan(
-        poly,
-        &PlanOptions {
-            top_k: n * n,
-            method,
-            ..PlanOptions::default()
-        },
-    );
+    let result = plan(poly, &every_grasp(n, method));
     assert_eq!(result.stats.rejected_by_verification, 0);
     for g in &result.grasps {
         check_grasp(g, poly.edges(), 1e-9 * poly.scale()).unwrap_or_else(|e| panic!("{g:?}: {e}"));

@@ -11,10 +11,10 @@ mod support;
 use fcgrasp::planar::{self, Polygon};
 use fcgrasp::spatial::shapes::{cuboid, extrude, l_outline, RawMesh};
 use fcgrasp::spatial::{self, FaceOptions, FaceSet, MeshFriction, MeshOptions, TriangleMesh};
-use fcgrasp::{DVec2, SearchMethod};
+use fcgrasp::{DVec2, Grasp, Plan, PlanOptions, Region, SearchMethod};
 use glam::DVec3;
 
-use support::closure::check_regions;
+use support::closure::check_grasp;
 use support::rng::Rng;
 
 /// The OBJ cube of issue 10 (vertices 7 and 8 moved by a few 10⁻⁹), which overflowed the stack
@@ -50,35 +50,51 @@ fn issue_cube() -> RawMesh {
     )
 }
 
+/// Plans with `plan` under both methods (top 20); asserts that nothing was rejected
+/// (`rejected` reads the stats) and that `check` accepts every grasp. Returns [pruned,
+/// exhaustive].
+fn both_methods<R: Region + std::fmt::Debug, S>(
+    plan: impl Fn(&PlanOptions) -> Plan<R, S>,
+    rejected: impl Fn(&S) -> usize,
+    check: impl Fn(&Grasp<R>) -> Result<(), String>,
+    what: &str,
+) -> [Plan<R, S>; 2] {
+    let plans = [SearchMethod::Pruned, SearchMethod::Exhaustive].map(|method| {
+        plan(&PlanOptions {
+            top_k: 20,
+            method,
+            ..PlanOptions::default()
+        })
+    });
+    for result in &plans {
+        assert_eq!(rejected(&result.stats), 0, "{what}");
+        for g in &result.grasps {
+            check(g).unwrap_or_else(|e| panic!("{what}: {e} {g:?}"));
+        }
+    }
+    plans
+}
+
 /// Plans `raw` with uniform friction `mu` under both methods; asserts that both agree, that
 /// nothing was rejected and that every grasp verifies. Returns the number of grasps.
 fn plan_mesh_checked(raw: &RawMesh, mu: f64, what: &str) -> usize {
     let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default())
         .unwrap_or_else(|e| panic!("{what}: {e}"));
+    let friction = MeshFriction::Uniform(mu);
     let faces = FaceSet::build(
         &mesh,
         &FaceOptions {
-            friction: MeshFriction::Uniform(mu),
+            friction,
             ..FaceOptions::default()
         },
     )
     .unwrap_or_else(|e| panic!("{what}: {e}"));
-    let [pruned, exhaustive] = [SearchMethod::Pruned, SearchMethod::Exhaustive].map(|method| {
-        spatial::plan(
-            &faces,
-            &spatial::PlanOptions {
-                top_k: 20,
-                method,
-                ..spatial::PlanOptions::default()
-            },
-        )
-    });
-    for result in [&pruned, &exhaustive] {
-        assert_eq!(result.stats.rejected_by_verification, 0, "{what}");
-        for g in &result.grasps {
-            spatial::verify_grasp(&faces, g).unwrap_or_else(|e| panic!("{what}: {e:?} {g:?}"));
-        }
-    }
+    let [pruned, exhaustive] = both_methods(
+        |o| spatial::plan(&faces, o),
+        |s| s.rejected_by_verification,
+        |g| spatial::verify_grasp(&faces, g).map_err(|e| format!("{e:?}")),
+        what,
+    );
     let widths = |p: &spatial::Plan| -> Vec<(f64, f64)> {
         p.grasps
             .iter()
@@ -92,33 +108,15 @@ fn plan_mesh_checked(raw: &RawMesh, mu: f64, what: &str) -> usize {
 /// Plans `poly` under both methods, every grasp verified by the library and by the independent
 /// sampled check. Returns the number of grasps.
 fn plan_polygon_checked(poly: &Polygon, what: &str) -> usize {
-    let [pruned, exhaustive] = [SearchMethod::Pruned, SearchMethod::Exhaustive].map(|method| {
-        planar::plan(
-            poly,
-            &planar::PlanOptions {
-                top_k: 20,
-                method,
-                ..planar::PlanOptions::default()
-            },
-        )
-    });
-    for result in [&pruned, &exhaustive] {
-        assert_eq!(result.stats.rejected_by_verification, 0, "{what}");
-        for g in &result.grasps {
-            planar::verify_grasp(poly, g).unwrap_or_else(|e| panic!("{what}: {e:?} {g:?}"));
-            let c = &g.contacts;
-            let (ei, ej) = (&poly.edges()[c[0].edge], &poly.edges()[c[1].edge]);
-            check_regions(
-                g.kind,
-                ei,
-                (c[0].start, c[0].end),
-                ej,
-                (c[1].start, c[1].end),
-                1e-9 * poly.scale(),
-            )
-            .unwrap_or_else(|e| panic!("{what}: {g:?}: {e}"));
-        }
-    }
+    let [pruned, exhaustive] = both_methods(
+        |o| planar::plan(poly, o),
+        |s| s.rejected_by_verification,
+        |g| {
+            planar::verify_grasp(poly, g).map_err(|e| format!("{e:?}"))?;
+            check_grasp(g, poly.edges(), 1e-9 * poly.scale())
+        },
+        what,
+    );
     assert_eq!(pruned.grasps, exhaustive.grasps, "{what}");
     pruned.grasps.len()
 }

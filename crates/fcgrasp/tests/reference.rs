@@ -17,6 +17,7 @@ use proptest::test_runner::{Config, TestCaseError};
 
 use support::closure::{check_grasp, check_intervals};
 use support::lp::{reference_pair, reference_segments, KindOptimum};
+use support::plans::every_grasp;
 use support::shapes::polygon_spec;
 
 // ---------------------------------------------------------------------------------------------
@@ -610,11 +611,7 @@ fn check_plan(
     let tol = MIN_WIDTH_REL * scale;
     let edges = polygon.edges();
     let n = edges.len();
-    let options = PlanOptions {
-        top_k: n * n,
-        method,
-        ..PlanOptions::default()
-    };
+    let options = every_grasp(n, method);
     let result = plan(polygon, &options);
     prop_assert_eq!(
         result.stats.rejected_by_verification,

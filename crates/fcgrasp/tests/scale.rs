@@ -10,7 +10,7 @@ use fcgrasp::spatial::shapes::cuboid;
 use fcgrasp::spatial::{
     self, FaceError, FaceOptions, FaceSet, MeshError, MeshFriction, MeshOptions, TriangleMesh,
 };
-use fcgrasp::{DVec2, GraspKind, GraspQuality, MAX_FRICTION};
+use fcgrasp::{DVec2, Grasp, GraspKind, GraspQuality, Region, MAX_FRICTION};
 use glam::DVec3;
 
 /// Scales from 10⁻⁹ to 10¹², and the ends of each dimension's range.
@@ -29,8 +29,16 @@ fn rectangle(s: f64) -> Result<Polygon, PolygonError> {
     rectangle_with(s, 1.5)
 }
 
-/// What a planar grasp is, with lengths divided by `s`.
-type PlanarKey = (GraspKind, [usize; 2], [[DVec2; 2]; 2], [f64; 2], [f64; 4]);
+/// What a grasp is, with lengths divided by `s`: its kind, its two elements (edges or faces),
+/// its regions, widths and quality.
+type Key<P> = (GraspKind, [usize; 2], [[P; 2]; 2], [f64; 2], [f64; 4]);
+type PlanarKey = Key<DVec2>;
+
+fn grasp_key<R: Region>(g: &Grasp<R>, elements: [usize; 2], s: f64) -> Key<R::Point> {
+    let regions = g.contacts.each_ref().map(|c| c.ends().map(|p| p / s));
+    let widths = [g.min_width() / s, g.max_width() / s];
+    (g.kind, elements, regions, widths, quality(&g.quality, s))
+}
 
 /// The top 50 of `poly`, nothing rejected.
 fn plan_polygon_50(poly: &Polygon) -> planar::Plan {
@@ -49,19 +57,7 @@ fn planar_keys(poly: &Polygon, s: f64) -> Vec<PlanarKey> {
     plan_polygon_50(poly)
         .grasps
         .iter()
-        .map(|g| {
-            let c = &g.contacts;
-            (
-                g.kind,
-                [c[0].edge, c[1].edge],
-                [
-                    [c[0].start / s, c[0].end / s],
-                    [c[1].start / s, c[1].end / s],
-                ],
-                [g.min_width() / s, g.max_width() / s],
-                quality(&g.quality, s),
-            )
-        })
+        .map(|g| grasp_key(g, g.contacts.each_ref().map(|c| c.edge), s))
         .collect()
 }
 
@@ -148,19 +144,11 @@ fn cube(s: f64) -> Result<TriangleMesh, MeshError> {
     )
 }
 
-/// What a spatial grasp is, with lengths divided by `s`.
-type SpatialKey = (GraspKind, [usize; 2], [[DVec3; 2]; 2], [f64; 2], [f64; 4]);
+type SpatialKey = Key<DVec3>;
 
 /// The faces of `mesh` at friction `mu` and their top 50, nothing rejected.
 fn plan_mesh_50(mesh: &TriangleMesh, mu: f64) -> (FaceSet, spatial::Plan) {
-    let faces = FaceSet::build(
-        mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(mu),
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap();
+    let faces = FaceSet::build(mesh, &FaceOptions::uniform(mu)).unwrap();
     let result = spatial::plan(
         &faces,
         &spatial::PlanOptions {
@@ -180,17 +168,7 @@ fn spatial_keys(mesh: &TriangleMesh, mu: f64, s: f64) -> Vec<SpatialKey> {
         .iter()
         .map(|g| {
             spatial::verify_grasp(&faces, g).unwrap();
-            let c = &g.contacts;
-            (
-                g.kind,
-                [c[0].face, c[1].face],
-                [
-                    [c[0].start / s, c[0].end / s],
-                    [c[1].start / s, c[1].end / s],
-                ],
-                [g.min_width() / s, g.max_width() / s],
-                quality(&g.quality, s),
-            )
+            grasp_key(g, g.contacts.each_ref().map(|c| c.face), s)
         })
         .collect()
 }
@@ -278,14 +256,7 @@ fn friction_beyond_the_limit_is_rejected_in_both_dimensions() {
             rectangle_with(1.0, mu).unwrap_err(),
             PolygonError::UniformFrictionOutOfRange { value: mu }
         );
-        let err = FaceSet::build(
-            &cube(1.0).unwrap(),
-            &FaceOptions {
-                friction: MeshFriction::Uniform(mu),
-                ..FaceOptions::default()
-            },
-        )
-        .unwrap_err();
+        let err = FaceSet::build(&cube(1.0).unwrap(), &FaceOptions::uniform(mu)).unwrap_err();
         assert_eq!(err, FaceError::UniformFrictionOutOfRange { value: mu });
     }
     let mut per_triangle = vec![0.5; 12];

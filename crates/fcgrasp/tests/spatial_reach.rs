@@ -8,8 +8,7 @@ use fcgrasp::spatial::shapes::{
 };
 use fcgrasp::spatial::{check_reach, grasp_sweeps, Obstacles, Reach, Sweep};
 use fcgrasp::spatial::{
-    plan, ContactRegion, FaceOptions, FaceSet, Grasp, MeshFriction, MeshOptions, PlanOptions,
-    TriangleMesh,
+    plan, ContactRegion, FaceOptions, FaceSet, Grasp, MeshOptions, PlanOptions, TriangleMesh,
 };
 use fcgrasp::Region;
 use fcgrasp::{GraspKind, Gripper};
@@ -21,14 +20,7 @@ fn pts(p: &[[f64; 2]]) -> Vec<DVec2> {
 
 fn mesh_and_grasps(raw: &RawMesh, mu: f64, top_k: usize) -> (TriangleMesh, Vec<Grasp>) {
     let mesh = TriangleMesh::try_new(raw.0.clone(), raw.1.clone(), MeshOptions::default()).unwrap();
-    let faces = FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(mu),
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap();
+    let faces = FaceSet::build(&mesh, &FaceOptions::uniform(mu)).unwrap();
     let plan = plan(
         &faces,
         &PlanOptions {

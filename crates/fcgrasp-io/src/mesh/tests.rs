@@ -4,8 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{
-    plan, verify_grasp, FaceOptions, FaceSet, MeshError, MeshFriction, MeshNote, MeshOptions,
-    PlanOptions,
+    plan, verify_grasp, FaceOptions, FaceSet, MeshError, MeshNote, MeshOptions, PlanOptions,
 };
 use fcgrasp::{KindFilter, SearchMethod};
 
@@ -41,14 +40,7 @@ fn validate(raw: RawTriangles) -> Result<TriangleMesh, MeshError> {
 }
 
 fn best_width(mesh: &TriangleMesh, mu: f64) -> f64 {
-    let faces = FaceSet::build(
-        mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(mu),
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap();
+    let faces = FaceSet::build(mesh, &FaceOptions::uniform(mu)).unwrap();
     let plan = plan(&faces, &PlanOptions::default());
     plan.grasps[0].min_width()
 }
@@ -395,14 +387,7 @@ fn geomview_polyhedra() {
                 eprintln!("{msg}");
             }
             Ok(mesh) => {
-                let faces = FaceSet::build(
-                    &mesh,
-                    &FaceOptions {
-                        friction: MeshFriction::Uniform(0.5),
-                        ..FaceOptions::default()
-                    },
-                )
-                .unwrap();
+                let faces = FaceSet::build(&mesh, &FaceOptions::uniform(0.5)).unwrap();
                 let opts = |method| PlanOptions {
                     top_k: 10,
                     kinds: KindFilter::All,
@@ -474,14 +459,7 @@ fn geomview_polyhedra() {
             )
             .unwrap();
             assert!(mesh.shells().iter().any(|s| !s.closed));
-            let faces = FaceSet::build(
-                &mesh,
-                &FaceOptions {
-                    friction: MeshFriction::Uniform(0.5),
-                    ..FaceOptions::default()
-                },
-            )
-            .unwrap();
+            let faces = FaceSet::build(&mesh, &FaceOptions::uniform(0.5)).unwrap();
             for g in &plan(&faces, &PlanOptions::default()).grasps {
                 assert_eq!(verify_grasp(&faces, g), Ok(()), "{}", path.display());
             }
@@ -522,14 +500,7 @@ fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
         })
         .collect();
     let mesh = validate(parse(&binary_stl(&tris), MeshFormat::Stl).unwrap()).unwrap();
-    let faces = FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(0.5),
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap();
+    let faces = FaceSet::build(&mesh, &FaceOptions::uniform(0.5)).unwrap();
     assert_eq!(faces.faces.len(), 6);
     let plan = plan(&faces, &PlanOptions::default());
     assert_eq!(plan.grasps.len(), 3);

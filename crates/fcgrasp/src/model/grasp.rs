@@ -1,7 +1,7 @@
 //! A two-finger grasp: two independent regions of contact, in either dimension.
 
 use std::fmt::Debug;
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use glam::{DVec2, DVec3};
 
@@ -16,6 +16,7 @@ pub trait Point:
     + Sub<Output = Self>
     + Neg<Output = Self>
     + Mul<f64, Output = Self>
+    + Div<f64, Output = Self>
 {
     /// Euclidean distance.
     fn distance(self, other: Self) -> f64;

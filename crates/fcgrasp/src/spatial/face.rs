@@ -48,6 +48,16 @@ pub struct FaceOptions {
     pub friction: MeshFriction,
 }
 
+impl FaceOptions {
+    /// The default options with friction coefficient `mu` on every triangle.
+    pub fn uniform(mu: f64) -> FaceOptions {
+        FaceOptions {
+            friction: MeshFriction::Uniform(mu),
+            ..FaceOptions::default()
+        }
+    }
+}
+
 impl Default for FaceOptions {
     fn default() -> Self {
         FaceOptions {

@@ -33,7 +33,7 @@
 //! // A unit cube, friction 0.5: opposite faces, the fingers may slip by μ · 1 along a diagonal.
 //! let (positions, triangles) = shapes::cuboid(DVec3::ONE);
 //! let mesh = TriangleMesh::try_new(positions, triangles, MeshOptions::default())?;
-//! let faces = FaceSet::build(&mesh, &FaceOptions { friction: MeshFriction::Uniform(0.5), ..FaceOptions::default() })?;
+//! let faces = FaceSet::build(&mesh, &FaceOptions::uniform(0.5))?;
 //! let plan = plan(&faces, &PlanOptions::default());
 //! assert_eq!(plan.grasps.len(), 3);
 //! let best = &plan.grasps[0];

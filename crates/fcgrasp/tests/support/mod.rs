@@ -5,6 +5,7 @@
 pub mod closure;
 pub mod lp;
 pub mod mesh;
+pub mod plans;
 #[path = "../../src/test_rng.rs"]
 pub mod rng;
 pub mod shapes;
