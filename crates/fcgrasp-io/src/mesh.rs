@@ -1,5 +1,5 @@
-//! Triangle-mesh input: OBJ (`tobj`), STL ASCII and binary (`stl_io`), OFF and PLY (small
-//! readers here, since no maintained crate covers them). The format is chosen by extension.
+//! Triangle-mesh input: OBJ (`tobj`, after a line-by-line check of our own), STL ASCII and
+//! binary, OFF and PLY (small readers here). The format is chosen by extension.
 //!
 //! Every error names the file and, where it applies, the line, vertex or face. Polygons with
 //! more than three corners are triangulated: OBJ by `tobj` (a fan), OFF and PLY by ear clipping
@@ -8,8 +8,10 @@
 //! its triangles are consecutive. Validation (welding, closedness, orientation, shells) is the
 //! library's [`TriangleMesh::try_new`].
 
+mod obj;
 mod off;
 mod ply;
+mod stl;
 
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -156,8 +158,8 @@ pub fn parse_triangles(
         });
     }
     let raw = match format {
-        MeshFormat::Obj => read_obj(bytes),
-        MeshFormat::Stl => read_stl(bytes),
+        MeshFormat::Obj => obj::read(bytes),
+        MeshFormat::Stl => stl::read(bytes),
         MeshFormat::Off => off::read(bytes),
         MeshFormat::Ply => ply::read(bytes),
     }
@@ -198,77 +200,6 @@ pub fn load_mesh(path: &Path, options: MeshOptions) -> Result<TriangleMesh, Mesh
             source,
             face,
         }
-    })
-}
-
-fn read_obj(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    let mut reader = std::io::BufReader::new(bytes);
-    let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| ReadFault::Other(format!("{e}")))?;
-    let mut raw = RawTriangles::default();
-    for model in &models {
-        let base = raw.positions.len();
-        let mesh = &model.mesh;
-        raw.positions.extend(
-            mesh.positions
-                .chunks_exact(3)
-                .map(|c| DVec3::new(c[0], c[1], c[2])),
-        );
-        for t in mesh.indices.chunks_exact(3) {
-            raw.source_face.push(raw.triangles.len());
-            raw.triangles.push([
-                base + t[0] as usize,
-                base + t[1] as usize,
-                base + t[2] as usize,
-            ]);
-        }
-    }
-    Ok(raw)
-}
-
-fn read_stl(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
-    let ascii = bytes.trim_ascii_start().starts_with(b"solid") && {
-        // Binary files may also begin with "solid": ASCII ones have "facet" soon after, or end.
-        let head = &bytes[..bytes.len().min(1024)];
-        head.windows(5).any(|w| w == b"facet") || head.windows(8).any(|w| w == b"endsolid")
-    };
-    if !ascii {
-        if bytes.len() < 84 {
-            return Err(ReadFault::Other(format!(
-                "binary STL truncated: {} bytes, the 80-byte header and the triangle count need 84",
-                bytes.len()
-            )));
-        }
-        let count = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
-        let need = 84 + 50 * count;
-        if bytes.len() < need {
-            return Err(ReadFault::Other(format!(
-                "binary STL truncated: the header announces {count} triangles ({need} bytes), the file has {} bytes ({} complete triangles)",
-                bytes.len(),
-                (bytes.len() - 84) / 50
-            )));
-        }
-    }
-    let mut cursor = std::io::Cursor::new(bytes);
-    let mesh = stl_io::read_stl(&mut cursor).map_err(|e| ReadFault::Other(format!("{e}")))?;
-    let positions = mesh
-        .vertices
-        .iter()
-        .map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64))
-        .collect();
-    let triangles: Vec<[usize; 3]> = mesh.faces.iter().map(|f| f.vertices).collect();
-    Ok(RawTriangles {
-        positions,
-        source_face: (0..triangles.len()).collect(),
-        triangles,
     })
 }
 

@@ -87,8 +87,10 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
     };
     let nv = parse_count(counts.first(), "vertex")?;
     let nf = parse_count(counts.get(1), "face")?;
+    // The counts are not trusted for allocation: each vertex takes a line of its own, so the
+    // lines left bound what the file can hold.
     let mut raw = RawTriangles {
-        positions: Vec::with_capacity(nv),
+        positions: Vec::with_capacity(nv.min(it.len())),
         ..Default::default()
     };
     for v in 0..nv {
@@ -114,7 +116,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
         let n: usize = t[0].parse().map_err(|_| {
             ReadFault::Line(*l, format!("face {f}: the vertex count is not an integer"))
         })?;
-        if t.len() < n + 1 {
+        if t.len() - 1 < n {
             return Err(ReadFault::Line(
                 *l,
                 format!(

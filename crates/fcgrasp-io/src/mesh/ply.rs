@@ -81,6 +81,27 @@ struct Element {
     properties: Vec<Property>,
 }
 
+impl Element {
+    /// The most records of this element (with at least one property) that `bytes` bytes can
+    /// hold: binary, a record takes its scalars and list counts (lists may be empty); ASCII, at
+    /// least one character per value and a separator between values and records.
+    fn max_records(&self, encoding: Encoding, bytes: usize) -> usize {
+        match encoding {
+            Encoding::Ascii => (bytes + 1) / (2 * self.properties.len()).max(1),
+            Encoding::Binary { .. } => {
+                let size: usize = self
+                    .properties
+                    .iter()
+                    .map(|p| match p {
+                        Property::Scalar(_, ty) | Property::List(_, ty, _) => ty.size(),
+                    })
+                    .sum();
+                bytes / size.max(1)
+            }
+        }
+    }
+}
+
 #[derive(Clone, Copy, PartialEq)]
 enum Encoding {
     Ascii,
@@ -179,12 +200,13 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
         })
         .collect::<Result<_, _>>()?;
     let nv = vertex.count;
+    let body = &bytes[body_start.min(bytes.len())..];
+    // Header counts are not trusted for allocation: no more records than the body can hold.
     let mut raw = RawTriangles {
-        positions: Vec::with_capacity(nv),
+        positions: Vec::with_capacity(nv.min(vertex.max_records(encoding, body.len()))),
         ..Default::default()
     };
     let mut faces: Vec<Vec<usize>> = Vec::new();
-    let body = &bytes[body_start.min(bytes.len())..];
     let mut reader = Reader {
         body,
         pos: 0,
@@ -194,6 +216,18 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
     for e in &elements {
         let face_prop =
             e.properties.iter().position(|p| matches!(p, Property::List(n, _, _) if n == "vertex_indices" || n == "vertex_index"));
+        if e.properties.is_empty() {
+            // Records without properties hold no bytes (and no values).
+            continue;
+        }
+        let left = body.len() - reader.pos.min(body.len());
+        let room = e.max_records(encoding, left);
+        if e.count > room {
+            return Err(ReadFault::Other(format!(
+                "the header announces {} `{}` records, the {left} bytes left in the file hold at most {room} (truncated, or a wrong count)",
+                e.count, e.name,
+            )));
+        }
         for k in 0..e.count {
             reader.start_record();
             let mut values: Vec<f64> = Vec::new();
