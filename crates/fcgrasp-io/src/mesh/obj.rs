@@ -113,7 +113,10 @@ fn check(bytes: &[u8]) -> Result<Cow<'_, [u8]>, ReadFault> {
         let text = std::str::from_utf8(raw_line).map_err(|e| {
             ReadFault::Line(
                 line,
-                format!("not UTF-8 text (invalid byte at column {})", e.valid_up_to() + 1),
+                format!(
+                    "not UTF-8 text (invalid byte at column {})",
+                    e.valid_up_to() + 1
+                ),
             )
         })?;
         let mut words = text.split_whitespace();

@@ -80,7 +80,9 @@ fn read_binary(bytes: &[u8]) -> Result<Vec<Triangle>, ReadFault> {
             text_hint(bytes)
         )));
     }
-    let f = |b: &[u8], k: usize| f32::from_le_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]]);
+    let f = |b: &[u8], k: usize| {
+        f32::from_le_bytes([b[4 * k], b[4 * k + 1], b[4 * k + 2], b[4 * k + 3]])
+    };
     Ok(bytes[84..]
         .chunks_exact(50)
         .take(count as usize)

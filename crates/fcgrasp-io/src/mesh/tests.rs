@@ -12,25 +12,16 @@ use fcgrasp::{KindFilter, SearchMethod};
 use super::*;
 use crate::write_scene_ply;
 
-const CUBE_V: [[f64; 3]; 8] = [
-    [0.0, 0.0, 0.0],
-    [1.0, 0.0, 0.0],
-    [0.0, 1.0, 0.0],
-    [1.0, 1.0, 0.0],
-    [0.0, 0.0, 1.0],
-    [1.0, 0.0, 1.0],
-    [0.0, 1.0, 1.0],
-    [1.0, 1.0, 1.0],
-];
-/// Outward quads (counter-clockwise seen from outside).
-const CUBE_Q: [[usize; 4]; 6] = [
-    [0, 2, 3, 1],
-    [4, 5, 7, 6],
-    [0, 1, 5, 4],
-    [2, 6, 7, 3],
-    [0, 4, 6, 2],
-    [1, 3, 7, 5],
-];
+/// The unit cube of the library's test shapes: its 8 corners and its 6 outward quads
+/// (counter-clockwise seen from outside), each quad the two triangles `cuboid` gives it.
+fn cube() -> (Vec<[f64; 3]>, Vec<[usize; 4]>) {
+    let (positions, triangles) = fcgrasp::spatial::shapes::cuboid(DVec3::ONE);
+    let quads = triangles
+        .chunks_exact(2)
+        .map(|t| [t[0][0], t[0][1], t[0][2], t[1][2]])
+        .collect();
+    (positions.iter().map(|p| p.to_array()).collect(), quads)
+}
 
 fn parse(text: &[u8], format: MeshFormat) -> Result<RawTriangles, MeshReadError> {
     parse_triangles(text, format, Path::new("test.mesh"))
@@ -40,25 +31,28 @@ fn validate(raw: RawTriangles) -> Result<TriangleMesh, MeshError> {
     TriangleMesh::try_new(raw.positions, raw.triangles, MeshOptions::default())
 }
 
-fn best_width(mesh: &TriangleMesh, mu: f64) -> f64 {
-    let faces = FaceSet::build(
+/// The planar faces of a mesh with uniform friction `mu`.
+fn faces_of(mesh: &TriangleMesh, mu: f64) -> FaceSet {
+    FaceSet::build(
         mesh,
         &FaceOptions {
             friction: MeshFriction::Uniform(mu),
             ..FaceOptions::default()
         },
     )
-    .unwrap();
-    let plan = plan(&faces, &PlanOptions::default());
-    plan.grasps[0].min_width()
+    .unwrap()
+}
+
+fn best_width(mesh: &TriangleMesh, mu: f64) -> f64 {
+    plan(&faces_of(mesh, mu), &PlanOptions::default()).grasps[0].min_width()
 }
 
 fn off_cube(header: &str, extra: &str) -> String {
     let mut s = format!("# a cube\n{header}\n8 6 12\n");
-    for v in CUBE_V {
+    for v in cube().0 {
         s += &format!("{} {} {} {extra}\n", v[0], v[1], v[2]);
     }
-    for q in CUBE_Q {
+    for q in cube().1 {
         s += &format!("4 {} {} {} {}  # quad\n", q[0], q[1], q[2], q[3]);
     }
     s
@@ -125,9 +119,10 @@ fn obj_with_split_vertices_is_welded() {
     // Each face has its own four vertices, as exporters write at normal seams.
     let mut s = String::from("o cube\n");
     let mut next = 1;
-    for q in CUBE_Q {
+    let (corners, quads) = cube();
+    for q in quads {
         for &i in &q {
-            let v = CUBE_V[i];
+            let v = corners[i];
             s += &format!("v {} {} {}\n", v[0], v[1], v[2]);
         }
         s += "vn 0 0 1\n";
@@ -160,10 +155,10 @@ fn obj_with_split_vertices_is_welded() {
 }
 
 fn stl_triangles() -> Vec<[[f32; 3]; 3]> {
-    CUBE_Q
+    let (positions, triangles) = fcgrasp::spatial::shapes::cuboid(DVec3::ONE);
+    triangles
         .iter()
-        .flat_map(|q| [[q[0], q[1], q[2]], [q[0], q[2], q[3]]])
-        .map(|t| t.map(|i| CUBE_V[i].map(|c| c as f32)))
+        .map(|t| t.map(|i| positions[i].to_array().map(|c| c as f32)))
         .collect()
 }
 
@@ -181,19 +176,29 @@ fn binary_stl(tris: &[[[f32; 3]; 3]]) -> Vec<u8> {
     b
 }
 
-#[test]
-fn stl_ascii_and_binary() {
-    let tris = stl_triangles();
-    let mut ascii = String::from("solid cube\n");
-    for t in &tris {
+/// An ASCII STL solid of `tris` after the line `start` (`solid NAME` or nothing).
+fn ascii_stl(start: &str, tris: &[[[f32; 3]; 3]]) -> String {
+    let mut ascii = String::from(start);
+    for t in tris {
         ascii += "facet normal 0 0 0\n outer loop\n";
         for v in t {
             ascii += &format!("  vertex {} {} {}\n", v[0], v[1], v[2]);
         }
         ascii += " endloop\nendfacet\n";
     }
-    ascii += "endsolid cube\n";
-    for bytes in [ascii.into_bytes(), binary_stl(&tris)] {
+    if !start.is_empty() {
+        ascii += "endsolid cube\n";
+    }
+    ascii
+}
+
+#[test]
+fn stl_ascii_and_binary() {
+    let tris = stl_triangles();
+    for bytes in [
+        ascii_stl("solid cube\n", &tris).into_bytes(),
+        binary_stl(&tris),
+    ] {
         let raw = parse(&bytes, MeshFormat::Stl).unwrap();
         assert_eq!(raw.triangles.len(), 12);
         let mesh = validate(raw).unwrap();
@@ -235,20 +240,20 @@ fn ply_ascii_and_binary() {
         )
     };
     let mut ascii = header("ascii");
-    for v in CUBE_V {
+    for v in cube().0 {
         ascii += &format!("{} {} {} 255\n", v[0], v[1], v[2]);
     }
-    for q in CUBE_Q {
+    for q in cube().1 {
         ascii += &format!("4 {} {} {} {}\n", q[0], q[1], q[2], q[3]);
     }
     let mut binary = header("binary_little_endian").into_bytes();
-    for v in CUBE_V {
+    for v in cube().0 {
         for c in v {
             binary.extend((c as f32).to_le_bytes());
         }
         binary.push(255);
     }
-    for q in CUBE_Q {
+    for q in cube().1 {
         binary.push(4);
         for i in q {
             binary.extend((i as i32).to_le_bytes());
@@ -332,10 +337,10 @@ fn invalid_meshes_are_rejected_with_the_mesh_error() {
     );
 
     let mut inverted = String::from("OFF\n8 6 12\n");
-    for v in CUBE_V {
+    for v in cube().0 {
         inverted += &format!("{} {} {}\n", v[0], v[1], v[2]);
     }
-    for q in CUBE_Q {
+    for q in cube().1 {
         inverted += &format!("4 {} {} {} {}\n", q[3], q[2], q[1], q[0]);
     }
     let m = load_mesh(&write("inverted.off", &inverted), MeshOptions::default()).unwrap();
@@ -395,14 +400,7 @@ fn geomview_polyhedra() {
                 eprintln!("{msg}");
             }
             Ok(mesh) => {
-                let faces = FaceSet::build(
-                    &mesh,
-                    &FaceOptions {
-                        friction: MeshFriction::Uniform(0.5),
-                        ..FaceOptions::default()
-                    },
-                )
-                .unwrap();
+                let faces = faces_of(&mesh, 0.5);
                 let opts = |method| PlanOptions {
                     top_k: 10,
                     kinds: KindFilter::All,
@@ -474,14 +472,7 @@ fn geomview_polyhedra() {
             )
             .unwrap();
             assert!(mesh.shells().iter().any(|s| !s.closed));
-            let faces = FaceSet::build(
-                &mesh,
-                &FaceOptions {
-                    friction: MeshFriction::Uniform(0.5),
-                    ..FaceOptions::default()
-                },
-            )
-            .unwrap();
+            let faces = faces_of(&mesh, 0.5);
             for g in &plan(&faces, &PlanOptions::default()).grasps {
                 assert_eq!(verify_grasp(&faces, g), Ok(()), "{}", path.display());
             }
@@ -522,14 +513,7 @@ fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
         })
         .collect();
     let mesh = validate(parse(&binary_stl(&tris), MeshFormat::Stl).unwrap()).unwrap();
-    let faces = FaceSet::build(
-        &mesh,
-        &FaceOptions {
-            friction: MeshFriction::Uniform(0.5),
-            ..FaceOptions::default()
-        },
-    )
-    .unwrap();
+    let faces = faces_of(&mesh, 0.5);
     assert_eq!(faces.faces.len(), 6);
     let plan = plan(&faces, &PlanOptions::default());
     assert_eq!(plan.grasps.len(), 3);
@@ -541,4 +525,232 @@ fn rotated_cube_in_float32_stl_still_has_six_planar_faces() {
         );
         assert_eq!(verify_grasp(&faces, g), Ok(()));
     }
+}
+
+/// The message of a read error and the line it names (`None` for errors of the whole file).
+fn line_error(bytes: &[u8], format: MeshFormat) -> (Option<usize>, String) {
+    let e = parse(bytes, format).unwrap_err();
+    let line = match &e {
+        MeshReadError::Line { line, .. } => Some(*line),
+        _ => None,
+    };
+    (line, e.to_string())
+}
+
+#[test]
+fn header_counts_do_not_size_allocations() {
+    // Without the bound these abort (capacity overflow or out of memory).
+    let ply = b"ply\nformat binary_little_endian 1.0\nelement vertex 3000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+    let e = parse(ply, MeshFormat::Ply).unwrap_err();
+    assert!(matches!(e, MeshReadError::Parse { .. }), "{e}");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("3000000000 `vertex` records") && msg.contains("hold at most 0"),
+        "{msg}"
+    );
+    let ascii = String::from_utf8_lossy(ply).replace("binary_little_endian", "ascii") + "0 0 0\n";
+    let msg = parse(ascii.as_bytes(), MeshFormat::Ply)
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("hold at most 1"), "{msg}");
+    // An element without properties and a huge count holds no bytes: skipped, not looped over.
+    let empty = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement nothing 18446744073709551615\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    assert_eq!(
+        parse(empty.as_bytes(), MeshFormat::Ply).unwrap().triangles,
+        vec![[0, 1, 2]]
+    );
+
+    let e = parse(b"OFF\n10000000000 1 0\n", MeshFormat::Off).unwrap_err();
+    assert!(matches!(e, MeshReadError::Parse { .. }), "{e}");
+    assert!(
+        e.to_string()
+            .contains("the file ends after 0 of 10000000000 vertices"),
+        "{e}"
+    );
+    // A face whose vertex count is the largest integer (n + 1 overflowed).
+    let (line, msg) = line_error(
+        b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n18446744073709551615 0 1 2\n",
+        MeshFormat::Off,
+    );
+    assert_eq!(line, Some(6), "{msg}");
+    assert!(msg.contains("face 0: 18446744073709551615 vertex indices announced, 3 given"));
+
+    // Binary STL: the count is checked against the file length before anything is read.
+    let mut stl = binary_stl(&stl_triangles());
+    stl[80..84].copy_from_slice(&u32::MAX.to_le_bytes());
+    let msg = parse(&stl, MeshFormat::Stl).unwrap_err().to_string();
+    assert!(
+        msg.contains("announces 4294967295 triangles") && msg.contains("12 complete triangles"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn ascii_stl_reads_every_solid_block() {
+    let tris = stl_triangles();
+    let two = ascii_stl("solid a\n", &tris[..5]) + &ascii_stl("solid b\n", &tris[5..]);
+    let raw = parse(two.as_bytes(), MeshFormat::Stl).unwrap();
+    assert_eq!(raw.triangles.len(), 12);
+    assert!(validate(raw).unwrap().shells()[0].closed);
+    // A block left open or a block inside a block is an error naming its line.
+    let open = ascii_stl("solid a\n", &tris).replace("endsolid cube\n", "");
+    assert_eq!(line_error(open.as_bytes(), MeshFormat::Stl).0, Some(1));
+    let nested = format!("solid a\n{two}");
+    let (line, msg) = line_error(nested.as_bytes(), MeshFormat::Stl);
+    assert_eq!(line, Some(2), "{msg}");
+    assert!(msg.contains("missing `endsolid`"), "{msg}");
+}
+
+#[test]
+fn ascii_stl_is_recognised_in_every_spelling() {
+    let tris = stl_triangles();
+    let plain = ascii_stl("solid cube\n", &tris);
+    for text in [
+        ascii_stl("", &tris),
+        plain.to_uppercase(),
+        format!("\u{feff}{plain}"),
+        format!("\u{feff}  \n{}", ascii_stl("", &tris).to_uppercase()),
+    ] {
+        let raw = parse(text.as_bytes(), MeshFormat::Stl)
+            .unwrap_or_else(|e| panic!("{e}\n{}", &text[..60]));
+        assert_eq!(raw.triangles.len(), 12);
+        assert!(validate(raw).unwrap().shells()[0].closed);
+    }
+    // A binary file whose header reads like ASCII is binary when its size is 84 + 50 n.
+    let mut binary = binary_stl(&tris);
+    binary[..19].copy_from_slice(b"solid x\nfacet norma");
+    let raw = parse(&binary, MeshFormat::Stl).unwrap();
+    assert_eq!(raw.triangles.len(), 12);
+    // Text that is no STL: the binary reading says how ASCII files start.
+    let msg = parse(
+        b"hello, this is not an STL file at all, just some text long enough to have a header....",
+        MeshFormat::Stl,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(msg.contains("starts with `solid` or `facet`"), "{msg}");
+}
+
+#[test]
+fn ascii_stl_errors_name_the_line() {
+    let text = ascii_stl("solid cube\n", &stl_triangles());
+    // Line 4 is the first facet's first vertex.
+    for (bad, expected) in [
+        ("  vertex 0 0 x\n", "`x` is not a number"),
+        (
+            "  vertex 0 0 1e39\n",
+            "`1e39` is not a finite 32-bit number",
+        ),
+        ("  vertex 0 0\n", "expected `vertex x y z`"),
+        ("  vertices 0 0 0\n", "expected `vertex x y z`"),
+    ] {
+        let mut lines: Vec<&str> = text.split_inclusive('\n').collect();
+        lines[3] = bad;
+        let (line, msg) = line_error(lines.concat().as_bytes(), MeshFormat::Stl);
+        assert_eq!(line, Some(4), "{msg}");
+        assert!(msg.contains(expected), "{msg}");
+    }
+    let cut = &text[..text.find("endloop").unwrap()];
+    let (line, msg) = line_error(cut.as_bytes(), MeshFormat::Stl);
+    assert_eq!(line, Some(2), "{msg}");
+    assert!(msg.contains("the file ends inside this facet"), "{msg}");
+}
+
+/// A cube of triangles in OBJ, `extra` lines inserted after the vertices (line 9 on).
+fn obj_cube(extra: &str) -> String {
+    let (corners, quads) = cube();
+    let mut s: String = corners
+        .iter()
+        .map(|v| format!("v {} {} {}\n", v[0], v[1], v[2]))
+        .collect();
+    s += extra;
+    for q in quads {
+        s += &format!("f {} {} {} {}\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    }
+    s
+}
+
+#[test]
+fn obj_errors_name_the_line() {
+    assert_eq!(
+        parse(obj_cube("").as_bytes(), MeshFormat::Obj)
+            .unwrap()
+            .triangles
+            .len(),
+        12
+    );
+    for (extra, line, expected) in [
+        (
+            "f 1 2\n",
+            9,
+            "a face needs at least 3 vertices, this one has 2",
+        ),
+        (
+            "\nf 1\n",
+            10,
+            "a face needs at least 3 vertices, this one has 1",
+        ),
+        ("f\n", 9, "this one has 0"),
+        (
+            "f 1 2 9\n",
+            9,
+            "face vertex index 9 is out of range (8 vertices)",
+        ),
+        (
+            "f 1 2 -9\n",
+            9,
+            "face vertex index -9 is out of range (only 8 vertices before this line)",
+        ),
+        ("f 1 0 2\n", 9, "index 0 (OBJ indices start at 1)"),
+        ("f 1 2 3/x\n", 9, "`x` is not an index"),
+        ("f 1 2 3/1/1/1\n", 9, "expected v, v/vt, v//vn or v/vt/vn"),
+        (
+            "vt 0 0\nf 1/1 2/2 3/1\n",
+            10,
+            "face texture index 2 is out of range (1 texture coordinates)",
+        ),
+        ("v 1 2\n", 9, "expected a vertex `v x y z`"),
+        ("v 1 2 z\n", 9, "`z` is not a number"),
+        ("v 1 2 3 0\n", 9, "vertex weight w is 0"),
+        ("vn 0 0\n", 9, "expected a normal `vn x y z`"),
+        (
+            "# caf\u{e9}\n# BAD\n",
+            10,
+            "not UTF-8 text (invalid byte at column 3)",
+        ),
+    ] {
+        let mut bytes = obj_cube(extra).into_bytes();
+        if let Some(at) = bytes.windows(3).position(|w| w == b"BAD") {
+            // An invalid byte in a comment, after valid UTF-8.
+            bytes.splice(at..at + 3, [0xff]);
+        }
+        let e = parse(&bytes, MeshFormat::Obj).unwrap_err();
+        assert!(matches!(e, MeshReadError::Line { .. }), "{extra:?}: {e}");
+        let (got, msg) = line_error(&bytes, MeshFormat::Obj);
+        assert_eq!(got, Some(line), "{extra:?}: {msg}");
+        assert!(msg.contains(expected), "{extra:?}: {msg}");
+        assert!(msg.starts_with("test.mesh: line "), "{msg}");
+    }
+    // Forward references within a group are tobj's (and accepted); after the group ends, not.
+    let ahead = "o a\nf 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    assert_eq!(
+        parse(ahead.as_bytes(), MeshFormat::Obj).unwrap().triangles,
+        vec![[0, 1, 2]]
+    );
+    let late = "o a\nf 1 2 4\nv 0 0 0\nv 1 0 0\nv 0 1 0\no b\nv 0 0 1\nf 1 2 4\n";
+    let (line, msg) = line_error(late.as_bytes(), MeshFormat::Obj);
+    assert_eq!(line, Some(2), "{msg}");
+    assert!(
+        msg.contains("index 4 is out of range (3 vertices)"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn obj_polylines_and_points_are_not_faces() {
+    // tobj reads a three-point polyline as a triangle; it is no surface.
+    let with_lines = obj_cube("l 1 2 3\nl 1 8\np 1\n");
+    let raw = parse(with_lines.as_bytes(), MeshFormat::Obj).unwrap();
+    let plain = parse(obj_cube("").as_bytes(), MeshFormat::Obj).unwrap();
+    assert_eq!(raw, plain);
 }
