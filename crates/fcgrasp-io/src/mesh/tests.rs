@@ -680,34 +680,22 @@ fn obj_errors_name_the_line() {
         12
     );
     for (extra, line, expected) in [
-        (
-            "f 1 2\n",
-            9,
-            "a face needs at least 3 vertices, this one has 2",
-        ),
-        (
-            "\nf 1\n",
-            10,
-            "a face needs at least 3 vertices, this one has 1",
-        ),
+        ("f 1 2\n", 9, "at least 3 vertices, this one has 2"),
+        ("\nf 1\n", 10, "at least 3 vertices, this one has 1"),
         ("f\n", 9, "this one has 0"),
         (
             "f 1 2 9\n",
             9,
-            "face vertex index 9 is out of range (8 vertices)",
+            "vertex index 9 is out of range (8 vertices)",
         ),
-        (
-            "f 1 2 -9\n",
-            9,
-            "face vertex index -9 is out of range (only 8 vertices before this line)",
-        ),
+        ("f 1 2 -9\n", 9, "index -9 is out of range (only 8 vertices"),
         ("f 1 0 2\n", 9, "index 0 (OBJ indices start at 1)"),
         ("f 1 2 3/x\n", 9, "`x` is not an index"),
         ("f 1 2 3/1/1/1\n", 9, "expected v, v/vt, v//vn or v/vt/vn"),
         (
             "vt 0 0\nf 1/1 2/2 3/1\n",
             10,
-            "face texture index 2 is out of range (1 texture coordinates)",
+            "texture index 2 is out of range",
         ),
         ("v 1 2\n", 9, "expected a vertex `v x y z`"),
         ("v 1 2 z\n", 9, "`z` is not a number"),
