@@ -6,14 +6,14 @@
 //!
 //! Every field is optional (`null` counts as absent); a field left unset does not constrain.
 //! Unknown fields are an error naming the field, so that a misspelt limit is not silently
-//! ignored. The limits are checked by [`fcgrasp::Gripper::try_new`]
+//! ignored; so is a field given twice. The limits are checked by [`fcgrasp::Gripper::try_new`]
 //! ([`GripperLimits::check`]); [`describe_gripper_error`] words its errors with the limits
 //! named as the caller's user gave them (a file's field, a program's option).
 
 use fcgrasp::{Gripper, GripperError};
 use serde_json::Value;
 
-use crate::json::{as_number, describe, JsonSyntaxError};
+use crate::json::{as_number, check_duplicate_keys, describe, DuplicateKeyError, JsonSyntaxError};
 use crate::text::fmt_num;
 
 /// The limits of a gripper file, each `None` when absent.
@@ -38,6 +38,9 @@ pub enum GripperFileError {
     Empty,
     #[error(transparent)]
     Json(#[from] JsonSyntaxError),
+    /// An object gives a key twice.
+    #[error(transparent)]
+    DuplicateKey(#[from] DuplicateKeyError),
     #[error("expected a JSON object {EXAMPLE}, found {found}")]
     NotAnObject { found: String },
     #[error("unknown field \"{field}\" (a gripper file has {})", GRIPPER_FIELDS.map(file_field).join(", "))]
@@ -116,6 +119,7 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
     if text.trim().is_empty() {
         return Err(GripperFileError::Empty);
     }
+    check_duplicate_keys(text)?;
     let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
     let Value::Object(fields) = &value else {
         return Err(GripperFileError::NotAnObject {
@@ -189,6 +193,22 @@ mod tests {
             huge.check().unwrap_err().to_string(),
             "\"max_aperture\" inf must be finite and non-negative"
         );
+    }
+
+    #[test]
+    fn a_field_given_twice_is_an_error_naming_it() {
+        match parse_gripper_file("{\"max_aperture\": 5,\n\"max_aperture\": 2}") {
+            Err(GripperFileError::DuplicateKey(e)) => {
+                assert_eq!((e.key.as_str(), e.line), ("max_aperture", 2));
+                assert!(
+                    e.to_string().starts_with(
+                        "the key \"max_aperture\" is given twice in one object (at line 2 column"
+                    ),
+                    "{e}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

@@ -1,6 +1,11 @@
 //! JSON helpers shared by the readers and the documents: numbers and descriptions of values
 //! for error messages, the syntax error with its place, and the pretty printing of documents.
 
+use std::borrow::Cow;
+use std::cell::RefCell;
+use std::collections::HashSet;
+
+use serde::de::{DeserializeSeed, Deserializer, Error as _, MapAccess, SeqAccess, Visitor};
 use serde::Serialize;
 use serde_json::Value;
 
@@ -22,6 +27,133 @@ impl From<serde_json::Error> for JsonSyntaxError {
             line: err.line(),
             column: err.column(),
         }
+    }
+}
+
+/// A key given twice in one JSON object (serde_json would keep the last value silently).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("the key \"{key}\" is given twice in one object (at line {line} column {column})")]
+pub struct DuplicateKeyError {
+    pub key: String,
+    /// 1-based line of the second occurrence.
+    pub line: usize,
+    /// 1-based column just after the second occurrence.
+    pub column: usize,
+}
+
+/// The first key given twice in one object of `text`, at any depth. Syntax errors are left to
+/// the parse that follows (`Ok`).
+pub(crate) fn check_duplicate_keys(text: &str) -> Result<(), DuplicateKeyError> {
+    let found = RefCell::new(None);
+    let mut de = serde_json::Deserializer::from_str(text);
+    match KeyCheck(&found).deserialize(&mut de) {
+        Ok(()) => Ok(()),
+        Err(e) => match found.take() {
+            Some(key) => Err(DuplicateKeyError {
+                key,
+                line: e.line(),
+                column: e.column(),
+            }),
+            None => Ok(()),
+        },
+    }
+}
+
+/// Walks a JSON value; the first duplicate key goes into the cell (and stops the walk).
+#[derive(Clone, Copy)]
+struct KeyCheck<'a>(&'a RefCell<Option<String>>);
+
+impl<'de> DeserializeSeed<'de> for KeyCheck<'_> {
+    type Value = ();
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<(), D::Error> {
+        deserializer.deserialize_any(self)
+    }
+}
+
+impl<'de> Visitor<'de> for KeyCheck<'_> {
+    type Value = ();
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a JSON value")
+    }
+
+    fn visit_bool<E>(self, _: bool) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_i64<E>(self, _: i64) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_u64<E>(self, _: u64) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_f64<E>(self, _: f64) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_str<E>(self, _: &str) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_unit<E>(self) -> Result<(), E> {
+        Ok(())
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        while seq.next_element_seed(self)?.is_some() {}
+        Ok(())
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<(), A::Error> {
+        // Most objects here are small, and numbers (arbitrary_precision) are one-key maps: the
+        // set is only built from the second key on.
+        let mut first: Option<Cow<'de, str>> = None;
+        let mut seen: HashSet<Cow<'de, str>> = HashSet::new();
+        while let Some(key) = map.next_key_seed(KeySeed)? {
+            let repeated = if first.is_none() && seen.is_empty() {
+                first = Some(key.clone());
+                false
+            } else {
+                seen.extend(first.take());
+                !seen.insert(key.clone())
+            };
+            if repeated {
+                *self.0.borrow_mut() = Some(key.to_string());
+                return Err(A::Error::custom(format!("duplicate key \"{key}\"")));
+            }
+            map.next_value_seed(self)?;
+        }
+        Ok(())
+    }
+}
+
+/// An object key, borrowed from the text where it has no escapes.
+struct KeySeed;
+
+impl<'de> DeserializeSeed<'de> for KeySeed {
+    type Value = Cow<'de, str>;
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<Cow<'de, str>, D::Error> {
+        deserializer.deserialize_str(self)
+    }
+}
+
+impl<'de> Visitor<'de> for KeySeed {
+    type Value = Cow<'de, str>;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("an object key")
+    }
+
+    fn visit_borrowed_str<E>(self, key: &'de str) -> Result<Cow<'de, str>, E> {
+        Ok(Cow::Borrowed(key))
+    }
+
+    fn visit_str<E>(self, key: &str) -> Result<Cow<'de, str>, E> {
+        Ok(Cow::Owned(key.to_string()))
     }
 }
 

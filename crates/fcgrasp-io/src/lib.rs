@@ -29,7 +29,7 @@ pub use document::{mesh_plan_json, plan_json, GraspJson, PlanJson, QualityJson};
 pub use gripper::{
     describe_gripper_error, parse_gripper_file, GripperFileError, GripperLimits, GRIPPER_FIELDS,
 };
-pub use json::{compact_number_lists, json_text, JsonSyntaxError};
+pub use json::{compact_number_lists, json_text, DuplicateKeyError, JsonSyntaxError};
 pub use mesh::{
     load_mesh, parse_triangles, read_triangles, MeshFormat, MeshReadError, RawTriangles,
 };

@@ -16,14 +16,14 @@
 //!   vertex k to vertex k + 1 (wrapping around). Without it the caller's default
 //!   ([`PolygonInput::into_polygon`]) applies.
 //!
-//! Other top-level fields are ignored, so files may carry names or comments. `null` counts as
-//! absent for the optional fields. Wrong types are reported with the field, ring and vertex.
+//! Other top-level fields are ignored, so files may carry names or comments. A key given twice
+//! in one object is an error naming it. `null` counts as absent for the optional fields. Wrong types are reported with the field, ring and vertex.
 
 use fcgrasp::planar::{Friction, Polygon, PolygonError};
 use fcgrasp::DVec2;
 use serde_json::Value;
 
-use crate::json::{as_number, describe, JsonSyntaxError};
+use crate::json::{as_number, check_duplicate_keys, describe, DuplicateKeyError, JsonSyntaxError};
 
 /// What is wrong with the contents of a polygon file. Rings are numbered as in the file
 /// format (0 is `outer`, r ≥ 1 is `holes[r − 1]`), vertices and edges from 0; `found`
@@ -37,6 +37,9 @@ pub enum PolygonFileError {
     /// The text is not JSON.
     #[error(transparent)]
     Json(#[from] JsonSyntaxError),
+    /// An object gives a key twice.
+    #[error(transparent)]
+    DuplicateKey(#[from] DuplicateKeyError),
     #[error("expected a JSON object with an \"outer\" ring, found {found}")]
     NotAnObject { found: String },
     #[error("missing field \"outer\" (the outer ring, a list of [x, y] points)")]
@@ -138,12 +141,14 @@ impl From<TypedInput> for PolygonInput {
 
 /// Parses the text of a polygon file.
 ///
+/// A key given twice in one object is an error naming it (not the last value silently).
 /// Well-formed files take a typed fast path; anything it rejects is parsed again as a JSON tree,
 /// which says exactly what is wrong and where.
 pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
     if text.trim().is_empty() {
         return Err(PolygonFileError::Empty);
     }
+    check_duplicate_keys(text)?;
     if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
         return Ok(typed.into());
     }
@@ -179,13 +184,21 @@ fn optional_list<T>(
 ) -> Result<Vec<T>, PolygonFileError> {
     match value {
         None | Some(Value::Null) => Ok(Vec::new()),
-        Some(Value::Array(items)) => items
-            .iter()
-            .enumerate()
-            .map(|(h, v)| item(v, h + 1))
-            .collect(),
-        Some(other) => Err(not_a_list(describe(other))),
+        Some(v) => parse_list(v, not_a_list, |h, v| item(v, h + 1)),
     }
+}
+
+/// The items of a JSON list, item k parsed by `item(k, value)`; anything else is `not_a_list`
+/// of its description.
+fn parse_list<T>(
+    value: &Value,
+    not_a_list: impl FnOnce(String) -> PolygonFileError,
+    mut item: impl FnMut(usize, &Value) -> Result<T, PolygonFileError>,
+) -> Result<Vec<T>, PolygonFileError> {
+    let Value::Array(items) = value else {
+        return Err(not_a_list(describe(value)));
+    };
+    items.iter().enumerate().map(|(k, v)| item(k, v)).collect()
 }
 
 /// `ring 0 ("outer")` or `ring 2 (holes[1])`.
@@ -207,37 +220,28 @@ fn mu_list_name(ring: usize) -> String {
 }
 
 fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, PolygonFileError> {
-    let Value::Array(points) = value else {
-        return Err(PolygonFileError::Ring {
-            ring,
-            found: describe(value),
-        });
-    };
-    points
-        .iter()
-        .enumerate()
-        .map(|(vertex, point)| {
-            let coords = match point {
-                Value::Array(c) if c.len() == 2 => c,
-                other => {
-                    return Err(PolygonFileError::Point {
-                        ring,
-                        vertex,
-                        found: describe(other),
-                    })
-                }
-            };
-            let coord = |i: usize| {
-                as_number(&coords[i]).ok_or_else(|| PolygonFileError::Coordinate {
+    let not_a_ring = |found| PolygonFileError::Ring { ring, found };
+    parse_list(value, not_a_ring, |vertex, point| {
+        let coords = match point {
+            Value::Array(c) if c.len() == 2 => c,
+            other => {
+                return Err(PolygonFileError::Point {
                     ring,
                     vertex,
-                    axis: ["x", "y"][i],
-                    found: describe(&coords[i]),
+                    found: describe(other),
                 })
-            };
-            Ok(DVec2::new(coord(0)?, coord(1)?))
-        })
-        .collect()
+            }
+        };
+        let coord = |i: usize| {
+            as_number(&coords[i]).ok_or_else(|| PolygonFileError::Coordinate {
+                ring,
+                vertex,
+                axis: ["x", "y"][i],
+                found: describe(&coords[i]),
+            })
+        };
+        Ok(DVec2::new(coord(0)?, coord(1)?))
+    })
 }
 
 const FRICTION_FORMS: &str =
@@ -265,23 +269,14 @@ fn parse_friction(value: &Value) -> Result<Friction, PolygonFileError> {
 }
 
 fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, PolygonFileError> {
-    let Value::Array(items) = value else {
-        return Err(PolygonFileError::FrictionList {
+    let not_a_list = |found| PolygonFileError::FrictionList { ring, found };
+    parse_list(value, not_a_list, |edge, item| {
+        as_number(item).ok_or_else(|| PolygonFileError::FrictionValue {
             ring,
-            found: describe(value),
-        });
-    };
-    items
-        .iter()
-        .enumerate()
-        .map(|(edge, item)| {
-            as_number(item).ok_or_else(|| PolygonFileError::FrictionValue {
-                ring,
-                edge,
-                found: describe(item),
-            })
+            edge,
+            found: describe(item),
         })
-        .collect()
+    })
 }
 
 #[cfg(test)]
@@ -397,6 +392,52 @@ mod tests {
         let msg = err("{\"outer\": [[0,0],\n [1,0]");
         assert!(msg.starts_with("invalid JSON: "), "{msg}");
         assert!(msg.contains("line 2 column"), "{msg}");
+    }
+
+    #[test]
+    fn a_key_given_twice_is_an_error_naming_it() {
+        for (text, key, line) in [
+            (
+                "{\"outer\": [[0,0],[1,0],[0,1]],\n \"outer\": [[0,0],[2,0],[0,2]]}",
+                "outer",
+                2,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [1,1,1], "outer": [2]}}"#,
+                "outer",
+                1,
+            ),
+            (
+                r#"{"name": "a", "outer": [[0,0],[1,0],[0,1]], "name": "b"}"#,
+                "name",
+                1,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "o\u0075ter": []}"#,
+                "outer",
+                1,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "meta": [{"a": 1, "a": 2}]}"#,
+                "a",
+                1,
+            ),
+        ] {
+            match parse_polygon(text) {
+                Err(PolygonFileError::DuplicateKey(e)) => {
+                    assert_eq!((e.key.as_str(), e.line), (key, line), "{text}");
+                    let start = format!(
+                        "the key \"{key}\" is given twice in one object (at line {line} column"
+                    );
+                    assert!(e.to_string().starts_with(&start), "{e}");
+                }
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        // The same key in different objects, and numbers beyond f64, are fine.
+        let input =
+            parse_polygon(r#"{"outer": [[0,0],[1,0],[0,1e999]], "meta": {"outer": 1}}"#).unwrap();
+        assert_eq!(input.outer[2].y, f64::INFINITY);
     }
 
     #[test]
