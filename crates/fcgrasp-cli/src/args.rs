@@ -125,7 +125,7 @@ impl SearchArgs {
 #[derive(Debug, Args)]
 pub struct PlanArgs {
     /// Polygon file (.json; also a file without extension) or triangle mesh (.obj, .stl ASCII
-    /// or binary, .off, .ply).
+    /// or binary, .off, .ply); at most 1 GiB.
     pub file: PathBuf,
     /// Friction coefficient μ of every edge (of a mesh: every face), used where the file gives
     /// none [default: 0.5].
@@ -171,13 +171,14 @@ pub struct GenerateArgs {
     /// thin spikes), comb (many parallel teeth) or regular (regular polygon).
     #[arg(value_enum)]
     pub kind: ShapeKind,
-    /// Edges of the outer ring (star: even; comb: a multiple of 4).
+    /// Edges of the outer ring (star: even; comb: a multiple of 4); at most 10,000,000 edges in
+    /// all, holes included.
     #[arg(long, value_name = "N")]
     pub edges: usize,
     /// Seed of the random families (blob); the same seed gives the same file.
     #[arg(long, value_name = "S", default_value_t = 0)]
     pub seed: u64,
-    /// Number of holes (blob only).
+    /// Number of holes (blob only), at most 100,000.
     #[arg(long, value_name = "H", default_value_t = 0)]
     pub holes: usize,
     /// Edges of each hole (blob only).

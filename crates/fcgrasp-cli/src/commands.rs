@@ -11,7 +11,8 @@ use fcgrasp::spatial::{
 };
 use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
 use fcgrasp_io::{
-    json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, write_scene_ply, MeshFormat,
+    json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, read_input, write_scene_ply,
+    InputError, MeshFormat,
 };
 
 use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
@@ -29,11 +30,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     }
 }
 
-/// Reads a UTF-8 text file; errors name the file.
+/// Reads a UTF-8 JSON text file within the bounds of [`read_input`]; errors name the file.
 pub fn read_text(path: &Path) -> Result<String, CliError> {
-    let bytes = fs::read(path).map_err(|source| CliError::Read {
-        path: path.to_path_buf(),
-        source,
+    let bytes = read_input(path, fcgrasp_io::InputKind::Json).map_err(|e| {
+        let path = path.to_path_buf();
+        match e {
+            InputError::Io(source) => CliError::Read { path, source },
+            source => CliError::Input { path, source },
+        }
     })?;
     String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
         path: path.to_path_buf(),

@@ -9,7 +9,7 @@ use std::path::PathBuf;
 
 use fcgrasp::planar::PolygonError;
 use fcgrasp::spatial::{FaceError, MeshError};
-use fcgrasp_io::{GripperFileError, MeshReadError, PolygonFileError};
+use fcgrasp_io::{GripperFileError, InputError, MeshReadError, PolygonFileError};
 use thiserror::Error;
 
 /// Any failure of a command; see [`CliError::exit_code`].
@@ -17,6 +17,9 @@ use thiserror::Error;
 pub enum CliError {
     #[error("{}: {}", path.display(), describe_io(source))]
     Read { path: PathBuf, source: io::Error },
+    /// Too large, or its first bytes are no JSON text (see [`fcgrasp_io::read_input`]).
+    #[error("{}: {source}", path.display())]
+    Input { path: PathBuf, source: InputError },
     #[error("{}: not UTF-8 text (invalid byte at offset {offset})", path.display())]
     NotUtf8 { path: PathBuf, offset: usize },
     #[error("{}: {source}", path.display())]
@@ -73,8 +76,9 @@ impl CliError {
         }
     }
 
-    /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head`), which
-    /// ends the program quietly rather than with a message.
+    /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head -c 0`),
+    /// which ends the program quietly (no message: the reader has gone) with exit status 1, the
+    /// status of a failed write.
     pub fn is_broken_pipe(&self) -> bool {
         matches!(self, CliError::Stdout(e) if e.kind() == io::ErrorKind::BrokenPipe)
     }

@@ -36,6 +36,12 @@ struct ShapeFile {
     friction: Option<f64>,
 }
 
+/// The most edges a generated file may have, holes included (a file of about 400 MB).
+pub const MAX_EDGES: usize = 10_000_000;
+
+/// The most holes of a generated blob.
+pub const MAX_HOLES: usize = 100_000;
+
 fn usage(message: String) -> CliError {
     CliError::Usage(message)
 }
@@ -44,6 +50,24 @@ fn usage(message: String) -> CliError {
 pub fn shape(args: &GenerateArgs) -> Result<Shape, CliError> {
     let n = args.edges;
     let kind = args.kind.name();
+    if n > MAX_EDGES {
+        return Err(usage(format!(
+            "generate {kind}: --edges {n}: at most {MAX_EDGES} edges"
+        )));
+    }
+    if args.holes > MAX_HOLES {
+        return Err(usage(format!(
+            "generate {kind}: --holes {}: at most {MAX_HOLES} holes",
+            args.holes
+        )));
+    }
+    let hole_edges = args.holes.saturating_mul(args.hole_edges);
+    if args.holes > 0 && n.saturating_add(hole_edges) > MAX_EDGES {
+        return Err(usage(format!(
+            "generate {kind}: --edges {n} with --holes {} of --hole-edges {}: at most {MAX_EDGES} edges in all",
+            args.holes, args.hole_edges
+        )));
+    }
     if args.holes > 0 && args.kind != ShapeKind::Blob {
         return Err(usage(format!(
             "generate {kind}: --holes is only supported for blob"
@@ -222,6 +246,42 @@ mod tests {
             let err = shape(&args(cmd)).unwrap_err();
             assert!(matches!(err, CliError::Usage(_)), "{cmd:?}: {err}");
             assert_eq!(err.exit_code(), 2);
+        }
+    }
+
+    #[test]
+    fn sizes_beyond_the_limits_are_usage_errors() {
+        for (cmd, expected) in [
+            (
+                &["blob", "--edges", "10000000000", "-o", "x"][..],
+                "--edges 10000000000: at most 10000000 edges",
+            ),
+            (
+                &["regular", "--edges", "10000001", "-o", "x"],
+                "at most 10000000 edges",
+            ),
+            (
+                &["blob", "--edges", "10", "--holes", "1000000000", "-o", "x"],
+                "--holes 1000000000: at most 100000 holes",
+            ),
+            (
+                &[
+                    "blob",
+                    "--edges",
+                    "10",
+                    "--holes",
+                    "100000",
+                    "--hole-edges",
+                    "100",
+                    "-o",
+                    "x",
+                ],
+                "at most 10000000 edges in all",
+            ),
+        ] {
+            let err = shape(&args(cmd)).unwrap_err();
+            assert!(matches!(err, CliError::Usage(_)), "{cmd:?}: {err}");
+            assert!(err.to_string().contains(expected), "{cmd:?}: {err}");
         }
     }
 

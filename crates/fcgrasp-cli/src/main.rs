@@ -13,7 +13,7 @@
 //! ```
 //!
 //! Exit status: 0 on success (also when no force-closure grasp exists), 1 for bad input or a
-//! failed write, 2 for bad usage.
+//! failed write (a closed standard output too, without a message), 2 for bad usage.
 
 mod args;
 mod commands;
@@ -29,12 +29,37 @@ use clap::Parser;
 
 fn main() -> ExitCode {
     let cli = args::Cli::parse();
-    match commands::run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) if e.is_broken_pipe() => ExitCode::SUCCESS,
-        Err(e) => {
-            commands::stderr_line(&format!("fcgrasp: error: {e}"));
-            ExitCode::from(e.exit_code())
-        }
+    let (status, message) = outcome(commands::run(cli));
+    if let Some(message) = message {
+        commands::stderr_line(&message);
+    }
+    ExitCode::from(status)
+}
+
+/// The exit status of a run and the error line to print, if any.
+fn outcome(result: Result<(), error::CliError>) -> (u8, Option<String>) {
+    match result {
+        Ok(()) => (0, None),
+        // The output was not all written: a failure, but whoever would read a message has gone.
+        Err(e) if e.is_broken_pipe() => (e.exit_code(), None),
+        Err(e) => (e.exit_code(), Some(format!("fcgrasp: error: {e}"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_closed_standard_output_fails_quietly() {
+        let closed = std::io::Error::from(std::io::ErrorKind::BrokenPipe);
+        assert_eq!(outcome(Err(error::CliError::Stdout(closed))), (1, None));
+        let full = std::io::Error::from(std::io::ErrorKind::StorageFull);
+        let (status, message) = outcome(Err(error::CliError::Stdout(full)));
+        assert_eq!(status, 1);
+        assert!(message
+            .unwrap()
+            .starts_with("fcgrasp: error: cannot write to standard output"));
+        assert_eq!(outcome(Ok(())), (0, None));
     }
 }

@@ -76,6 +76,48 @@ fn not_utf8() {
     assert!(stderr(&out).contains("not UTF-8 text"), "{}", stderr(&out));
 }
 
+#[test]
+fn endless_and_garbage_input_stop_early() {
+    // /dev/zero would be read until memory runs out; the first 64 KiB show it is no JSON.
+    assert_eq!(
+        plan_error("/dev/zero", &[]),
+        "not a text file: byte 0x00 at offset 0"
+    );
+    let dir = scratch("garbage_input");
+    let big = write(&dir, "big.json", &b"y\n".repeat(40_000));
+    assert_eq!(
+        plan_error(&big, &[]),
+        "the file does not start as JSON (an object `{`)"
+    );
+    // A short file gets the parser's message, with its place.
+    let short = write(&dir, "short.json", b"y\n");
+    assert!(plan_error(&short, &[]).starts_with("invalid JSON: expected value at line 1 column 1"));
+}
+
+#[test]
+fn a_key_given_twice_is_an_error() {
+    let msg = plan_error_of(
+        "duplicate_key",
+        &format!("{{\"outer\": {TRIANGLE},\n  \"outer\": {TRIANGLE}}}"),
+    );
+    assert_eq!(
+        msg,
+        "the key \"outer\" is given twice in one object (at line 2 column 9)"
+    );
+    let dir = scratch("duplicate_gripper_key");
+    let grip = write(
+        &dir,
+        "grip.json",
+        b"{\"finger_radius\": 1, \"finger_radius\": 0}",
+    );
+    let out = run(&["plan", &data("square.json"), "--gripper", &grip]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(
+        stderr(&out),
+        format!("fcgrasp: error: {grip}: the key \"finger_radius\" is given twice in one object (at line 1 column 36)\n")
+    );
+}
+
 // ---------------------------------------------------------------- wrong shape
 
 #[test]
@@ -929,9 +971,31 @@ fn generate_to_an_unwritable_path() {
 
 // ---------------------------------------------------------------- robustness
 
+/// A closed standard output is a failed write: exit status 1, quietly (no panic, no message
+/// for a reader that has gone).
 #[test]
-fn closed_stdout_is_not_a_panic() {
+fn closed_stdout_fails_quietly() {
+    use std::io::Write as _;
     use std::process::Stdio;
+    // Deterministic: the polygon comes on standard input, sent after the output is closed.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fcgrasp"))
+        .args(["plan", "/dev/stdin", "--format", "json"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let mut stdin = child.stdin.take().unwrap();
+    stdin
+        .write_all(std::fs::read(data("square.json")).unwrap().as_slice())
+        .unwrap();
+    drop(stdin);
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(stderr(&out), "");
+    // These may write into the pipe before it is closed (then they succeed): never a panic or
+    // a message.
     for args in [
         &["demo", "--svg", "closed.svg"][..],
         &["generate", "regular", "--edges", "50", "-o", "-"],
@@ -946,12 +1010,12 @@ fn closed_stdout_is_not_a_panic() {
             .unwrap();
         drop(child.stdout.take());
         let out = child.wait_with_output().unwrap();
-        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
         assert!(
-            !stderr(&out).contains("panicked"),
+            matches!(out.status.code(), Some(0 | 1)),
             "{args:?}: {}",
             stderr(&out)
         );
+        assert_eq!(stderr(&out), "", "{args:?}");
     }
 }
 

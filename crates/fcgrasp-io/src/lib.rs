@@ -9,10 +9,12 @@
 //!   [`RawTriangles`], [`MeshReadError`]);
 //! * the plan documents ([`plan_json`], [`mesh_plan_json`], [`PlanJson`], [`GraspJson`], …),
 //!   written by [`json_text`];
+//! * input files read within bounds ([`read_input`], [`MAX_INPUT_BYTES`], [`InputError`]);
 //! * [`write_scene_ply`]; [`fmt_num`], the numbers of every message.
 
 mod document;
 mod gripper;
+mod input;
 mod json;
 mod mesh;
 mod polygon;
@@ -29,6 +31,7 @@ pub use document::{mesh_plan_json, plan_json, GraspJson, PlanJson, QualityJson};
 pub use gripper::{
     describe_gripper_error, parse_gripper_file, GripperFileError, GripperLimits, GRIPPER_FIELDS,
 };
+pub use input::{read_input, InputError, InputKind, MAX_INPUT_BYTES, SNIFF_BYTES};
 pub use json::{compact_number_lists, json_text, DuplicateKeyError, JsonSyntaxError};
 pub use mesh::{
     load_mesh, parse_triangles, read_triangles, MeshFormat, MeshReadError, RawTriangles,

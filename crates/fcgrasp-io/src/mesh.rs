@@ -13,11 +13,15 @@ mod off;
 mod ply;
 mod stl;
 
+pub(crate) use stl::binary_length as stl_binary_length;
+
 use std::fmt;
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{MeshError, MeshOptions, TriangleMesh};
 use fcgrasp::DVec3;
+
+use crate::input::{read_input, InputError, InputKind};
 
 /// Mesh file formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -71,6 +75,9 @@ pub enum MeshReadError {
         path: PathBuf,
         source: std::io::Error,
     },
+    /// Not read: too large, or its first bytes cannot begin the format ([`read_input`]).
+    #[error("{path}: {source}")]
+    Input { path: PathBuf, source: InputError },
     #[error("{path}: unknown mesh format (expected .obj, .stl, .off or .ply)")]
     UnknownFormat { path: PathBuf },
     #[error("{path}: the file is empty")]
@@ -134,14 +141,18 @@ impl ReadFault {
     }
 }
 
-/// Reads the triangles of a mesh file (format by extension).
+/// Reads the triangles of a mesh file (format by extension), within the bounds of
+/// [`read_input`].
 pub fn read_triangles(path: &Path) -> Result<RawTriangles, MeshReadError> {
     let format = MeshFormat::from_path(path).ok_or_else(|| MeshReadError::UnknownFormat {
         path: path.to_path_buf(),
     })?;
-    let bytes = std::fs::read(path).map_err(|source| MeshReadError::Io {
-        path: path.to_path_buf(),
-        source,
+    let bytes = read_input(path, InputKind::Mesh(format)).map_err(|e| {
+        let path = path.to_path_buf();
+        match e {
+            InputError::Io(source) => MeshReadError::Io { path, source },
+            source => MeshReadError::Input { path, source },
+        }
     })?;
     parse_triangles(&bytes, format, path)
 }

@@ -41,17 +41,27 @@ fn binary_size(bytes: &[u8]) -> Option<u64> {
     Some(84 + 50 * u64::from(count))
 }
 
-fn is_ascii(bytes: &[u8]) -> bool {
-    let size = binary_size(bytes);
-    if size == Some(bytes.len() as u64) {
-        return false;
-    }
+/// Whether the first word (after a byte-order mark) is `solid` or `facet`, in any case.
+fn starts_like_ascii(bytes: &[u8]) -> bool {
     let text = bytes.strip_prefix(BOM).unwrap_or(bytes).trim_ascii_start();
     let word = text
         .split(u8::is_ascii_whitespace)
         .next()
         .unwrap_or_default();
-    if !(word.eq_ignore_ascii_case(b"solid") || word.eq_ignore_ascii_case(b"facet")) {
+    word.eq_ignore_ascii_case(b"solid") || word.eq_ignore_ascii_case(b"facet")
+}
+
+/// For a file that is binary whatever its length (its first word is not `solid` or `facet`):
+/// the length 84 + 50·n its header announces, all that is read of it.
+pub(crate) fn binary_length(head: &[u8]) -> Option<u64> {
+    (!starts_like_ascii(head))
+        .then(|| binary_size(head))
+        .flatten()
+}
+
+fn is_ascii(bytes: &[u8]) -> bool {
+    let size = binary_size(bytes);
+    if size == Some(bytes.len() as u64) || !starts_like_ascii(bytes) {
         return false;
     }
     let fits_binary = size.is_some_and(|s| bytes.len() as u64 >= s);

@@ -1,0 +1,124 @@
+//! Reading an input file within bounds: at most [`MAX_INPUT_BYTES`], and a file whose first
+//! [`SNIFF_BYTES`] cannot begin its format stops there, so that `/dev/zero`, `/dev/urandom` or
+//! an endless stream is not read into memory.
+//!
+//! The early checks only apply to files longer than [`SNIFF_BYTES`]: a shorter file is read
+//! whole and its parser says what is wrong, with its line.
+//!
+//! * JSON (polygon and gripper files): the head holds no NUL byte, is UTF-8 and its first
+//!   character that is not white space can start a JSON value.
+//! * OBJ and OFF: the head holds no NUL byte and is UTF-8.
+//! * PLY: the file starts with `ply`.
+//! * STL: a binary file (one whose first word is not `solid` or `facet`) is read only as far
+//!   as the triangle count of its header reaches; the bytes after that are ignored anyway.
+
+use std::fs::File;
+use std::io::{self, Read};
+use std::path::Path;
+
+use crate::mesh::MeshFormat;
+
+/// The largest input file read: 1 GiB (a binary STL of 21 million triangles).
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// How much of a file is read before the early check of its format.
+pub const SNIFF_BYTES: usize = 64 * 1024;
+
+/// What an input file should hold, for the early check of [`read_input`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum InputKind {
+    /// A polygon or gripper file.
+    Json,
+    Mesh(MeshFormat),
+}
+
+/// Why an input file was not read.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum InputError {
+    #[error(transparent)]
+    Io(#[from] io::Error),
+    #[error("the file is larger than {limit} bytes, the input limit")]
+    TooLarge { limit: u64 },
+    /// A text format with a NUL byte or invalid UTF-8 in its first [`SNIFF_BYTES`].
+    #[error("not a text file: byte {byte:#04x} at offset {offset}")]
+    NotText { offset: usize, byte: u8 },
+    /// The first [`SNIFF_BYTES`] cannot begin the format; `expected` is how it begins.
+    #[error("the file does not start as {expected}")]
+    BadStart { expected: &'static str },
+}
+
+/// Reads the file at `path`, checking its head for `kind` (see the module documentation).
+pub fn read_input(path: &Path, kind: InputKind) -> Result<Vec<u8>, InputError> {
+    let mut reader = File::open(path)?.take(MAX_INPUT_BYTES + 1);
+    let mut bytes = Vec::new();
+    (&mut reader)
+        .take(SNIFF_BYTES as u64)
+        .read_to_end(&mut bytes)?;
+    if bytes.len() < SNIFF_BYTES {
+        return Ok(bytes);
+    }
+    match check_head(&bytes, kind)? {
+        Some(end) if end <= bytes.len() as u64 => bytes.truncate(end as usize),
+        Some(end) => {
+            reader
+                .take(end - bytes.len() as u64)
+                .read_to_end(&mut bytes)?;
+        }
+        None => {
+            reader.read_to_end(&mut bytes)?;
+        }
+    }
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(InputError::TooLarge {
+            limit: MAX_INPUT_BYTES,
+        });
+    }
+    Ok(bytes)
+}
+
+/// Rejects a head that cannot begin `kind`; for a binary STL, the length to read.
+fn check_head(head: &[u8], kind: InputKind) -> Result<Option<u64>, InputError> {
+    match kind {
+        InputKind::Json => {
+            check_text(head)?;
+            let first = head.iter().find(|b| !b.is_ascii_whitespace());
+            match first {
+                Some(b'{' | b'[' | b'"' | b'-' | b'0'..=b'9' | b't' | b'f' | b'n') | None => {
+                    Ok(None)
+                }
+                Some(_) => Err(InputError::BadStart {
+                    expected: "JSON (an object `{`)",
+                }),
+            }
+        }
+        InputKind::Mesh(MeshFormat::Obj | MeshFormat::Off) => check_text(head).map(|()| None),
+        InputKind::Mesh(MeshFormat::Ply) => match head.starts_with(b"ply") {
+            true => Ok(None),
+            false => Err(InputError::BadStart {
+                expected: "a PLY file (`ply`)",
+            }),
+        },
+        InputKind::Mesh(MeshFormat::Stl) => Ok(crate::mesh::stl_binary_length(head)),
+    }
+}
+
+/// No NUL byte and valid UTF-8 (a character cut by the end of the head is fine).
+fn check_text(head: &[u8]) -> Result<(), InputError> {
+    let (valid, bad_utf8) = match std::str::from_utf8(head) {
+        Ok(_) => (head.len(), false),
+        Err(e) => (e.valid_up_to(), e.error_len().is_some()),
+    };
+    let bad = head[..valid]
+        .iter()
+        .position(|&b| b == 0)
+        .or(bad_utf8.then_some(valid));
+    match bad {
+        Some(offset) => Err(InputError::NotText {
+            offset,
+            byte: head[offset],
+        }),
+        None => Ok(()),
+    }
+}
