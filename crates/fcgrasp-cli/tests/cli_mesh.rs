@@ -907,6 +907,25 @@ fn open_mesh_needs_allow_open() {
 }
 
 #[test]
+fn ascii_stl_of_two_solids_is_read_whole() {
+    // Half the cube in each block: reading only the first would give an open mesh.
+    let text = stl_ascii(&cube());
+    let facets: Vec<&str> = text.split_inclusive("endfacet\n").collect();
+    let (head, tail) = facets.split_at(6);
+    let first = head.concat() + "endsolid cube\n";
+    let second = format!("SOLID other\n{}", tail.concat());
+    let dir = scratch("two_solids");
+    let file = write(
+        &dir,
+        "two.stl",
+        format!("\u{feff}{first}{second}").as_bytes(),
+    );
+    let doc = plan_json(&file, &[]);
+    assert_eq!(doc["stats"]["triangles"], 12, "{doc}");
+    assert!(!grasps(&doc).is_empty());
+}
+
+#[test]
 fn bad_meshes_are_one_line_errors() {
     let dir = scratch("errors");
     // Non-manifold: a fin triangle on the cube's edge (0, 1).
@@ -976,6 +995,25 @@ fn bad_meshes_are_one_line_errors() {
     );
     let err = plan_error(&file, &[]);
     assert!(err.contains("99"), "{err}");
+
+    // The line of an OBJ or ASCII STL error, after the file.
+    let file = write(
+        &dir,
+        "short_face.obj",
+        (obj(&cube()) + "f 1 2\n").as_bytes(),
+    );
+    let line = obj(&cube()).lines().count() + 1;
+    assert_eq!(
+        plan_error(&file, &[]),
+        format!("line {line}: a face needs at least 3 vertices, this one has 2")
+    );
+    let bad = stl_ascii(&cube()).replacen("vertex 0 0 0", "vertex 0 0,5 0", 1);
+    let line = 1 + bad.lines().position(|l| l.contains("0,5")).unwrap();
+    let file = write(&dir, "comma.stl", bad.as_bytes());
+    assert_eq!(
+        plan_error(&file, &[]),
+        format!("line {line}: `0,5` is not a number")
+    );
 
     // Missing file, directory.
     let missing = dir.join("missing.stl").display().to_string();

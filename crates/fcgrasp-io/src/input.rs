@@ -51,7 +51,11 @@ pub enum InputError {
 
 /// Reads the file at `path`, checking its head for `kind` (see the module documentation).
 pub fn read_input(path: &Path, kind: InputKind) -> Result<Vec<u8>, InputError> {
-    let mut reader = File::open(path)?.take(MAX_INPUT_BYTES + 1);
+    read_bounded(path, kind, MAX_INPUT_BYTES)
+}
+
+fn read_bounded(path: &Path, kind: InputKind, limit: u64) -> Result<Vec<u8>, InputError> {
+    let mut reader = File::open(path)?.take(limit + 1);
     let mut bytes = Vec::new();
     (&mut reader)
         .take(SNIFF_BYTES as u64)
@@ -70,10 +74,8 @@ pub fn read_input(path: &Path, kind: InputKind) -> Result<Vec<u8>, InputError> {
             reader.read_to_end(&mut bytes)?;
         }
     }
-    if bytes.len() as u64 > MAX_INPUT_BYTES {
-        return Err(InputError::TooLarge {
-            limit: MAX_INPUT_BYTES,
-        });
+    if bytes.len() as u64 > limit {
+        return Err(InputError::TooLarge { limit });
     }
     Ok(bytes)
 }
@@ -120,5 +122,107 @@ fn check_text(head: &[u8]) -> Result<(), InputError> {
             byte: head[offset],
         }),
         None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str, contents: &[u8]) -> std::path::PathBuf {
+        let dir = std::env::temp_dir().join(format!("fcgrasp-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, contents).unwrap();
+        path
+    }
+
+    #[test]
+    fn endless_garbage_stops_after_the_head() {
+        // /dev/zero never ends: without the early check this reads until memory runs out.
+        let zero = Path::new("/dev/zero");
+        for kind in [
+            InputKind::Json,
+            InputKind::Mesh(MeshFormat::Obj),
+            InputKind::Mesh(MeshFormat::Off),
+        ] {
+            let e = read_input(zero, kind).unwrap_err();
+            assert!(
+                matches!(e, InputError::NotText { offset: 0, byte: 0 }),
+                "{e}"
+            );
+            assert_eq!(e.to_string(), "not a text file: byte 0x00 at offset 0");
+        }
+        let e = read_input(zero, InputKind::Mesh(MeshFormat::Ply)).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the file does not start as a PLY file (`ply`)"
+        );
+        // A binary STL is read as far as its count: zeros announce 0 triangles, 84 bytes.
+        assert_eq!(
+            read_input(zero, InputKind::Mesh(MeshFormat::Stl))
+                .unwrap()
+                .len(),
+            84
+        );
+        let urandom = read_input(Path::new("/dev/urandom"), InputKind::Json).unwrap_err();
+        assert!(matches!(urandom, InputError::NotText { .. }), "{urandom}");
+    }
+
+    #[test]
+    fn the_size_limit_and_the_head_checks() {
+        let big_json = [b"[".as_slice(), &b"0,".repeat(SNIFF_BYTES), b"0]"].concat();
+        let path = scratch("big.json", &big_json);
+        assert_eq!(read_input(&path, InputKind::Json).unwrap(), big_json);
+        let e = read_bounded(&path, InputKind::Json, 2 * SNIFF_BYTES as u64).unwrap_err();
+        assert!(
+            matches!(e, InputError::TooLarge { limit } if limit == 2 * SNIFF_BYTES as u64),
+            "{e}"
+        );
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "the file is larger than {} bytes, the input limit",
+                2 * SNIFF_BYTES
+            )
+        );
+        // A short file is read whole, whatever it holds: its parser says what is wrong.
+        let short = scratch("short.json", b"\0\0 not JSON");
+        assert_eq!(
+            read_input(&short, InputKind::Json).unwrap(),
+            b"\0\0 not JSON"
+        );
+        // Invalid UTF-8 in the head of a long text file; a character cut by the head's end is fine.
+        let mut text = vec![b'#'; SNIFF_BYTES - 1];
+        text.extend("\u{e9}\n".as_bytes());
+        text.extend(vec![b'#'; 100]);
+        let path = scratch("cut.obj", &text);
+        assert_eq!(
+            read_input(&path, InputKind::Mesh(MeshFormat::Obj)).unwrap(),
+            text
+        );
+        text[10] = 0xff;
+        let path = scratch("bad.obj", &text);
+        let e = read_input(&path, InputKind::Mesh(MeshFormat::Obj)).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                InputError::NotText {
+                    offset: 10,
+                    byte: 0xff
+                }
+            ),
+            "{e}"
+        );
+        let e = read_input(
+            &scratch("big.json", &vec![b'y'; SNIFF_BYTES + 1]),
+            InputKind::Json,
+        )
+        .unwrap_err();
+        assert!(matches!(e, InputError::BadStart { .. }), "{e}");
+        assert!(matches!(
+            read_input(Path::new("/nonexistent/x.obj"), InputKind::Json),
+            Err(InputError::Io(_))
+        ));
     }
 }
