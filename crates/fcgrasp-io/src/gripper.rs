@@ -13,7 +13,7 @@
 use fcgrasp::{Gripper, GripperError};
 use serde_json::Value;
 
-use crate::json::{as_number, check_duplicate_keys, describe, DuplicateKeyError, JsonSyntaxError};
+use crate::json::{as_number, check_duplicate_keys, describe, JsonError};
 use crate::text::fmt_num;
 
 /// The limits of a gripper file, each `None` when absent.
@@ -37,10 +37,7 @@ pub enum GripperFileError {
     #[error("the file is empty (expected a gripper such as {EXAMPLE})")]
     Empty,
     #[error(transparent)]
-    Json(#[from] JsonSyntaxError),
-    /// An object gives a key twice.
-    #[error(transparent)]
-    DuplicateKey(#[from] DuplicateKeyError),
+    Json(#[from] JsonError),
     #[error("expected a JSON object {EXAMPLE}, found {found}")]
     NotAnObject { found: String },
     #[error("unknown field \"{field}\" (a gripper file has {})", GRIPPER_FIELDS.map(file_field).join(", "))]
@@ -120,7 +117,7 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
         return Err(GripperFileError::Empty);
     }
     check_duplicate_keys(text)?;
-    let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
+    let value: Value = serde_json::from_str(text).map_err(JsonError::from)?;
     let Value::Object(fields) = &value else {
         return Err(GripperFileError::NotAnObject {
             found: describe(&value),
@@ -148,10 +145,7 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn err(text: &str) -> String {
-        parse_gripper_file(text).unwrap_err().to_string()
-    }
+    use crate::json::error_text;
 
     #[test]
     fn all_optional_null_is_absent() {
@@ -176,16 +170,19 @@ mod tests {
     #[test]
     fn file_errors_name_the_field() {
         assert_eq!(
-            err(r#"{"max_aperture": 5, "finger": 1}"#),
+            error_text(parse_gripper_file, r#"{"max_aperture": 5, "finger": 1}"#),
             "unknown field \"finger\" (a gripper file has \"max_aperture\", \"min_aperture\", \"finger_radius\")"
         );
         assert_eq!(
-            err(r#"{"finger_radius": "big"}"#),
+            error_text(parse_gripper_file, r#"{"finger_radius": "big"}"#),
             "\"finger_radius\": expected a number, found the string \"big\""
         );
-        assert!(err("[5]").starts_with("expected a JSON object {\"max_aperture\""));
-        assert!(err(" ").starts_with("the file is empty"));
-        assert!(err("{\"max_aperture\": }").starts_with("invalid JSON: "));
+        assert!(error_text(parse_gripper_file, "[5]")
+            .starts_with("expected a JSON object {\"max_aperture\""));
+        assert!(error_text(parse_gripper_file, " ").starts_with("the file is empty"));
+        assert!(
+            error_text(parse_gripper_file, "{\"max_aperture\": }").starts_with("invalid JSON: ")
+        );
         // Beyond f64: infinite, then rejected by the range check.
         let huge = parse_gripper_file(r#"{"max_aperture": 1e999}"#).unwrap();
         assert_eq!(huge.max_aperture, Some(f64::INFINITY));
@@ -198,7 +195,7 @@ mod tests {
     #[test]
     fn a_field_given_twice_is_an_error_naming_it() {
         match parse_gripper_file("{\"max_aperture\": 5,\n\"max_aperture\": 2}") {
-            Err(GripperFileError::DuplicateKey(e)) => {
+            Err(GripperFileError::Json(JsonError::DuplicateKey(e))) => {
                 assert_eq!((e.key.as_str(), e.line), ("max_aperture", 2));
                 assert!(
                     e.to_string().starts_with(

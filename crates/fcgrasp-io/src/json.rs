@@ -41,19 +41,35 @@ pub struct DuplicateKeyError {
     pub column: usize,
 }
 
+/// Why a text is no JSON a reader takes: a syntax error, or a key given twice in one object.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum JsonError {
+    #[error(transparent)]
+    Syntax(#[from] JsonSyntaxError),
+    #[error(transparent)]
+    DuplicateKey(#[from] DuplicateKeyError),
+}
+
+impl From<serde_json::Error> for JsonError {
+    fn from(err: serde_json::Error) -> JsonError {
+        JsonError::Syntax(err.into())
+    }
+}
+
 /// The first key given twice in one object of `text`, at any depth. Syntax errors are left to
 /// the parse that follows (`Ok`).
-pub(crate) fn check_duplicate_keys(text: &str) -> Result<(), DuplicateKeyError> {
+pub(crate) fn check_duplicate_keys(text: &str) -> Result<(), JsonError> {
     let found = RefCell::new(None);
     let mut de = serde_json::Deserializer::from_str(text);
     match KeyCheck(&found).deserialize(&mut de) {
         Ok(()) => Ok(()),
         Err(e) => match found.take() {
-            Some(key) => Err(DuplicateKeyError {
+            Some(key) => Err(JsonError::DuplicateKey(DuplicateKeyError {
                 key,
                 line: e.line(),
                 column: e.column(),
-            }),
+            })),
             None => Ok(()),
         },
     }
@@ -155,6 +171,15 @@ impl<'de> Visitor<'de> for KeySeed {
     fn visit_str<E>(self, key: &str) -> Result<Cow<'de, str>, E> {
         Ok(Cow::Owned(key.to_string()))
     }
+}
+
+/// The message of the error `parse` gives for `text` (for the tests of the readers).
+#[cfg(test)]
+pub(crate) fn error_text<T: std::fmt::Debug, E: std::fmt::Display>(
+    parse: fn(&str) -> Result<T, E>,
+    text: &str,
+) -> String {
+    parse(text).unwrap_err().to_string()
 }
 
 /// The value of a JSON number as an f64; numbers beyond the f64 range (e.g. `1e999`) become

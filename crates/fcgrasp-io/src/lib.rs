@@ -32,7 +32,7 @@ pub use gripper::{
     describe_gripper_error, parse_gripper_file, GripperFileError, GripperLimits, GRIPPER_FIELDS,
 };
 pub use input::{read_input, InputError, InputKind, MAX_INPUT_BYTES, SNIFF_BYTES};
-pub use json::{compact_number_lists, json_text, DuplicateKeyError, JsonSyntaxError};
+pub use json::{compact_number_lists, json_text, DuplicateKeyError, JsonError, JsonSyntaxError};
 pub use mesh::{
     load_mesh, parse_triangles, read_triangles, MeshFormat, MeshReadError, RawTriangles,
 };

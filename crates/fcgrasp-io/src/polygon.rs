@@ -23,7 +23,7 @@ use fcgrasp::planar::{Friction, Polygon, PolygonError};
 use fcgrasp::DVec2;
 use serde_json::Value;
 
-use crate::json::{as_number, check_duplicate_keys, describe, DuplicateKeyError, JsonSyntaxError};
+use crate::json::{as_number, check_duplicate_keys, describe, JsonError};
 
 /// What is wrong with the contents of a polygon file. Rings are numbered as in the file
 /// format (0 is `outer`, r ≥ 1 is `holes[r − 1]`), vertices and edges from 0; `found`
@@ -34,12 +34,9 @@ pub enum PolygonFileError {
     /// The file holds nothing but white space.
     #[error("the file is empty (expected a JSON object with an \"outer\" ring)")]
     Empty,
-    /// The text is not JSON.
+    /// The text is not JSON, or an object gives a key twice.
     #[error(transparent)]
-    Json(#[from] JsonSyntaxError),
-    /// An object gives a key twice.
-    #[error(transparent)]
-    DuplicateKey(#[from] DuplicateKeyError),
+    Json(#[from] JsonError),
     #[error("expected a JSON object with an \"outer\" ring, found {found}")]
     NotAnObject { found: String },
     #[error("missing field \"outer\" (the outer ring, a list of [x, y] points)")]
@@ -152,7 +149,7 @@ pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
     if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
         return Ok(typed.into());
     }
-    let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
+    let value: Value = serde_json::from_str(text).map_err(JsonError::from)?;
     let Value::Object(fields) = &value else {
         return Err(PolygonFileError::NotAnObject {
             found: describe(&value),
@@ -282,10 +279,7 @@ fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, PolygonFileErro
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn err(text: &str) -> String {
-        parse_polygon(text).unwrap_err().to_string()
-    }
+    use crate::json::error_text;
 
     #[test]
     fn full_file_with_per_edge_friction() {
@@ -328,35 +322,50 @@ mod tests {
     #[test]
     fn shape_errors_name_the_place() {
         assert_eq!(
-            err("  \n"),
+            error_text(parse_polygon, "  \n"),
             "the file is empty (expected a JSON object with an \"outer\" ring)"
         );
-        assert!(err("[1, 2]").contains("expected a JSON object"));
-        assert!(err(r#"{"holes": []}"#).starts_with("missing field \"outer\""));
+        assert!(error_text(parse_polygon, "[1, 2]").contains("expected a JSON object"));
+        assert!(
+            error_text(parse_polygon, r#"{"holes": []}"#).starts_with("missing field \"outer\"")
+        );
         assert_eq!(
-            err(r#"{"outer": "square"}"#),
+            error_text(parse_polygon, r#"{"outer": "square"}"#),
             "ring 0 (\"outer\"): expected a list of [x, y] points, found the string \"square\""
         );
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0,2],[0,1]]}"#),
+            error_text(parse_polygon, r#"{"outer": [[0,0],[1,0,2],[0,1]]}"#),
             "ring 0 (\"outer\"), vertex 1: expected a point [x, y], found a list of 3 values"
         );
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0,0],[1,"a"]]]}"#),
+            error_text(
+                parse_polygon,
+                r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0,0],[1,"a"]]]}"#
+            ),
             "ring 1 (holes[0]), vertex 1: y coordinate must be a number, found the string \"a\""
         );
-        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": {}}"#)
-            .starts_with("\"holes\": expected a list of rings"));
-        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": "high"}"#)
-            .starts_with("\"friction\": expected a number or an object"));
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "holes": {}}"#
+        )
+        .starts_with("\"holes\": expected a list of rings"));
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "friction": "high"}"#
+        )
+        .starts_with("\"friction\": expected a number or an object"));
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [0.1, true, 0.1]}}"#),
+            error_text(
+                parse_polygon,
+                r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [0.1, true, 0.1]}}"#
+            ),
             "friction of ring 0, edge 1: expected a number, found the boolean true"
         );
-        assert!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"holes": []}}"#)
-                .contains("needs \"outer\"")
-        );
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"holes": []}}"#
+        )
+        .contains("needs \"outer\""));
     }
 
     #[test]
@@ -389,7 +398,7 @@ mod tests {
 
     #[test]
     fn json_syntax_errors_carry_line_and_column() {
-        let msg = err("{\"outer\": [[0,0],\n [1,0]");
+        let msg = error_text(parse_polygon, "{\"outer\": [[0,0],\n [1,0]");
         assert!(msg.starts_with("invalid JSON: "), "{msg}");
         assert!(msg.contains("line 2 column"), "{msg}");
     }
@@ -424,7 +433,7 @@ mod tests {
             ),
         ] {
             match parse_polygon(text) {
-                Err(PolygonFileError::DuplicateKey(e)) => {
+                Err(PolygonFileError::Json(JsonError::DuplicateKey(e))) => {
                     assert_eq!((e.key.as_str(), e.line), (key, line), "{text}");
                     let start = format!(
                         "the key \"{key}\" is given twice in one object (at line {line} column"

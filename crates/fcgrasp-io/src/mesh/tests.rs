@@ -679,35 +679,28 @@ fn obj_errors_name_the_line() {
             .len(),
         12
     );
-    for (extra, line, expected) in [
-        ("f 1 2\n", 9, "at least 3 vertices, this one has 2"),
-        ("\nf 1\n", 10, "at least 3 vertices, this one has 1"),
-        ("f\n", 9, "this one has 0"),
-        (
-            "f 1 2 9\n",
-            9,
-            "vertex index 9 is out of range (8 vertices)",
-        ),
-        ("f 1 2 -9\n", 9, "index -9 is out of range (only 8 vertices"),
-        ("f 1 0 2\n", 9, "index 0 (OBJ indices start at 1)"),
-        ("f 1 2 3/x\n", 9, "`x` is not an index"),
-        ("f 1 2 3/1/1/1\n", 9, "expected v, v/vt, v//vn or v/vt/vn"),
-        (
-            "vt 0 0\nf 1/1 2/2 3/1\n",
-            10,
-            "texture index 2 is out of range",
-        ),
-        ("v 1 2\n", 9, "expected a vertex `v x y z`"),
-        ("v 1 2 z\n", 9, "`z` is not a number"),
-        ("v 1 2 3 0\n", 9, "vertex weight w is 0"),
-        ("vn 0 0\n", 9, "expected a normal `vn x y z`"),
-        (
-            "# caf\u{e9}\n# BAD\n",
-            10,
-            "not UTF-8 text (invalid byte at column 3)",
-        ),
-    ] {
-        let mut bytes = obj_cube(extra).into_bytes();
+    // Lines inserted after the vertices (`\n` a line break, `BAD` an invalid byte), the line
+    // the error names, and what it says.
+    const CASES: &str = r"
+        f 1 2                | 9  | at least 3 vertices, this one has 2
+        \nf 1                | 10 | at least 3 vertices, this one has 1
+        f                    | 9  | this one has 0
+        f 1 2 9              | 9  | vertex index 9 is out of range (8 vertices)
+        f 1 2 -9             | 9  | index -9 is out of range (only 8 vertices
+        f 1 0 2              | 9  | index 0 (OBJ indices start at 1)
+        f 1 2 3/x            | 9  | `x` is not an index
+        f 1 2 3/1/1/1        | 9  | expected v, v/vt, v//vn or v/vt/vn
+        vt 0 0\nf 1/1 2/2 3/1 | 10 | texture index 2 is out of range
+        v 1 2                | 9  | expected a vertex `v x y z`
+        v 1 2 z              | 9  | `z` is not a number
+        v 1 2 3 0            | 9  | vertex weight w is 0
+        vn 0 0               | 9  | expected a normal `vn x y z`
+        # café\n# BAD        | 10 | not UTF-8 text (invalid byte at column 3)";
+    for case in CASES.lines().skip(1) {
+        let [extra, line, expected] = [0, 1, 2].map(|k| case.split('|').nth(k).unwrap().trim());
+        let extra = extra.replace("\\n", "\n") + "\n";
+        let line: usize = line.parse().unwrap();
+        let mut bytes = obj_cube(&extra).into_bytes();
         if let Some(at) = bytes.windows(3).position(|w| w == b"BAD") {
             // An invalid byte in a comment, after valid UTF-8.
             bytes.splice(at..at + 3, [0xff]);
