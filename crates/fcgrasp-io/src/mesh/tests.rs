@@ -68,24 +68,12 @@ fn off_cube_with_quads_comments_and_colours() {
         assert!(mesh.notes().is_empty());
         assert!((best_width(&mesh, 0.5) - 0.5).abs() < 1e-9);
     }
-    // Counts on the header line.
-    let same_line = off_cube("OFF", "").replace("OFF\n8 6 12", "OFF 8 6 12");
-    assert_eq!(
-        parse(same_line.as_bytes(), MeshFormat::Off)
-            .unwrap()
-            .triangles
-            .len(),
-        12
-    );
-    // The keyword is optional.
-    let bare = off_cube("OFF", "").replace("OFF\n", "");
-    assert_eq!(
-        parse(bare.as_bytes(), MeshFormat::Off)
-            .unwrap()
-            .triangles
-            .len(),
-        12
-    );
+    // Counts on the header line; no keyword (it is optional).
+    for (from, to) in [("OFF\n8 6 12", "OFF 8 6 12"), ("OFF\n", "")] {
+        let text = off_cube("OFF", "").replace(from, to);
+        let raw = parse(text.as_bytes(), MeshFormat::Off).unwrap();
+        assert_eq!(raw.triangles.len(), 12, "{to:?}");
+    }
 }
 
 #[test]
