@@ -3,12 +3,13 @@
 //! ```text
 //! cargo run --release -p fcgrasp-io --example fuzz_parsers -- --inputs 100000 --seed 1
 //!     [--target polygon|gripper|obj|stl-ascii|stl-binary|off|ply-ascii|ply-binary]
-//!     [--trace FILE]
+//!     [--trace FILE] [--save DIR]
 //! ```
 //!
 //! Per parser: inputs, accepted, panics, the largest memory peak over its input's length, the
 //! slowest input, the time. `--trace FILE` writes each input to FILE before parsing it, so that
-//! an abort leaves the input that caused it. Exit status 1 when a parser panicked or exceeded
+//! an abort leaves the input that caused it; `--save DIR` writes each input that panicked to
+//! `DIR/TARGET-seed-S-input-K` (for `tests/fuzz-regressions/`). Exit status 1 when a parser panicked or exceeded
 //! the memory bound.
 
 #[path = "../tests/fuzz_support/mod.rs"]
@@ -24,6 +25,7 @@ fn main() {
     let mut seed = 1;
     let mut only: Option<String> = None;
     let mut trace: Option<String> = None;
+    let mut save: Option<String> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
@@ -32,6 +34,7 @@ fn main() {
             "--seed" => seed = value().parse().expect("--seed S"),
             "--target" => only = Some(value()),
             "--trace" => trace = Some(value()),
+            "--save" => save = Some(value()),
             other => panic!("unknown argument {other}"),
         }
     }
@@ -63,8 +66,12 @@ fn main() {
             report.slowest.0 * 1e3,
             start.elapsed().as_secs_f64()
         );
-        for (k, message) in report.panics.iter().take(5) {
+        for (k, message, bytes) in &report.panics {
             println!("  panic on input {k}: {message}");
+            if let Some(dir) = &save {
+                let path = format!("{dir}/{}-seed-{seed}-input-{k}", target.name());
+                std::fs::write(&path, bytes).expect("--save directory");
+            }
         }
         failed |= !report.panics.is_empty() || over;
     }

@@ -143,13 +143,22 @@ pub(crate) fn read(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
                     }
                 })
             }
-            ["element", name, count] => elements.push(Element {
-                name: name.to_string(),
-                count: count.parse().map_err(|_| {
-                    ReadFault::Line(line, format!("element `{name}`: bad count `{count}`"))
-                })?,
-                properties: Vec::new(),
-            }),
+            ["element", name, count] => {
+                if elements.iter().any(|e| e.name == *name) {
+                    // The vertices (or faces) would be two lists of different layouts.
+                    return Err(ReadFault::Line(
+                        line,
+                        format!("element `{name}` is declared twice"),
+                    ));
+                }
+                elements.push(Element {
+                    name: name.to_string(),
+                    count: count.parse().map_err(|_| {
+                        ReadFault::Line(line, format!("element `{name}`: bad count `{count}`"))
+                    })?,
+                    properties: Vec::new(),
+                })
+            }
             ["property", "list", c, v, name] => {
                 let (c, v) = (Scalar::parse(c), Scalar::parse(v));
                 let e = elements

@@ -723,3 +723,13 @@ fn obj_polylines_and_points_are_not_faces() {
     let plain = parse(obj_cube("").as_bytes(), MeshFormat::Obj).unwrap();
     assert_eq!(raw, plain);
 }
+
+#[test]
+fn ply_element_declared_twice_is_an_error() {
+    // Found by fuzzing: the second `vertex` element, with one property, was read with the
+    // first one's x, y, z positions (an index out of bounds).
+    let text = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nelement vertex 1\nproperty uchar red\nend_header\n0 0 0\n1\n";
+    let (line, msg) = line_error(text.as_bytes(), MeshFormat::Ply);
+    assert_eq!(line, Some(7), "{msg}");
+    assert!(msg.ends_with("element `vertex` is declared twice"), "{msg}");
+}

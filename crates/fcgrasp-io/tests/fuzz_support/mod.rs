@@ -468,8 +468,8 @@ fn mutate(bytes: &mut Vec<u8>, target: Target, seeds: &[Vec<u8>], rng: &mut Rng)
 pub struct Report {
     pub inputs: usize,
     pub accepted: usize,
-    /// (input number, message) of each panic.
-    pub panics: Vec<(usize, String)>,
+    /// (input number, message, input) of each panic.
+    pub panics: Vec<(usize, String, Vec<u8>)>,
     /// The largest allocation peak over the input length (bytes), and its input.
     pub worst_memory: (usize, usize, usize),
     /// The slowest input (seconds) and its number.
@@ -499,7 +499,7 @@ pub fn run(target: Target, count: usize, seed: u64, mut trace: impl FnMut(&[u8])
                     .cloned()
                     .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
                     .unwrap_or_default();
-                report.panics.push((k, message));
+                report.panics.push((k, message, bytes.clone()));
             }
         }
         if memory > report.worst_memory.0 {
