@@ -12,7 +12,7 @@ use fuzz_support::*;
 static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 /// Inputs per parser in CI.
-const INPUTS: usize = 2000;
+const INPUTS: usize = 10_000;
 
 #[test]
 fn the_seeds_are_valid_files() {
