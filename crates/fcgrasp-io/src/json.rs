@@ -146,8 +146,14 @@ impl<'de> Visitor<'de> for KeyCheck<'_> {
     }
 }
 
+/// Skips the next value of `map`, failing on a key given twice in any object inside it.
+pub(crate) fn skip_value_checked<'de, A: MapAccess<'de>>(map: &mut A) -> Result<(), A::Error> {
+    let found = RefCell::new(None);
+    map.next_value_seed(KeyCheck(&found))
+}
+
 /// An object key, borrowed from the text where it has no escapes.
-struct KeySeed;
+pub(crate) struct KeySeed;
 
 impl<'de> DeserializeSeed<'de> for KeySeed {
     type Value = Cow<'de, str>;

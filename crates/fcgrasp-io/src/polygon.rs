@@ -17,13 +17,19 @@
 //!   ([`PolygonInput::into_polygon`]) applies.
 //!
 //! Other top-level fields are ignored, so files may carry names or comments. A key given twice
-//! in one object is an error naming it. `null` counts as absent for the optional fields. Wrong types are reported with the field, ring and vertex.
+//! in one object is an error naming it. `null` counts as absent for the optional fields. Wrong
+//! types are reported with the field, ring and vertex.
+
+use std::collections::HashSet;
 
 use fcgrasp::planar::{Friction, Polygon, PolygonError};
 use fcgrasp::DVec2;
+use serde::de::{Deserialize, Deserializer, Error as _, MapAccess, Visitor};
 use serde_json::Value;
 
-use crate::json::{as_number, check_duplicate_keys, describe, JsonError};
+use crate::json::{
+    as_number, check_duplicate_keys, describe, skip_value_checked, JsonError, KeySeed,
+};
 
 /// What is wrong with the contents of a polygon file. Rings are numbered as in the file
 /// format (0 is `outer`, r ≥ 1 is `holes[r − 1]`), vertices and edges from 0; `found`
@@ -97,26 +103,49 @@ impl PolygonInput {
     }
 }
 
-/// The file format as plain types: the fast path for well-formed files. Large contours (10⁶
-/// points) parse straight into vectors, without a tree of JSON values.
-#[derive(serde::Deserialize)]
+/// The file format as plain types: the fast path for well-formed files without friction. Large
+/// contours (10⁶ points) parse straight into vectors, without a tree of JSON values. A key given
+/// twice (at any depth) fails it, and so does `friction` (serde_json's arbitrary-precision
+/// numbers do not deserialize through its forms): the tree path then takes the file.
 struct TypedInput {
     outer: Vec<[f64; 2]>,
-    #[serde(default)]
     holes: Option<Vec<Vec<[f64; 2]>>>,
-    #[serde(default)]
-    friction: Option<TypedFriction>,
 }
 
-#[derive(serde::Deserialize)]
-#[serde(untagged)]
-enum TypedFriction {
-    Uniform(f64),
-    PerEdge {
-        outer: Vec<f64>,
-        #[serde(default)]
-        holes: Option<Vec<Vec<f64>>>,
-    },
+impl<'de> Deserialize<'de> for TypedInput {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<TypedInput, D::Error> {
+        deserializer.deserialize_map(TypedVisitor)
+    }
+}
+
+struct TypedVisitor;
+
+impl<'de> Visitor<'de> for TypedVisitor {
+    type Value = TypedInput;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a polygon object")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<TypedInput, A::Error> {
+        let (mut outer, mut holes) = (None, None);
+        let mut keys = HashSet::new();
+        while let Some(key) = map.next_key_seed(KeySeed)? {
+            if !keys.insert(key.clone()) {
+                return Err(A::Error::custom("a key given twice"));
+            }
+            match key.as_ref() {
+                "outer" => outer = Some(map.next_value()?),
+                "holes" => holes = map.next_value()?,
+                "friction" => return Err(A::Error::custom("friction takes the tree path")),
+                _ => skip_value_checked(&mut map)?,
+            }
+        }
+        Ok(TypedInput {
+            outer: outer.ok_or_else(|| A::Error::missing_field("outer"))?,
+            holes,
+        })
+    }
 }
 
 impl From<TypedInput> for PolygonInput {
@@ -125,13 +154,7 @@ impl From<TypedInput> for PolygonInput {
         PolygonInput {
             outer: ring(t.outer),
             holes: t.holes.unwrap_or_default().into_iter().map(ring).collect(),
-            friction: t.friction.map(|f| match f {
-                TypedFriction::Uniform(mu) => Friction::Uniform(mu),
-                TypedFriction::PerEdge { outer, holes } => Friction::PerEdge {
-                    outer,
-                    holes: holes.unwrap_or_default(),
-                },
-            }),
+            friction: None,
         }
     }
 }
@@ -145,10 +168,10 @@ pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
     if text.trim().is_empty() {
         return Err(PolygonFileError::Empty);
     }
-    check_duplicate_keys(text)?;
     if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
         return Ok(typed.into());
     }
+    check_duplicate_keys(text)?;
     let value: Value = serde_json::from_str(text).map_err(JsonError::from)?;
     let Value::Object(fields) = &value else {
         return Err(PolygonFileError::NotAnObject {
@@ -447,6 +470,16 @@ mod tests {
         let input =
             parse_polygon(r#"{"outer": [[0,0],[1,0],[0,1e999]], "meta": {"outer": 1}}"#).unwrap();
         assert_eq!(input.outer[2].y, f64::INFINITY);
+    }
+
+    #[test]
+    fn the_fast_path_and_the_tree_read_the_same() {
+        // `"friction": null` sends a file down the tree path; without it, the typed one.
+        let text = r#"{"name": {"n": 1}, "outer": [[0,0],[4,0],[4,3.5e-9],[0,3]], "holes": [[[1,1],[1,2],[2,2]]]}"#;
+        let tree = text.replacen('{', r#"{"friction": null, "#, 1);
+        assert!(serde_json::from_str::<TypedInput>(text).is_ok());
+        assert!(serde_json::from_str::<TypedInput>(&tree).is_err());
+        assert_eq!(parse_polygon(text).unwrap(), parse_polygon(&tree).unwrap());
     }
 
     #[test]
