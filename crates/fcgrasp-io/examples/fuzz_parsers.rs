@@ -10,7 +10,7 @@
 //! slowest input, the time. `--trace FILE` writes each input to FILE before parsing it, so that
 //! an abort leaves the input that caused it; `--save DIR` writes each input that panicked to
 //! `DIR/TARGET-seed-S-input-K` (for `tests/fuzz-regressions/`). Exit status 1 when a parser panicked or exceeded
-//! the memory bound.
+//! the memory bound, or an input took more than a second.
 
 #[path = "../tests/fuzz_support/mod.rs"]
 mod fuzz_support;
@@ -54,8 +54,9 @@ fn main() {
         });
         let (memory, len, k) = report.worst_memory;
         let over = memory > memory_bound(len);
+        let slow = report.slowest.0 > 1.0;
         println!(
-            "{:<10} {:>7} {:>9} {:>7}  {:>12} / {:<8} (input {k}){}  {:>10.3}  {:>8.2}",
+            "{:<10} {:>7} {:>9} {:>7}  {:>12} / {:<8} (input {k}){}  {:>10.3}{}  {:>8.2}",
             target.name(),
             report.inputs,
             report.accepted,
@@ -64,6 +65,7 @@ fn main() {
             len,
             if over { " OVER" } else { "" },
             report.slowest.0 * 1e3,
+            if slow { " SLOW" } else { "" },
             start.elapsed().as_secs_f64()
         );
         for (k, message, bytes) in &report.panics {
@@ -73,7 +75,7 @@ fn main() {
                 std::fs::write(&path, bytes).expect("--save directory");
             }
         }
-        failed |= !report.panics.is_empty() || over;
+        failed |= !report.panics.is_empty() || over || slow;
     }
     std::process::exit(i32::from(failed));
 }
