@@ -6,14 +6,14 @@
 //!
 //! Every field is optional (`null` counts as absent); a field left unset does not constrain.
 //! Unknown fields are an error naming the field, so that a misspelt limit is not silently
-//! ignored. The limits are checked by [`fcgrasp::Gripper::try_new`]
+//! ignored; so is a field given twice. The limits are checked by [`fcgrasp::Gripper::try_new`]
 //! ([`GripperLimits::check`]); [`describe_gripper_error`] words its errors with the limits
 //! named as the caller's user gave them (a file's field, a program's option).
 
 use fcgrasp::{Gripper, GripperError};
 use serde_json::Value;
 
-use crate::json::{as_number, describe, JsonSyntaxError};
+use crate::json::{as_number, check_duplicate_keys, describe, JsonError};
 use crate::text::fmt_num;
 
 /// The limits of a gripper file, each `None` when absent.
@@ -37,7 +37,7 @@ pub enum GripperFileError {
     #[error("the file is empty (expected a gripper such as {EXAMPLE})")]
     Empty,
     #[error(transparent)]
-    Json(#[from] JsonSyntaxError),
+    Json(#[from] JsonError),
     #[error("expected a JSON object {EXAMPLE}, found {found}")]
     NotAnObject { found: String },
     #[error("unknown field \"{field}\" (a gripper file has {})", GRIPPER_FIELDS.map(file_field).join(", "))]
@@ -116,7 +116,8 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
     if text.trim().is_empty() {
         return Err(GripperFileError::Empty);
     }
-    let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
+    check_duplicate_keys(text)?;
+    let value: Value = serde_json::from_str(text).map_err(JsonError::from)?;
     let Value::Object(fields) = &value else {
         return Err(GripperFileError::NotAnObject {
             found: describe(&value),
@@ -144,10 +145,7 @@ pub fn parse_gripper_file(text: &str) -> Result<GripperLimits, GripperFileError>
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn err(text: &str) -> String {
-        parse_gripper_file(text).unwrap_err().to_string()
-    }
+    use crate::json::error_text;
 
     #[test]
     fn all_optional_null_is_absent() {
@@ -172,16 +170,19 @@ mod tests {
     #[test]
     fn file_errors_name_the_field() {
         assert_eq!(
-            err(r#"{"max_aperture": 5, "finger": 1}"#),
+            error_text(parse_gripper_file, r#"{"max_aperture": 5, "finger": 1}"#),
             "unknown field \"finger\" (a gripper file has \"max_aperture\", \"min_aperture\", \"finger_radius\")"
         );
         assert_eq!(
-            err(r#"{"finger_radius": "big"}"#),
+            error_text(parse_gripper_file, r#"{"finger_radius": "big"}"#),
             "\"finger_radius\": expected a number, found the string \"big\""
         );
-        assert!(err("[5]").starts_with("expected a JSON object {\"max_aperture\""));
-        assert!(err(" ").starts_with("the file is empty"));
-        assert!(err("{\"max_aperture\": }").starts_with("invalid JSON: "));
+        assert!(error_text(parse_gripper_file, "[5]")
+            .starts_with("expected a JSON object {\"max_aperture\""));
+        assert!(error_text(parse_gripper_file, " ").starts_with("the file is empty"));
+        assert!(
+            error_text(parse_gripper_file, "{\"max_aperture\": }").starts_with("invalid JSON: ")
+        );
         // Beyond f64: infinite, then rejected by the range check.
         let huge = parse_gripper_file(r#"{"max_aperture": 1e999}"#).unwrap();
         assert_eq!(huge.max_aperture, Some(f64::INFINITY));
@@ -189,6 +190,22 @@ mod tests {
             huge.check().unwrap_err().to_string(),
             "\"max_aperture\" inf must be finite and non-negative"
         );
+    }
+
+    #[test]
+    fn a_field_given_twice_is_an_error_naming_it() {
+        match parse_gripper_file("{\"max_aperture\": 5,\n\"max_aperture\": 2}") {
+            Err(GripperFileError::Json(JsonError::DuplicateKey(e))) => {
+                assert_eq!((e.key.as_str(), e.line), ("max_aperture", 2));
+                assert!(
+                    e.to_string().starts_with(
+                        "the key \"max_aperture\" is given twice in one object (at line 2 column"
+                    ),
+                    "{e}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! Triangle-mesh input: OBJ (`tobj`), STL ASCII and binary (`stl_io`), OFF and PLY (small
-//! readers here, since no maintained crate covers them). The format is chosen by extension.
+//! Triangle-mesh input: OBJ (`tobj`, after a line-by-line check of our own), STL ASCII and
+//! binary, OFF and PLY (small readers here). The format is chosen by extension.
 //!
 //! Every error names the file and, where it applies, the line, vertex or face. Polygons with
 //! more than three corners are triangulated: OBJ by `tobj` (a fan), OFF and PLY by ear clipping
@@ -8,14 +8,20 @@
 //! its triangles are consecutive. Validation (welding, closedness, orientation, shells) is the
 //! library's [`TriangleMesh::try_new`].
 
+mod obj;
 mod off;
 mod ply;
+mod stl;
+
+pub(crate) use stl::binary_length as stl_binary_length;
 
 use std::fmt;
 use std::path::{Path, PathBuf};
 
 use fcgrasp::spatial::{MeshError, MeshOptions, TriangleMesh};
 use fcgrasp::DVec3;
+
+use crate::input::{read_input, InputError, InputKind};
 
 /// Mesh file formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -69,6 +75,9 @@ pub enum MeshReadError {
         path: PathBuf,
         source: std::io::Error,
     },
+    /// Not read: too large, or its first bytes cannot begin the format ([`read_input`]).
+    #[error("{path}: {source}")]
+    Input { path: PathBuf, source: InputError },
     #[error("{path}: unknown mesh format (expected .obj, .stl, .off or .ply)")]
     UnknownFormat { path: PathBuf },
     #[error("{path}: the file is empty")]
@@ -132,14 +141,18 @@ impl ReadFault {
     }
 }
 
-/// Reads the triangles of a mesh file (format by extension).
+/// Reads the triangles of a mesh file (format by extension), within the bounds of
+/// [`read_input`].
 pub fn read_triangles(path: &Path) -> Result<RawTriangles, MeshReadError> {
     let format = MeshFormat::from_path(path).ok_or_else(|| MeshReadError::UnknownFormat {
         path: path.to_path_buf(),
     })?;
-    let bytes = std::fs::read(path).map_err(|source| MeshReadError::Io {
-        path: path.to_path_buf(),
-        source,
+    let bytes = read_input(path, InputKind::Mesh(format)).map_err(|e| {
+        let path = path.to_path_buf();
+        match e {
+            InputError::Io(source) => MeshReadError::Io { path, source },
+            source => MeshReadError::Input { path, source },
+        }
     })?;
     parse_triangles(&bytes, format, path)
 }
@@ -156,8 +169,8 @@ pub fn parse_triangles(
         });
     }
     let raw = match format {
-        MeshFormat::Obj => read_obj(bytes),
-        MeshFormat::Stl => read_stl(bytes),
+        MeshFormat::Obj => obj::read(bytes),
+        MeshFormat::Stl => stl::read(bytes),
         MeshFormat::Off => off::read(bytes),
         MeshFormat::Ply => ply::read(bytes),
     }
@@ -198,77 +211,6 @@ pub fn load_mesh(path: &Path, options: MeshOptions) -> Result<TriangleMesh, Mesh
             source,
             face,
         }
-    })
-}
-
-fn read_obj(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
-    let options = tobj::LoadOptions {
-        triangulate: true,
-        single_index: false,
-        ignore_points: true,
-        ignore_lines: true,
-    };
-    let mut reader = std::io::BufReader::new(bytes);
-    let (models, _materials) = tobj::load_obj_buf(&mut reader, &options, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| ReadFault::Other(format!("{e}")))?;
-    let mut raw = RawTriangles::default();
-    for model in &models {
-        let base = raw.positions.len();
-        let mesh = &model.mesh;
-        raw.positions.extend(
-            mesh.positions
-                .chunks_exact(3)
-                .map(|c| DVec3::new(c[0], c[1], c[2])),
-        );
-        for t in mesh.indices.chunks_exact(3) {
-            raw.source_face.push(raw.triangles.len());
-            raw.triangles.push([
-                base + t[0] as usize,
-                base + t[1] as usize,
-                base + t[2] as usize,
-            ]);
-        }
-    }
-    Ok(raw)
-}
-
-fn read_stl(bytes: &[u8]) -> Result<RawTriangles, ReadFault> {
-    let ascii = bytes.trim_ascii_start().starts_with(b"solid") && {
-        // Binary files may also begin with "solid": ASCII ones have "facet" soon after, or end.
-        let head = &bytes[..bytes.len().min(1024)];
-        head.windows(5).any(|w| w == b"facet") || head.windows(8).any(|w| w == b"endsolid")
-    };
-    if !ascii {
-        if bytes.len() < 84 {
-            return Err(ReadFault::Other(format!(
-                "binary STL truncated: {} bytes, the 80-byte header and the triangle count need 84",
-                bytes.len()
-            )));
-        }
-        let count = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
-        let need = 84 + 50 * count;
-        if bytes.len() < need {
-            return Err(ReadFault::Other(format!(
-                "binary STL truncated: the header announces {count} triangles ({need} bytes), the file has {} bytes ({} complete triangles)",
-                bytes.len(),
-                (bytes.len() - 84) / 50
-            )));
-        }
-    }
-    let mut cursor = std::io::Cursor::new(bytes);
-    let mesh = stl_io::read_stl(&mut cursor).map_err(|e| ReadFault::Other(format!("{e}")))?;
-    let positions = mesh
-        .vertices
-        .iter()
-        .map(|v| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64))
-        .collect();
-    let triangles: Vec<[usize; 3]> = mesh.faces.iter().map(|f| f.vertices).collect();
-    Ok(RawTriangles {
-        positions,
-        source_face: (0..triangles.len()).collect(),
-        triangles,
     })
 }
 

@@ -16,14 +16,20 @@
 //!   vertex k to vertex k + 1 (wrapping around). Without it the caller's default
 //!   ([`PolygonInput::into_polygon`]) applies.
 //!
-//! Other top-level fields are ignored, so files may carry names or comments. `null` counts as
-//! absent for the optional fields. Wrong types are reported with the field, ring and vertex.
+//! Other top-level fields are ignored, so files may carry names or comments. A key given twice
+//! in one object is an error naming it. `null` counts as absent for the optional fields. Wrong
+//! types are reported with the field, ring and vertex.
+
+use std::collections::HashSet;
 
 use fcgrasp::planar::{Friction, Polygon, PolygonError};
 use fcgrasp::DVec2;
+use serde::de::{Deserialize, Deserializer, Error as _, MapAccess, Visitor};
 use serde_json::Value;
 
-use crate::json::{as_number, describe, JsonSyntaxError};
+use crate::json::{
+    as_number, check_duplicate_keys, describe, skip_value_checked, JsonError, KeySeed,
+};
 
 /// What is wrong with the contents of a polygon file. Rings are numbered as in the file
 /// format (0 is `outer`, r ≥ 1 is `holes[r − 1]`), vertices and edges from 0; `found`
@@ -34,9 +40,9 @@ pub enum PolygonFileError {
     /// The file holds nothing but white space.
     #[error("the file is empty (expected a JSON object with an \"outer\" ring)")]
     Empty,
-    /// The text is not JSON.
+    /// The text is not JSON, or an object gives a key twice.
     #[error(transparent)]
-    Json(#[from] JsonSyntaxError),
+    Json(#[from] JsonError),
     #[error("expected a JSON object with an \"outer\" ring, found {found}")]
     NotAnObject { found: String },
     #[error("missing field \"outer\" (the outer ring, a list of [x, y] points)")]
@@ -97,26 +103,49 @@ impl PolygonInput {
     }
 }
 
-/// The file format as plain types: the fast path for well-formed files. Large contours (10⁶
-/// points) parse straight into vectors, without a tree of JSON values.
-#[derive(serde::Deserialize)]
+/// The file format as plain types: the fast path for well-formed files without friction. Large
+/// contours (10⁶ points) parse straight into vectors, without a tree of JSON values. A key given
+/// twice (at any depth) fails it, and so does `friction` (serde_json's arbitrary-precision
+/// numbers do not deserialize through its forms): the tree path then takes the file.
 struct TypedInput {
     outer: Vec<[f64; 2]>,
-    #[serde(default)]
     holes: Option<Vec<Vec<[f64; 2]>>>,
-    #[serde(default)]
-    friction: Option<TypedFriction>,
 }
 
-#[derive(serde::Deserialize)]
-#[serde(untagged)]
-enum TypedFriction {
-    Uniform(f64),
-    PerEdge {
-        outer: Vec<f64>,
-        #[serde(default)]
-        holes: Option<Vec<Vec<f64>>>,
-    },
+impl<'de> Deserialize<'de> for TypedInput {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<TypedInput, D::Error> {
+        deserializer.deserialize_map(TypedVisitor)
+    }
+}
+
+struct TypedVisitor;
+
+impl<'de> Visitor<'de> for TypedVisitor {
+    type Value = TypedInput;
+
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a polygon object")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<TypedInput, A::Error> {
+        let (mut outer, mut holes) = (None, None);
+        let mut keys = HashSet::new();
+        while let Some(key) = map.next_key_seed(KeySeed)? {
+            if !keys.insert(key.clone()) {
+                return Err(A::Error::custom("a key given twice"));
+            }
+            match key.as_ref() {
+                "outer" => outer = Some(map.next_value()?),
+                "holes" => holes = map.next_value()?,
+                "friction" => return Err(A::Error::custom("friction takes the tree path")),
+                _ => skip_value_checked(&mut map)?,
+            }
+        }
+        Ok(TypedInput {
+            outer: outer.ok_or_else(|| A::Error::missing_field("outer"))?,
+            holes,
+        })
+    }
 }
 
 impl From<TypedInput> for PolygonInput {
@@ -125,19 +154,14 @@ impl From<TypedInput> for PolygonInput {
         PolygonInput {
             outer: ring(t.outer),
             holes: t.holes.unwrap_or_default().into_iter().map(ring).collect(),
-            friction: t.friction.map(|f| match f {
-                TypedFriction::Uniform(mu) => Friction::Uniform(mu),
-                TypedFriction::PerEdge { outer, holes } => Friction::PerEdge {
-                    outer,
-                    holes: holes.unwrap_or_default(),
-                },
-            }),
+            friction: None,
         }
     }
 }
 
 /// Parses the text of a polygon file.
 ///
+/// A key given twice in one object is an error naming it (not the last value silently).
 /// Well-formed files take a typed fast path; anything it rejects is parsed again as a JSON tree,
 /// which says exactly what is wrong and where.
 pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
@@ -147,7 +171,8 @@ pub fn parse_polygon(text: &str) -> Result<PolygonInput, PolygonFileError> {
     if let Ok(typed) = serde_json::from_str::<TypedInput>(text) {
         return Ok(typed.into());
     }
-    let value: Value = serde_json::from_str(text).map_err(JsonSyntaxError::from)?;
+    check_duplicate_keys(text)?;
+    let value: Value = serde_json::from_str(text).map_err(JsonError::from)?;
     let Value::Object(fields) = &value else {
         return Err(PolygonFileError::NotAnObject {
             found: describe(&value),
@@ -179,13 +204,21 @@ fn optional_list<T>(
 ) -> Result<Vec<T>, PolygonFileError> {
     match value {
         None | Some(Value::Null) => Ok(Vec::new()),
-        Some(Value::Array(items)) => items
-            .iter()
-            .enumerate()
-            .map(|(h, v)| item(v, h + 1))
-            .collect(),
-        Some(other) => Err(not_a_list(describe(other))),
+        Some(v) => parse_list(v, not_a_list, |h, v| item(v, h + 1)),
     }
+}
+
+/// The items of a JSON list, item k parsed by `item(k, value)`; anything else is `not_a_list`
+/// of its description.
+fn parse_list<T>(
+    value: &Value,
+    not_a_list: impl FnOnce(String) -> PolygonFileError,
+    mut item: impl FnMut(usize, &Value) -> Result<T, PolygonFileError>,
+) -> Result<Vec<T>, PolygonFileError> {
+    let Value::Array(items) = value else {
+        return Err(not_a_list(describe(value)));
+    };
+    items.iter().enumerate().map(|(k, v)| item(k, v)).collect()
 }
 
 /// `ring 0 ("outer")` or `ring 2 (holes[1])`.
@@ -207,37 +240,28 @@ fn mu_list_name(ring: usize) -> String {
 }
 
 fn parse_ring(value: &Value, ring: usize) -> Result<Vec<DVec2>, PolygonFileError> {
-    let Value::Array(points) = value else {
-        return Err(PolygonFileError::Ring {
-            ring,
-            found: describe(value),
-        });
-    };
-    points
-        .iter()
-        .enumerate()
-        .map(|(vertex, point)| {
-            let coords = match point {
-                Value::Array(c) if c.len() == 2 => c,
-                other => {
-                    return Err(PolygonFileError::Point {
-                        ring,
-                        vertex,
-                        found: describe(other),
-                    })
-                }
-            };
-            let coord = |i: usize| {
-                as_number(&coords[i]).ok_or_else(|| PolygonFileError::Coordinate {
+    let not_a_ring = |found| PolygonFileError::Ring { ring, found };
+    parse_list(value, not_a_ring, |vertex, point| {
+        let coords = match point {
+            Value::Array(c) if c.len() == 2 => c,
+            other => {
+                return Err(PolygonFileError::Point {
                     ring,
                     vertex,
-                    axis: ["x", "y"][i],
-                    found: describe(&coords[i]),
+                    found: describe(other),
                 })
-            };
-            Ok(DVec2::new(coord(0)?, coord(1)?))
-        })
-        .collect()
+            }
+        };
+        let coord = |i: usize| {
+            as_number(&coords[i]).ok_or_else(|| PolygonFileError::Coordinate {
+                ring,
+                vertex,
+                axis: ["x", "y"][i],
+                found: describe(&coords[i]),
+            })
+        };
+        Ok(DVec2::new(coord(0)?, coord(1)?))
+    })
 }
 
 const FRICTION_FORMS: &str =
@@ -265,32 +289,20 @@ fn parse_friction(value: &Value) -> Result<Friction, PolygonFileError> {
 }
 
 fn parse_mu_list(value: &Value, ring: usize) -> Result<Vec<f64>, PolygonFileError> {
-    let Value::Array(items) = value else {
-        return Err(PolygonFileError::FrictionList {
+    let not_a_list = |found| PolygonFileError::FrictionList { ring, found };
+    parse_list(value, not_a_list, |edge, item| {
+        as_number(item).ok_or_else(|| PolygonFileError::FrictionValue {
             ring,
-            found: describe(value),
-        });
-    };
-    items
-        .iter()
-        .enumerate()
-        .map(|(edge, item)| {
-            as_number(item).ok_or_else(|| PolygonFileError::FrictionValue {
-                ring,
-                edge,
-                found: describe(item),
-            })
+            edge,
+            found: describe(item),
         })
-        .collect()
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn err(text: &str) -> String {
-        parse_polygon(text).unwrap_err().to_string()
-    }
+    use crate::json::error_text;
 
     #[test]
     fn full_file_with_per_edge_friction() {
@@ -333,35 +345,50 @@ mod tests {
     #[test]
     fn shape_errors_name_the_place() {
         assert_eq!(
-            err("  \n"),
+            error_text(parse_polygon, "  \n"),
             "the file is empty (expected a JSON object with an \"outer\" ring)"
         );
-        assert!(err("[1, 2]").contains("expected a JSON object"));
-        assert!(err(r#"{"holes": []}"#).starts_with("missing field \"outer\""));
+        assert!(error_text(parse_polygon, "[1, 2]").contains("expected a JSON object"));
+        assert!(
+            error_text(parse_polygon, r#"{"holes": []}"#).starts_with("missing field \"outer\"")
+        );
         assert_eq!(
-            err(r#"{"outer": "square"}"#),
+            error_text(parse_polygon, r#"{"outer": "square"}"#),
             "ring 0 (\"outer\"): expected a list of [x, y] points, found the string \"square\""
         );
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0,2],[0,1]]}"#),
+            error_text(parse_polygon, r#"{"outer": [[0,0],[1,0,2],[0,1]]}"#),
             "ring 0 (\"outer\"), vertex 1: expected a point [x, y], found a list of 3 values"
         );
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0,0],[1,"a"]]]}"#),
+            error_text(
+                parse_polygon,
+                r#"{"outer": [[0,0],[1,0],[0,1]], "holes": [[[0,0],[1,"a"]]]}"#
+            ),
             "ring 1 (holes[0]), vertex 1: y coordinate must be a number, found the string \"a\""
         );
-        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "holes": {}}"#)
-            .starts_with("\"holes\": expected a list of rings"));
-        assert!(err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": "high"}"#)
-            .starts_with("\"friction\": expected a number or an object"));
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "holes": {}}"#
+        )
+        .starts_with("\"holes\": expected a list of rings"));
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "friction": "high"}"#
+        )
+        .starts_with("\"friction\": expected a number or an object"));
         assert_eq!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [0.1, true, 0.1]}}"#),
+            error_text(
+                parse_polygon,
+                r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [0.1, true, 0.1]}}"#
+            ),
             "friction of ring 0, edge 1: expected a number, found the boolean true"
         );
-        assert!(
-            err(r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"holes": []}}"#)
-                .contains("needs \"outer\"")
-        );
+        assert!(error_text(
+            parse_polygon,
+            r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"holes": []}}"#
+        )
+        .contains("needs \"outer\""));
     }
 
     #[test]
@@ -394,9 +421,65 @@ mod tests {
 
     #[test]
     fn json_syntax_errors_carry_line_and_column() {
-        let msg = err("{\"outer\": [[0,0],\n [1,0]");
+        let msg = error_text(parse_polygon, "{\"outer\": [[0,0],\n [1,0]");
         assert!(msg.starts_with("invalid JSON: "), "{msg}");
         assert!(msg.contains("line 2 column"), "{msg}");
+    }
+
+    #[test]
+    fn a_key_given_twice_is_an_error_naming_it() {
+        for (text, key, line) in [
+            (
+                "{\"outer\": [[0,0],[1,0],[0,1]],\n \"outer\": [[0,0],[2,0],[0,2]]}",
+                "outer",
+                2,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "friction": {"outer": [1,1,1], "outer": [2]}}"#,
+                "outer",
+                1,
+            ),
+            (
+                r#"{"name": "a", "outer": [[0,0],[1,0],[0,1]], "name": "b"}"#,
+                "name",
+                1,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "o\u0075ter": []}"#,
+                "outer",
+                1,
+            ),
+            (
+                r#"{"outer": [[0,0],[1,0],[0,1]], "meta": [{"a": 1, "a": 2}]}"#,
+                "a",
+                1,
+            ),
+        ] {
+            match parse_polygon(text) {
+                Err(PolygonFileError::Json(JsonError::DuplicateKey(e))) => {
+                    assert_eq!((e.key.as_str(), e.line), (key, line), "{text}");
+                    let start = format!(
+                        "the key \"{key}\" is given twice in one object (at line {line} column"
+                    );
+                    assert!(e.to_string().starts_with(&start), "{e}");
+                }
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+        // The same key in different objects, and numbers beyond f64, are fine.
+        let input =
+            parse_polygon(r#"{"outer": [[0,0],[1,0],[0,1e999]], "meta": {"outer": 1}}"#).unwrap();
+        assert_eq!(input.outer[2].y, f64::INFINITY);
+    }
+
+    #[test]
+    fn the_fast_path_and_the_tree_read_the_same() {
+        // `"friction": null` sends a file down the tree path; without it, the typed one.
+        let text = r#"{"name": {"n": 1}, "outer": [[0,0],[4,0],[4,3.5e-9],[0,3]], "holes": [[[1,1],[1,2],[2,2]]]}"#;
+        let tree = text.replacen('{', r#"{"friction": null, "#, 1);
+        assert!(serde_json::from_str::<TypedInput>(text).is_ok());
+        assert!(serde_json::from_str::<TypedInput>(&tree).is_err());
+        assert_eq!(parse_polygon(text).unwrap(), parse_polygon(&tree).unwrap());
     }
 
     #[test]
