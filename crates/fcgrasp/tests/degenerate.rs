@@ -25,6 +25,11 @@ fn edge(t: DVec2, h: DVec2, mu: f64) -> Edge {
     Edge::try_from_points(t, h, mu).expect("non-degenerate test edge")
 }
 
+/// A polygon without holes.
+fn simple(outer: &[DVec2], mu: f64) -> Polygon {
+    polygon(outer, &[], mu)
+}
+
 fn polygon(outer: &[DVec2], holes: &[Vec<DVec2>], mu: f64) -> Polygon {
     Polygon::try_new(outer.to_vec(), holes.to_vec(), Friction::Uniform(mu))
         .expect("valid test polygon")
@@ -110,11 +115,7 @@ const HEPTAGON_WITH_HOLE: ([DVec2; 7], [DVec2; 3]) = (
 fn parallel_sides_of_a_rectangle_give_non_unique_centred_regions() {
     // 4 × 1 rectangle, μ = 0.5: across the long sides the fingers may slip by μ·h = 0.5, and any
     // common slide is optimal; the reported regions are centred (x ∈ [1.75, 2.25]).
-    let rect = polygon(
-        &[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 1.0), v(0.0, 1.0)],
-        &[],
-        0.5,
-    );
+    let rect = simple(&[v(0.0, 0.0), v(4.0, 0.0), v(4.0, 1.0), v(0.0, 1.0)], 0.5);
     let result = plan_all(&rect);
     let bottom = edge_index(&rect, v(0.0, 0.0), v(4.0, 0.0));
     let top = edge_index(&rect, v(4.0, 1.0), v(0.0, 1.0));
@@ -182,7 +183,7 @@ fn exactly_collinear_edges_have_no_grasp() {
             .is_none_or(|k| k.min_width < 1e-12));
     }
     // In a polygon: the two bottom edges of a notched block lie on one line.
-    let notched = polygon(
+    let notched = simple(
         &[
             v(0.0, 0.0),
             v(1.0, 0.0),
@@ -193,7 +194,6 @@ fn exactly_collinear_edges_have_no_grasp() {
             v(3.0, 2.0),
             v(0.0, 2.0),
         ],
-        &[],
         0.9,
     );
     let result = plan_all(&notched);
@@ -385,7 +385,7 @@ fn nearly_touching_edges_at_1e_8() {
 fn nearly_touching(gaps: &[f64]) {
     let mu = 0.5;
     for &gap in gaps {
-        let slot = polygon(
+        let slot = simple(
             &[
                 v(0.0, 0.0),
                 v(1.0, 0.0),
@@ -396,7 +396,6 @@ fn nearly_touching(gaps: &[f64]) {
                 v(0.5, 1.0),
                 v(0.0, 1.0),
             ],
-            &[],
             mu,
         );
         let result = plan_all(&slot);
@@ -444,11 +443,7 @@ fn a_very_long_nearly_parallel_edge_gives_verified_grasps() {
     // ("this is a bug"). Both grasps hold: bottom–top (width μ·2 = 1, parallel) and bottom–long
     // edge (width → 1 as x grows).
     for x in [1e6, 1e8, 1e9, 3e9] {
-        let trapezoid = polygon(
-            &[v(0.0, 0.0), v(x, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
-            &[],
-            0.5,
-        );
+        let trapezoid = simple(&[v(0.0, 0.0), v(x, 0.0), v(4.0, 2.0), v(0.0, 2.0)], 0.5);
         let n = trapezoid.edges().len();
         let result = plan(&trapezoid, &every_grasp(n, SearchMethod::Pruned));
         assert_eq!(result.stats.rejected_by_verification, 0, "x = {x:e}");
@@ -672,11 +667,7 @@ fn far_from_origin(offsets: &[f64]) {
 fn grasps_narrower_than_the_minimum_width_are_counted_not_hidden() {
     // Issue 10: at x = 10¹⁰ the relative minimum width (10⁻¹⁰ × scale ≈ 1) discards both
     // width-1 grasps; the plan says so, and an absolute minimum width brings them back.
-    let trapezoid = polygon(
-        &[v(0.0, 0.0), v(1e10, 0.0), v(4.0, 2.0), v(0.0, 2.0)],
-        &[],
-        0.5,
-    );
+    let trapezoid = simple(&[v(0.0, 0.0), v(1e10, 0.0), v(4.0, 2.0), v(0.0, 2.0)], 0.5);
     for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
         let options = PlanOptions {
             method,
@@ -713,10 +704,6 @@ fn grasps_narrower_than_the_minimum_width_are_counted_not_hidden() {
         assert!(close(parallel.min_width(), 1.0, 1e-12), "{parallel:?}");
     }
     // Regions of zero width (a wedge too wide to pinch, touching at its vertex) are not counted.
-    let square = polygon(
-        &[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)],
-        &[],
-        0.5,
-    );
+    let square = simple(&[v(0.0, 0.0), v(1.0, 0.0), v(1.0, 1.0), v(0.0, 1.0)], 0.5);
     assert_eq!(plan(&square, &PlanOptions::default()).stats.narrow.count, 0);
 }

@@ -18,36 +18,42 @@ use support::closure::check_grasp;
 use support::rng::Rng;
 
 /// The OBJ cube of issue 10 (vertices 7 and 8 moved by a few 10⁻⁹), which overflowed the stack
-/// at μ = 5.
+/// at μ = 5, as the issue gives it.
+const ISSUE_CUBE: &str = "\
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 0 0 1
+v 1 0 1
+v 1.000000006 1.0000000078062 1
+v 3.5e-09 1.000000003 0.9999999931431135
+f 1 3 2
+f 1 4 3
+f 5 6 7
+f 5 7 8
+f 1 2 6
+f 1 6 5
+f 2 3 7
+f 2 7 6
+f 3 4 8
+f 3 8 7
+f 4 1 5
+f 4 5 8
+";
+
+/// [`ISSUE_CUBE`]'s vertices and triangles (its `v` and `f` lines, indices from 1).
 fn issue_cube() -> RawMesh {
-    let p = [
-        [0.0, 0.0, 0.0],
-        [1.0, 0.0, 0.0],
-        [1.0, 1.0, 0.0],
-        [0.0, 1.0, 0.0],
-        [0.0, 0.0, 1.0],
-        [1.0, 0.0, 1.0],
-        [1.000000006, 1.0000000078062, 1.0],
-        [3.5e-09, 1.000000003, 0.9999999931431135],
-    ];
-    let f = [
-        [1, 3, 2],
-        [1, 4, 3],
-        [5, 6, 7],
-        [5, 7, 8],
-        [1, 2, 6],
-        [1, 6, 5],
-        [2, 3, 7],
-        [2, 7, 6],
-        [3, 4, 8],
-        [3, 8, 7],
-        [4, 1, 5],
-        [4, 5, 8],
-    ];
-    (
-        p.iter().map(|&[x, y, z]| DVec3::new(x, y, z)).collect(),
-        f.iter().map(|t| t.map(|i: usize| i - 1)).collect(),
-    )
+    let (mut vertices, mut triangles) = (Vec::new(), Vec::new());
+    for line in ISSUE_CUBE.lines() {
+        let (tag, rest) = line.split_once(' ').expect("a tagged line");
+        let numbers: Vec<f64> = rest.split(' ').map(|x| x.parse().unwrap()).collect();
+        match tag {
+            "v" => vertices.push(DVec3::from_slice(&numbers)),
+            _ => triangles.push([0, 1, 2].map(|k| numbers[k] as usize - 1)),
+        }
+    }
+    (vertices, triangles)
 }
 
 /// Plans with `plan` under both methods (top 20); asserts that nothing was rejected
