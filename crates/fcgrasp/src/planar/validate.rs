@@ -932,17 +932,21 @@ mod tests {
             || (o4 == C && within(r, s, q))
     }
 
-    /// By another method than the crossing count: the winding number, the total angle the
-    /// ring turns about `p` (±2π inside, 0 outside), for a point not on the ring.
+    /// By another ray than the library's (which counts crossings to the right of `p`): the
+    /// parity of the edges crossed by the upward vertical ray from `p`, each decided by the exact
+    /// predicate, for a point not on the ring. (A floating-point winding number is not exact for
+    /// points 10⁻¹⁷ from an edge, which the random inputs produce.)
     fn reference_point_in_ring(p: DVec2, ring: &Ring) -> bool {
-        let turn: f64 = (0..ring.len())
-            .map(|k| {
-                let (a, b) = ring.segment(k);
-                let (u, v) = (a - p, b - p);
-                u.perp_dot(v).atan2(u.dot(v))
-            })
-            .sum();
-        turn.abs() > std::f64::consts::PI
+        let mut inside = false;
+        for k in 0..ring.len() {
+            let (a, b) = ring.segment(k);
+            if (a.x > p.x) != (b.x > p.x) {
+                let (left, right) = if a.x < b.x { (a, b) } else { (b, a) };
+                // The crossing is above p iff p lies below the line from left to right.
+                inside ^= Orientation::of(left, right, p) == Orientation::Clockwise;
+            }
+        }
+        inside
     }
 
     /// What `check_rings` must return: the reference's verdict, with the touching pair chosen
@@ -1235,6 +1239,24 @@ mod tests {
                 assert_agrees(&rings);
             }
         }
+    }
+
+    /// A hole vertex 5.6·10⁻¹⁷ outside another hole's edge (found by the random test): the
+    /// rings are disjoint and valid, which a floating-point winding number got wrong.
+    #[test]
+    fn a_vertex_just_outside_another_hole_is_valid() {
+        let ring = |pts: &[[f64; 2]]| pts.iter().map(|&[x, y]| DVec2::new(x, y)).collect();
+        let input: Vec<Vec<DVec2>> = vec![
+            ring(&[[-1.0, 4.0], [4.0, 4.0], [4.0, -1.0], [-1.0, -1.0]]),
+            ring(&[[0.9999999999999999, 2.0], [2.0, 0.0], [3.0, 0.0]]),
+            ring(&[[2.0, 1.0], [3.0, 1.0], [3.0, 3.0], [2.0, 3.0]]),
+        ];
+        let rings: Vec<Ring> = input
+            .iter()
+            .map(|pts| normalised(pts, false).expect("proper ring"))
+            .collect();
+        assert_eq!(check_rings(&rings), Ok(()));
+        assert_agrees(&rings);
     }
 
     /// The random inputs exercise every outcome, including the degenerate contacts.
