@@ -14,6 +14,7 @@
 //! | 3 | `pair` | [`solve_edge_pair`]: the closed form for one edge pair, with the paper's corrections |
 //! | 4 | `search`, `pruned` | [`plan`]: exhaustive or exact branch-and-bound search, top-K under every [`Ranking`](crate::Ranking) |
 //! | 5 | `verify` | [`verify_grasp`]: every reported grasp re-checked from the definition alone |
+//! | 5 | `span` | [`Span`]: regions along a ring across vertices; [`verify_spans`], their exact certificate |
 //! | 6 | `quality`, `reach` | quality measures of the centre grasp; disk-finger reachability ([`check_reach`]) |
 //! | 7 | `grasp` | the result types: [`Grasp`], [`ContactRegion`], [`Reach`] |
 //! | – | `shapes` | deterministic generators of large test polygons |
@@ -45,6 +46,7 @@ pub mod quality;
 mod reach;
 mod search;
 pub mod shapes;
+mod span;
 mod validate;
 mod verify;
 
@@ -58,6 +60,7 @@ pub use pair::{criterion_1, solve_edge_pair, solve_edge_pair_outcome, PairOutcom
 pub use polygon::{Friction, Polygon, PolygonNote, Ring, MAX_COORDINATE, MIN_SCALE};
 pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Reach, Sweep};
 pub use search::{plan, Plan, SearchStats};
+pub use span::{ring_edges, verify_spans, Span, SpanPoint};
 pub use verify::{
     is_force_closure, is_force_closure_closed, verify_grasp, VerificationFailure, BOUNDARY_REL_TOL,
 };

@@ -26,11 +26,11 @@ pub const BOUNDARY_REL_TOL: f64 = 1e-9;
 
 /// Rounding slack of points with coordinates up to magnitude `m`: each coordinate of **p**, **q**
 /// and of **q** − **p** carries an error of at most a few ulps of m, i.e. ≈ 8 ε m.
-fn rounding_slack(m: f64) -> f64 {
+pub(crate) fn rounding_slack(m: f64) -> f64 {
     8.0 * f64::EPSILON * m
 }
 
-fn max_abs(points: &[DVec2]) -> f64 {
+pub(crate) fn max_abs(points: &[DVec2]) -> f64 {
     points
         .iter()
         .map(|p| p.abs().max_element())
@@ -68,7 +68,7 @@ pub fn is_force_closure_closed(
 
 /// Whether **w** lies in the first closed cone and −**w** in the second, with the rounding slack
 /// of coordinates up to magnitude `m` ([`is_force_closure_closed`]).
-fn closed_with_rounding(
+pub(crate) fn closed_with_rounding(
     w: DVec2,
     [cone_p, cone_q]: [&FrictionCone; 2],
     rel_tol: f64,

@@ -9,3 +9,4 @@ pub mod plans;
 #[path = "../../src/test_rng.rs"]
 pub mod rng;
 pub mod shapes;
+pub mod span;

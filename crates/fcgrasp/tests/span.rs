@@ -1,0 +1,204 @@
+//! Regions that span edges (issue 11): the exact certificate `verify_spans` against a dense
+//! sampler of contact pairs (`support::span`), on random non-convex polygons with holes and on
+//! noisy circles, where long antipodal arcs hold.
+//!
+//! Run: `cargo test -p fcgrasp --release --test span`.
+
+mod support;
+
+use fcgrasp::planar::{verify_spans, Friction, Polygon, Span};
+use fcgrasp::{DVec2, GraspKind};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError};
+
+use support::rng::Rng;
+use support::shapes::polygon_spec;
+use support::span::{dense_check, ring_of, Arc};
+
+fn to_span(polygon: &Polygon, a: &Arc) -> Span {
+    let (ring, pos) = ring_of(polygon, a.first);
+    Span {
+        first: a.first,
+        start: a.start,
+        last: ring[(pos + a.more) % ring.len()].index,
+        end: a.end,
+    }
+}
+
+/// A random arc: a random first edge, up to `max_more` further edges, random ends.
+fn random_arc(polygon: &Polygon, rng: &mut Rng, max_more: usize) -> Arc {
+    let n = polygon.edges().len();
+    let first = ((rng.unit() * n as f64) as usize).min(n - 1);
+    let (ring, pos) = ring_of(polygon, first);
+    let more = ((rng.unit() * (max_more + 1) as f64) as usize).min(ring.len() - 1);
+    let d0 = ring[pos].length;
+    let d1 = ring[(pos + more) % ring.len()].length;
+    let (mut start, mut end) = (rng.unit() * d0, rng.unit() * d1);
+    if more == 0 && start > end {
+        std::mem::swap(&mut start, &mut end);
+    }
+    Arc {
+        first,
+        start,
+        more,
+        end,
+    }
+}
+
+/// The arc shrunk about its middle along the perimeter to `factor` of its length.
+fn shrunk(polygon: &Polygon, a: &Arc, factor: f64) -> Arc {
+    let edges = a.edges(polygon);
+    let cut = 0.5 * (1.0 - factor) * a.length(polygon);
+    // Walk `cut` forward from the start and backward from the end.
+    let (mut first, mut start, mut k0) = (0usize, a.start + cut, 0usize);
+    while k0 < a.more && start > edges[k0].length {
+        start -= edges[k0].length;
+        k0 += 1;
+        first = k0;
+    }
+    let (mut end, mut k1) = (a.end - cut, a.more);
+    while k1 > k0 && end < 0.0 {
+        k1 -= 1;
+        end += edges[k1].length;
+    }
+    Arc {
+        first: edges[first].index,
+        start,
+        more: k1 - k0,
+        end: end.max(if k1 == k0 { start } else { 0.0 }),
+    }
+}
+
+/// Counts of one run.
+#[derive(Debug, Default)]
+struct Tally {
+    certified: usize,
+    spanning_certified: usize,
+    rejected: usize,
+}
+
+/// The certificate against the dense sampler on one pair: a certified pair passes the sampler
+/// with the verifier's slack; a pair the sampler passes without slack is certified.
+fn compare(
+    polygon: &Polygon,
+    kind: GraspKind,
+    arcs: [&Arc; 2],
+    tally: &mut Tally,
+) -> Result<(), String> {
+    let spans = arcs.map(|a| to_span(polygon, a));
+    let certified = verify_spans(polygon, kind, [&spans[0], &spans[1]]).is_ok();
+    let abs = 1e-12 * polygon.scale();
+    if certified {
+        dense_check(polygon, kind, arcs, 21, 2e-9, abs)
+            .map_err(|e| format!("certified but {e}: {arcs:?}"))?;
+        tally.certified += 1;
+        if arcs.iter().any(|a| a.more > 0) {
+            tally.spanning_certified += 1;
+        }
+    } else {
+        tally.rejected += 1;
+        if dense_check(polygon, kind, arcs, 21, 0.0, 0.0).is_ok() {
+            return Err(format!(
+                "the sampler passes {kind} {arcs:?}, the certificate does not"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn run_pairs(
+    polygon: &Polygon,
+    seed: u64,
+    pairs: usize,
+    max_more: usize,
+    tally: &mut Tally,
+) -> Result<(), String> {
+    let mut rng = Rng(seed | 1);
+    for _ in 0..pairs {
+        let a = random_arc(polygon, &mut rng, max_more);
+        let b = random_arc(polygon, &mut rng, max_more);
+        for kind in [GraspKind::Squeeze, GraspKind::Expand] {
+            for factor in [1.0, 0.5, 0.2, 0.05] {
+                let (a, b) = (shrunk(polygon, &a, factor), shrunk(polygon, &b, factor));
+                compare(polygon, kind, [&a, &b], tally)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn certificate_matches_the_dense_sampler_on_random_polygons() {
+    let all = std::cell::RefCell::new(Tally::default());
+    let mut runner = proptest::test_runner::TestRunner::new(Config {
+        cases: 96,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    runner
+        .run(&(polygon_spec(12), any::<u64>()), |(spec, seed)| {
+            let mut tally = all.borrow_mut();
+            run_pairs(&spec.polygon(), seed, 40, 3, &mut tally).map_err(TestCaseError::fail)
+        })
+        .unwrap();
+    let all = all.into_inner();
+    // Not vacuous: both verdicts occur, spanning pairs among the certified ones.
+    eprintln!("{all:?}");
+    assert!(
+        all.rejected > 1000 && all.spanning_certified > 20,
+        "{all:?}"
+    );
+}
+
+/// A circle of `n` edges with radial noise `noise`, per-edge friction in [0.3, 1.2].
+fn noisy_circle(n: usize, noise: f64, seed: u64) -> Polygon {
+    let mut rng = Rng(seed | 1);
+    let outer: Vec<DVec2> = (0..n)
+        .map(|k| {
+            let t = std::f64::consts::TAU * (k as f64 + 0.3 * rng.range(-1.0, 1.0)) / n as f64;
+            (1.0 + noise * rng.range(-1.0, 1.0)) * DVec2::from_angle(t)
+        })
+        .collect();
+    let mu: Vec<f64> = (0..n).map(|_| rng.range(0.3, 1.2)).collect();
+    Polygon::try_new(
+        outer,
+        Vec::new(),
+        Friction::PerEdge {
+            outer: mu,
+            holes: Vec::new(),
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn certificate_matches_the_dense_sampler_on_noisy_circles() {
+    let mut tally = Tally::default();
+    for seed in 0..24u64 {
+        let polygon = noisy_circle(24 + 8 * seed as usize, 0.02 * (seed % 4) as f64, seed + 7);
+        let mut rng = Rng(seed * 31 + 5);
+        let n = polygon.edges().len();
+        for _ in 0..60 {
+            // Antipodal arcs of up to a quarter of the circle.
+            let a0 = ((rng.unit() * n as f64) as usize).min(n - 1);
+            let more = ((rng.unit() * (n / 4) as f64) as usize).min(n - 1);
+            let b0 = (a0 + n / 2 + (rng.unit() * 3.0) as usize) % n;
+            let arc = |first: usize, rng: &mut Rng| Arc {
+                first,
+                start: rng.unit() * polygon.edges()[first].length,
+                more,
+                end: rng.unit() * polygon.edges()[(first + more) % n].length,
+            };
+            let (a, b) = (arc(a0, &mut rng), arc(b0, &mut rng));
+            for factor in [1.0, 0.6, 0.3, 0.1, 0.02] {
+                let (a, b) = (shrunk(&polygon, &a, factor), shrunk(&polygon, &b, factor));
+                compare(&polygon, GraspKind::Squeeze, [&a, &b], &mut tally).unwrap();
+            }
+        }
+    }
+    eprintln!("{tally:?}");
+    assert!(
+        tally.spanning_certified > 200 && tally.rejected > 200,
+        "{tally:?}"
+    );
+}
