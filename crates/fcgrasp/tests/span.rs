@@ -6,7 +6,8 @@
 
 mod support;
 
-use fcgrasp::planar::{verify_spans, Friction, Polygon, Span};
+use fcgrasp::planar::{plan_spans, verify_spans, Friction, PlanOptions, Polygon, Span};
+use fcgrasp::MIN_WIDTH_REL;
 use fcgrasp::{DVec2, GraspKind};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError};
@@ -14,6 +15,7 @@ use proptest::test_runner::{Config, TestCaseError};
 use support::rng::Rng;
 use support::shapes::polygon_spec;
 use support::span::{dense_check, ring_of, Arc};
+use support::span_lp::{candidate_run_pairs, reference_runs};
 
 fn to_span(polygon: &Polygon, a: &Arc) -> Span {
     let (ring, pos) = ring_of(polygon, a.first);
@@ -201,4 +203,163 @@ fn certificate_matches_the_dense_sampler_on_noisy_circles() {
         tally.spanning_certified > 200 && tally.rejected > 200,
         "{tally:?}"
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The search against the brute-force LP reference over run pairs.
+
+/// The reference's best (min, max) per (first edges, kind), best first.
+fn reference_ranking(
+    polygon: &Polygon,
+    kinds: &[GraspKind],
+) -> Vec<(f64, f64, usize, usize, GraspKind)> {
+    use std::collections::BTreeMap;
+    let mut best: BTreeMap<(usize, usize, u8), (f64, f64)> = BTreeMap::new();
+    for runs in candidate_run_pairs(polygon, usize::MAX) {
+        for &kind in kinds {
+            let Some(opt) = reference_runs(polygon, kind, runs) else {
+                continue;
+            };
+            // The reference's own regions hold (with the LP's absolute tolerance); zero-width
+            // optima may touch at a vertex, where the fingers coincide.
+            if opt.min_width > MIN_WIDTH_REL * polygon.scale() {
+                dense_check(
+                    polygon,
+                    kind,
+                    [&opt.arcs[0], &opt.arcs[1]],
+                    5,
+                    1e-8,
+                    1e-8 * polygon.scale(),
+                )
+                .unwrap_or_else(|e| panic!("reference regions fail: {e}"));
+            }
+            let key = (runs[0].first, runs[1].first, kind as u8);
+            let entry = best
+                .entry(key)
+                .or_insert((f64::NEG_INFINITY, f64::NEG_INFINITY));
+            // Smaller widths within 1e-10 of the scale tie (the library's rule); the larger decides.
+            let tie = MIN_WIDTH_REL * polygon.scale();
+            if opt.min_width > entry.0 + tie
+                || (opt.min_width >= entry.0 - tie && opt.max_width > entry.1)
+            {
+                *entry = (opt.min_width, opt.max_width);
+            }
+        }
+    }
+    let mut out: Vec<_> = best
+        .into_iter()
+        .map(|((a, b, k), (lo, hi))| {
+            (
+                lo,
+                hi,
+                a,
+                b,
+                if k == 0 {
+                    GraspKind::Squeeze
+                } else {
+                    GraspKind::Expand
+                },
+            )
+        })
+        .filter(|x| x.0 > MIN_WIDTH_REL * polygon.scale())
+        .collect();
+    out.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    out
+}
+
+fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, String> {
+    let options = PlanOptions {
+        top_k,
+        ..PlanOptions::default()
+    };
+    let result = plan_spans(polygon, &options);
+    if result.stats.rejected_by_verification > 0 {
+        return Err(format!(
+            "{} grasps rejected by the certificate",
+            result.stats.rejected_by_verification
+        ));
+    }
+    let reference = reference_ranking(polygon, &[GraspKind::Squeeze, GraspKind::Expand]);
+    let tol = 1e-9 * polygon.scale();
+    let want = reference.len().min(top_k);
+    if result.grasps.len() != want {
+        return Err(format!(
+            "{} grasps, the reference has {want}: {:?} vs {:?}",
+            result.grasps.len(),
+            result.grasps,
+            &reference[..want]
+        ));
+    }
+    for (k, (g, r)) in result.grasps.iter().zip(&reference).enumerate() {
+        // Rank k has the reference's k-th smaller width; its own first edges have the
+        // reference's widths (ties in the smaller width may order other pairs differently).
+        let same = reference
+            .iter()
+            .find(|x| (x.2, x.3, x.4) == (g.spans[0].first, g.spans[1].first, g.kind));
+        let ok = same.is_some_and(|x| {
+            (g.min_width() - x.0).abs() <= tol && (g.max_width() - x.1).abs() <= tol
+        });
+        if (g.min_width() - r.0).abs() > tol || !ok {
+            return Err(format!(
+                "rank {k}: widths ({}, {}) vs the reference's {r:?} / {same:?}; {g:?}",
+                g.min_width(),
+                g.max_width()
+            ));
+        }
+        // Every reported pair re-checked by the dense sampler.
+        let arcs = g.spans.map(|s| to_arc(polygon, &s));
+        dense_check(
+            polygon,
+            g.kind,
+            [&arcs[0], &arcs[1]],
+            9,
+            2e-9,
+            1e-12 * polygon.scale(),
+        )?;
+    }
+    Ok(result
+        .grasps
+        .iter()
+        .filter(|g| g.spans.iter().any(|s| s.first != s.last))
+        .count())
+}
+
+fn to_arc(polygon: &Polygon, s: &Span) -> Arc {
+    let (ring, pos) = ring_of(polygon, s.first);
+    let last = ring.iter().position(|e| e.index == s.last).unwrap();
+    Arc {
+        first: s.first,
+        start: s.start,
+        more: (last + ring.len() - pos) % ring.len(),
+        end: s.end,
+    }
+}
+
+#[test]
+fn search_matches_the_lp_reference_on_random_polygons_with_holes() {
+    let spanning = std::cell::Cell::new(0usize);
+    let mut runner = proptest::test_runner::TestRunner::new(Config {
+        cases: 48,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    runner
+        .run(&polygon_spec(9), |spec| {
+            let polygon = spec.polygon();
+            let n = check_against_reference(&polygon, 6).map_err(TestCaseError::fail)?;
+            spanning.set(spanning.get() + n);
+            Ok(())
+        })
+        .unwrap();
+    eprintln!("spanning grasps among the top 6: {}", spanning.get());
+    assert!(spanning.get() > 10);
+}
+
+#[test]
+fn search_matches_the_lp_reference_on_noisy_circles() {
+    for seed in 0..6u64 {
+        let polygon = noisy_circle(12 + 2 * seed as usize, 0.03, seed + 100);
+        let spanning = check_against_reference(&polygon, 4).unwrap();
+        assert!(spanning > 0, "seed {seed}");
+    }
 }

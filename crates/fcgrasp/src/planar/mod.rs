@@ -46,7 +46,9 @@ pub mod quality;
 mod reach;
 mod search;
 pub mod shapes;
+mod simplex;
 mod span;
+mod span_search;
 mod validate;
 mod verify;
 
@@ -61,6 +63,7 @@ pub use polygon::{Friction, Polygon, PolygonNote, Ring, MAX_COORDINATE, MIN_SCAL
 pub use reach::{check_reach, finger_sweep, grasp_sweeps, Obstacle, Reach, Sweep};
 pub use search::{plan, Plan, SearchStats};
 pub use span::{ring_edges, verify_spans, Span, SpanPoint};
+pub use span_search::{plan_spans, solve_span_runs, Run, SpanGrasp, SpanPlan, SpanStats};
 pub use verify::{
     is_force_closure, is_force_closure_closed, verify_grasp, VerificationFailure, BOUNDARY_REL_TOL,
 };

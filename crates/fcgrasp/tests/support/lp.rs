@@ -210,7 +210,7 @@ fn options(attempt: usize) -> Option<SolveOptions> {
 }
 
 /// Solves `problem`; `None` when infeasible.
-fn solve(problem: &Problem) -> Option<microlp::Solution> {
+pub fn solve(problem: &Problem) -> Option<microlp::Solution> {
     let mut errors = Vec::new();
     for attempt in 0.. {
         let Some(opts) = options(attempt) else { break };

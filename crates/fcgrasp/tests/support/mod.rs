@@ -10,3 +10,4 @@ pub mod plans;
 pub mod rng;
 pub mod shapes;
 pub mod span;
+pub mod span_lp;

@@ -1,0 +1,205 @@
+//! A tiny dense simplex for the spanning-region LP (a handful of variables and a few dozen
+//! rows): maximise **c**·**x** subject to A**x** ≤ **b**, **x** ≥ 0.
+//!
+//! Two phases (an auxiliary variable when the origin is infeasible) and Bland's rule, so it
+//! terminates by design, degenerate vertices included. Callers solve in a unit frame and verify
+//! the result with the exact certificate ([`verify_spans`](crate::planar::verify_spans)).
+
+/// Pivot and feasibility tolerance, for problems scaled to unit size.
+const EPS: f64 = 1e-12;
+
+struct Tableau {
+    /// Rows: coefficients of every column, then the right-hand side.
+    rows: Vec<Vec<f64>>,
+    /// The objective row (reduced costs, then the negated objective value).
+    cost: Vec<f64>,
+    basis: Vec<usize>,
+}
+
+impl Tableau {
+    fn pivot(&mut self, r: usize, col: usize) {
+        let p = self.rows[r][col];
+        self.rows[r].iter_mut().for_each(|x| *x /= p);
+        let pivot_row = self.rows[r].clone();
+        for (k, row) in self.rows.iter_mut().enumerate() {
+            let f = row[col];
+            if k != r && f != 0.0 {
+                row.iter_mut()
+                    .zip(&pivot_row)
+                    .for_each(|(x, y)| *x -= f * y);
+            }
+        }
+        let f = self.cost[col];
+        if f != 0.0 {
+            self.cost
+                .iter_mut()
+                .zip(&pivot_row)
+                .for_each(|(x, y)| *x -= f * y);
+        }
+        self.basis[r] = col;
+    }
+
+    /// Runs Bland's rule over the columns `< usable`; false when unbounded.
+    fn optimise(&mut self, usable: usize) -> bool {
+        loop {
+            let Some(col) = (0..usable).find(|&c| self.cost[c] > EPS) else {
+                return true;
+            };
+            let rhs = self.cost.len() - 1;
+            let mut leave: Option<(usize, f64)> = None;
+            for (r, row) in self.rows.iter().enumerate() {
+                if row[col] > EPS {
+                    let ratio = row[rhs] / row[col];
+                    let better = match leave {
+                        None => true,
+                        Some((l, best)) => {
+                            ratio < best - EPS
+                                || (ratio <= best + EPS && self.basis[r] < self.basis[l])
+                        }
+                    };
+                    if better {
+                        leave = Some((r, ratio));
+                    }
+                }
+            }
+            match leave {
+                Some((r, _)) => self.pivot(r, col),
+                None => return false,
+            }
+        }
+    }
+}
+
+/// Maximises `c`·x subject to `rows` (each (a, b): a·x ≤ b) and x ≥ 0. `None` when infeasible
+/// or unbounded.
+pub(crate) fn maximize(c: &[f64], rows: &[(Vec<f64>, f64)]) -> Option<Vec<f64>> {
+    let (n, m) = (c.len(), rows.len());
+    // Columns: x (n), slacks (m), the auxiliary variable (1), right-hand side (1).
+    let width = n + m + 2;
+    let aux = n + m;
+    let mut t = Tableau {
+        rows: rows
+            .iter()
+            .enumerate()
+            .map(|(k, (a, b))| {
+                let mut row = vec![0.0; width];
+                row[..n].copy_from_slice(a);
+                row[n + k] = 1.0;
+                row[aux] = -1.0;
+                row[width - 1] = *b;
+                row
+            })
+            .collect(),
+        cost: vec![0.0; width],
+        basis: (n..n + m).collect(),
+    };
+    let lowest = (0..m).min_by(|&a, &b| t.rows[a][width - 1].total_cmp(&t.rows[b][width - 1]));
+    if let Some(r) = lowest.filter(|&r| t.rows[r][width - 1] < 0.0) {
+        // Phase 1: maximise −aux, starting from the pivot that makes every slack feasible.
+        t.cost[aux] = -1.0;
+        t.pivot(r, aux);
+        t.optimise(aux + 1);
+        if -t.cost[width - 1] < -EPS * (1.0 + rows.iter().map(|(_, b)| b.abs()).fold(0.0, f64::max))
+        {
+            return None;
+        }
+        if let Some(r) = t.basis.iter().position(|&b| b == aux) {
+            // Degenerate: aux is basic at 0; pivot it out on any usable column.
+            let col = (0..aux).find(|&c| t.rows[r][c].abs() > EPS)?;
+            t.pivot(r, col);
+        }
+    }
+    // Phase 2: the real objective in terms of the current basis; aux stays at 0.
+    t.rows.iter_mut().for_each(|row| row[aux] = 0.0);
+    t.cost = vec![0.0; width];
+    t.cost[..n].copy_from_slice(c);
+    for r in 0..m {
+        let b = t.basis[r];
+        let f = t.cost[b];
+        if f != 0.0 {
+            let row = t.rows[r].clone();
+            t.cost.iter_mut().zip(&row).for_each(|(x, y)| *x -= f * y);
+        }
+    }
+    if !t.optimise(aux) {
+        return None;
+    }
+    let mut x = vec![0.0; n];
+    for (r, &b) in t.basis.iter().enumerate() {
+        if b < n {
+            x[b] = t.rows[r][width - 1];
+        }
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_rng::Rng;
+
+    #[test]
+    fn small_known_problems() {
+        // max x + y, x ≤ 2, y ≤ 3, x + y ≤ 4 → 4.
+        let rows = vec![
+            (vec![1.0, 0.0], 2.0),
+            (vec![0.0, 1.0], 3.0),
+            (vec![1.0, 1.0], 4.0),
+        ];
+        let x = maximize(&[1.0, 1.0], &rows).unwrap();
+        assert!((x[0] + x[1] - 4.0).abs() < 1e-12);
+        // The origin infeasible: x ≥ 1 (−x ≤ −1), x ≤ 3, max −x → x = 1.
+        let rows = vec![(vec![-1.0], -1.0), (vec![1.0], 3.0)];
+        assert!((maximize(&[-1.0], &rows).unwrap()[0] - 1.0).abs() < 1e-12);
+        // Infeasible: x ≥ 2, x ≤ 1.
+        assert_eq!(
+            maximize(&[1.0], &[(vec![-1.0], -2.0), (vec![1.0], 1.0)]),
+            None
+        );
+        // Unbounded.
+        assert_eq!(maximize(&[1.0], &[(vec![-1.0], 0.0)]), None);
+    }
+
+    /// Random bounded LPs: the result is feasible and no random feasible point beats it.
+    #[test]
+    fn random_problems_are_solved_optimally() {
+        let mut rng = Rng(0x5eed);
+        for _ in 0..300 {
+            let n = 2 + (rng.unit() * 3.0) as usize;
+            let mut rows: Vec<(Vec<f64>, f64)> = (0..n)
+                .map(|k| {
+                    let mut a = vec![0.0; n];
+                    a[k] = 1.0;
+                    (a, rng.range(0.5, 2.0))
+                })
+                .collect();
+            for _ in 0..6 {
+                let a: Vec<f64> = (0..n).map(|_| rng.range(-1.0, 1.0)).collect();
+                rows.push((a, rng.range(-0.3, 1.0)));
+            }
+            let c: Vec<f64> = (0..n).map(|_| rng.range(-1.0, 1.0)).collect();
+            let feasible = |x: &[f64]| {
+                x.iter().all(|&v| v >= -1e-9)
+                    && rows
+                        .iter()
+                        .all(|(a, b)| a.iter().zip(x).map(|(p, q)| p * q).sum::<f64>() <= b + 1e-9)
+            };
+            let value = |x: &[f64]| c.iter().zip(x).map(|(p, q)| p * q).sum::<f64>();
+            let result = maximize(&c, &rows);
+            let mut best_sample = f64::NEG_INFINITY;
+            for _ in 0..3000 {
+                let x: Vec<f64> = (0..n).map(|k| rng.range(0.0, rows[k].1)).collect();
+                if feasible(&x) {
+                    best_sample = best_sample.max(value(&x));
+                }
+            }
+            match result {
+                Some(x) => {
+                    assert!(feasible(&x), "{x:?} {rows:?}");
+                    assert!(value(&x) >= best_sample - 1e-9);
+                }
+                None => assert_eq!(best_sample, f64::NEG_INFINITY, "{rows:?}"),
+            }
+        }
+    }
+}
