@@ -363,3 +363,23 @@ fn search_matches_the_lp_reference_on_noisy_circles() {
         assert!(spanning > 0, "seed {seed}");
     }
 }
+
+/// Regular polygons: the search equals the reference, beats the per-edge optimum, and the best
+/// arcs stay below the circle's 2·atan μ·r (not monotone in n; the exact n-gon value is not
+/// derived here).
+#[test]
+fn regular_polygons_approach_the_circle() {
+    use fcgrasp::planar::{plan, shapes::regular_polygon};
+    let mu = 0.5;
+    for n in [8, 12, 16, 24] {
+        let polygon = regular_polygon(n, 1.0).unwrap().to_polygon(mu).unwrap();
+        check_against_reference(&polygon, 3).unwrap();
+        let span = plan_spans(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        let edge = plan(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        assert!(
+            span >= edge - 1e-12 && span < 2.0 * mu.atan() + 1e-9,
+            "{n}: {span} {edge}"
+        );
+        eprintln!("{n}-gon: span {span}, per-edge {edge}");
+    }
+}

@@ -1,0 +1,46 @@
+//! Spanning regions against per-edge regions on one shape: best widths and times.
+//!
+//! `cargo run --release -p fcgrasp --example span_bench -- regular 256 0.5`
+//! `cargo run --release -p fcgrasp --example span_bench -- blob 10000 0.5`
+
+use std::time::Instant;
+
+use fcgrasp::planar::shapes::{regular_polygon, NoisyBlob};
+use fcgrasp::planar::{plan, plan_spans, PlanOptions};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let family = args.get(1).map_or("regular", String::as_str);
+    let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(256);
+    let mu: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(0.5);
+    let shape = match family {
+        "blob" => NoisyBlob::new(n, 7).generate().expect("blob"),
+        _ => regular_polygon(n, 1.0).expect("regular polygon"),
+    };
+    let polygon = shape.to_polygon(mu).expect("valid polygon");
+    let options = PlanOptions::default();
+    let t = Instant::now();
+    let edge = plan(&polygon, &options);
+    let edge_time = t.elapsed();
+    let t = Instant::now();
+    let span = plan_spans(&polygon, &options);
+    let span_time = t.elapsed();
+    let best =
+        |w: Option<(f64, f64)>| w.map_or("none".to_string(), |(a, b)| format!("{a:.6} / {b:.6}"));
+    println!(
+        "{family} n = {n}, mu = {mu}, {} planning edges",
+        polygon.edges().len()
+    );
+    println!(
+        "per-edge: best {} in {:.3} s",
+        best(edge.grasps.first().map(|g| (g.min_width(), g.max_width()))),
+        edge_time.as_secs_f64()
+    );
+    println!(
+        "span:     best {} in {:.3} s ({} LPs, {} rejected)",
+        best(span.grasps.first().map(|g| (g.min_width(), g.max_width()))),
+        span_time.as_secs_f64(),
+        span.stats.runs_evaluated,
+        span.stats.rejected_by_verification
+    );
+}
