@@ -9,3 +9,5 @@ pub mod plans;
 #[path = "../../src/test_rng.rs"]
 pub mod rng;
 pub mod shapes;
+pub mod span;
+pub mod span_lp;

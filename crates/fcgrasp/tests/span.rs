@@ -1,0 +1,385 @@
+//! Regions that span edges (issue 11): the exact certificate `verify_spans` against a dense
+//! sampler of contact pairs (`support::span`), on random non-convex polygons with holes and on
+//! noisy circles, where long antipodal arcs hold.
+//!
+//! Run: `cargo test -p fcgrasp --release --test span`.
+
+mod support;
+
+use fcgrasp::planar::{plan_spans, verify_spans, Friction, PlanOptions, Polygon, Span};
+use fcgrasp::MIN_WIDTH_REL;
+use fcgrasp::{DVec2, GraspKind};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError};
+
+use support::rng::Rng;
+use support::shapes::polygon_spec;
+use support::span::{dense_check, ring_of, Arc};
+use support::span_lp::{candidate_run_pairs, reference_runs};
+
+fn to_span(polygon: &Polygon, a: &Arc) -> Span {
+    let (ring, pos) = ring_of(polygon, a.first);
+    Span {
+        first: a.first,
+        start: a.start,
+        last: ring[(pos + a.more) % ring.len()].index,
+        end: a.end,
+    }
+}
+
+/// A random arc: a random first edge, up to `max_more` further edges, random ends.
+fn random_arc(polygon: &Polygon, rng: &mut Rng, max_more: usize) -> Arc {
+    let n = polygon.edges().len();
+    let first = ((rng.unit() * n as f64) as usize).min(n - 1);
+    let (ring, pos) = ring_of(polygon, first);
+    let more = ((rng.unit() * (max_more + 1) as f64) as usize).min(ring.len() - 1);
+    let d0 = ring[pos].length;
+    let d1 = ring[(pos + more) % ring.len()].length;
+    let (mut start, mut end) = (rng.unit() * d0, rng.unit() * d1);
+    if more == 0 && start > end {
+        std::mem::swap(&mut start, &mut end);
+    }
+    Arc {
+        first,
+        start,
+        more,
+        end,
+    }
+}
+
+/// The arc shrunk about its middle along the perimeter to `factor` of its length.
+fn shrunk(polygon: &Polygon, a: &Arc, factor: f64) -> Arc {
+    let edges = a.edges(polygon);
+    let cut = 0.5 * (1.0 - factor) * a.length(polygon);
+    // Walk `cut` forward from the start and backward from the end.
+    let (mut first, mut start, mut k0) = (0usize, a.start + cut, 0usize);
+    while k0 < a.more && start > edges[k0].length {
+        start -= edges[k0].length;
+        k0 += 1;
+        first = k0;
+    }
+    let (mut end, mut k1) = (a.end - cut, a.more);
+    while k1 > k0 && end < 0.0 {
+        k1 -= 1;
+        end += edges[k1].length;
+    }
+    Arc {
+        first: edges[first].index,
+        start,
+        more: k1 - k0,
+        end: end.max(if k1 == k0 { start } else { 0.0 }),
+    }
+}
+
+/// Counts of one run.
+#[derive(Debug, Default)]
+struct Tally {
+    certified: usize,
+    spanning_certified: usize,
+    rejected: usize,
+}
+
+/// The certificate against the dense sampler on one pair: a certified pair passes the sampler
+/// with the verifier's slack; a pair the sampler passes without slack is certified.
+fn compare(
+    polygon: &Polygon,
+    kind: GraspKind,
+    arcs: [&Arc; 2],
+    tally: &mut Tally,
+) -> Result<(), String> {
+    let spans = arcs.map(|a| to_span(polygon, a));
+    let certified = verify_spans(polygon, kind, [&spans[0], &spans[1]]).is_ok();
+    let abs = 1e-12 * polygon.scale();
+    if certified {
+        dense_check(polygon, kind, arcs, 21, 2e-9, abs)
+            .map_err(|e| format!("certified but {e}: {arcs:?}"))?;
+        tally.certified += 1;
+        if arcs.iter().any(|a| a.more > 0) {
+            tally.spanning_certified += 1;
+        }
+    } else {
+        tally.rejected += 1;
+        if dense_check(polygon, kind, arcs, 21, 0.0, 0.0).is_ok() {
+            return Err(format!(
+                "the sampler passes {kind} {arcs:?}, the certificate does not"
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn run_pairs(
+    polygon: &Polygon,
+    seed: u64,
+    pairs: usize,
+    max_more: usize,
+    tally: &mut Tally,
+) -> Result<(), String> {
+    let mut rng = Rng(seed | 1);
+    for _ in 0..pairs {
+        let a = random_arc(polygon, &mut rng, max_more);
+        let b = random_arc(polygon, &mut rng, max_more);
+        for kind in [GraspKind::Squeeze, GraspKind::Expand] {
+            for factor in [1.0, 0.5, 0.2, 0.05] {
+                let (a, b) = (shrunk(polygon, &a, factor), shrunk(polygon, &b, factor));
+                compare(polygon, kind, [&a, &b], tally)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn certificate_matches_the_dense_sampler_on_random_polygons() {
+    let all = std::cell::RefCell::new(Tally::default());
+    let mut runner = proptest::test_runner::TestRunner::new(Config {
+        cases: 96,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    runner
+        .run(&(polygon_spec(12), any::<u64>()), |(spec, seed)| {
+            let mut tally = all.borrow_mut();
+            run_pairs(&spec.polygon(), seed, 40, 3, &mut tally).map_err(TestCaseError::fail)
+        })
+        .unwrap();
+    let all = all.into_inner();
+    // Not vacuous: both verdicts occur, spanning pairs among the certified ones.
+    eprintln!("{all:?}");
+    assert!(
+        all.rejected > 1000 && all.spanning_certified > 20,
+        "{all:?}"
+    );
+}
+
+/// A circle of `n` edges with radial noise `noise`, per-edge friction in [0.3, 1.2].
+fn noisy_circle(n: usize, noise: f64, seed: u64) -> Polygon {
+    let mut rng = Rng(seed | 1);
+    let outer: Vec<DVec2> = (0..n)
+        .map(|k| {
+            let t = std::f64::consts::TAU * (k as f64 + 0.3 * rng.range(-1.0, 1.0)) / n as f64;
+            (1.0 + noise * rng.range(-1.0, 1.0)) * DVec2::from_angle(t)
+        })
+        .collect();
+    let mu: Vec<f64> = (0..n).map(|_| rng.range(0.3, 1.2)).collect();
+    Polygon::try_new(
+        outer,
+        Vec::new(),
+        Friction::PerEdge {
+            outer: mu,
+            holes: Vec::new(),
+        },
+    )
+    .unwrap()
+}
+
+#[test]
+fn certificate_matches_the_dense_sampler_on_noisy_circles() {
+    let mut tally = Tally::default();
+    for seed in 0..24u64 {
+        let polygon = noisy_circle(24 + 8 * seed as usize, 0.02 * (seed % 4) as f64, seed + 7);
+        let mut rng = Rng(seed * 31 + 5);
+        let n = polygon.edges().len();
+        for _ in 0..60 {
+            // Antipodal arcs of up to a quarter of the circle.
+            let a0 = ((rng.unit() * n as f64) as usize).min(n - 1);
+            let more = ((rng.unit() * (n / 4) as f64) as usize).min(n - 1);
+            let b0 = (a0 + n / 2 + (rng.unit() * 3.0) as usize) % n;
+            let arc = |first: usize, rng: &mut Rng| Arc {
+                first,
+                start: rng.unit() * polygon.edges()[first].length,
+                more,
+                end: rng.unit() * polygon.edges()[(first + more) % n].length,
+            };
+            let (a, b) = (arc(a0, &mut rng), arc(b0, &mut rng));
+            for factor in [1.0, 0.6, 0.3, 0.1, 0.02] {
+                let (a, b) = (shrunk(&polygon, &a, factor), shrunk(&polygon, &b, factor));
+                compare(&polygon, GraspKind::Squeeze, [&a, &b], &mut tally).unwrap();
+            }
+        }
+    }
+    eprintln!("{tally:?}");
+    assert!(
+        tally.spanning_certified > 200 && tally.rejected > 200,
+        "{tally:?}"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The search against the brute-force LP reference over run pairs.
+
+/// The reference's best (min, max) per (first edges, kind), best first.
+fn reference_ranking(
+    polygon: &Polygon,
+    kinds: &[GraspKind],
+) -> Vec<(f64, f64, usize, usize, GraspKind)> {
+    use std::collections::BTreeMap;
+    let mut best: BTreeMap<(usize, usize, u8), (f64, f64)> = BTreeMap::new();
+    for runs in candidate_run_pairs(polygon, usize::MAX) {
+        for &kind in kinds {
+            let Some(opt) = reference_runs(polygon, kind, runs) else {
+                continue;
+            };
+            // The reference's own regions hold (with the LP's absolute tolerance); zero-width
+            // optima may touch at a vertex, where the fingers coincide.
+            if opt.min_width > MIN_WIDTH_REL * polygon.scale() {
+                dense_check(
+                    polygon,
+                    kind,
+                    [&opt.arcs[0], &opt.arcs[1]],
+                    5,
+                    1e-8,
+                    1e-8 * polygon.scale(),
+                )
+                .unwrap_or_else(|e| panic!("reference regions fail: {e}"));
+            }
+            let key = (runs[0].first, runs[1].first, kind as u8);
+            let entry = best
+                .entry(key)
+                .or_insert((f64::NEG_INFINITY, f64::NEG_INFINITY));
+            // Smaller widths within 1e-10 of the scale tie (the library's rule); the larger decides.
+            let tie = MIN_WIDTH_REL * polygon.scale();
+            if opt.min_width > entry.0 + tie
+                || (opt.min_width >= entry.0 - tie && opt.max_width > entry.1)
+            {
+                *entry = (opt.min_width, opt.max_width);
+            }
+        }
+    }
+    let mut out: Vec<_> = best
+        .into_iter()
+        .map(|((a, b, k), (lo, hi))| {
+            (
+                lo,
+                hi,
+                a,
+                b,
+                if k == 0 {
+                    GraspKind::Squeeze
+                } else {
+                    GraspKind::Expand
+                },
+            )
+        })
+        .filter(|x| x.0 > MIN_WIDTH_REL * polygon.scale())
+        .collect();
+    out.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    out
+}
+
+fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, String> {
+    let options = PlanOptions {
+        top_k,
+        ..PlanOptions::default()
+    };
+    let result = plan_spans(polygon, &options);
+    if result.stats.rejected_by_verification > 0 {
+        return Err(format!(
+            "{} grasps rejected by the certificate",
+            result.stats.rejected_by_verification
+        ));
+    }
+    let reference = reference_ranking(polygon, &[GraspKind::Squeeze, GraspKind::Expand]);
+    let tol = 1e-9 * polygon.scale();
+    let want = reference.len().min(top_k);
+    if result.grasps.len() != want {
+        return Err(format!(
+            "{} grasps, the reference has {want}: {:?} vs {:?}",
+            result.grasps.len(),
+            result.grasps,
+            &reference[..want]
+        ));
+    }
+    for (k, (g, r)) in result.grasps.iter().zip(&reference).enumerate() {
+        // Rank k has the reference's k-th smaller width; its own first edges have the
+        // reference's widths (ties in the smaller width may order other pairs differently).
+        let same = reference
+            .iter()
+            .find(|x| (x.2, x.3, x.4) == (g.spans[0].first, g.spans[1].first, g.kind));
+        let ok = same.is_some_and(|x| {
+            (g.min_width() - x.0).abs() <= tol && (g.max_width() - x.1).abs() <= tol
+        });
+        if (g.min_width() - r.0).abs() > tol || !ok {
+            return Err(format!(
+                "rank {k}: widths ({}, {}) vs the reference's {r:?} / {same:?}; {g:?}",
+                g.min_width(),
+                g.max_width()
+            ));
+        }
+        // Every reported pair re-checked by the dense sampler.
+        let arcs = g.spans.map(|s| to_arc(polygon, &s));
+        dense_check(
+            polygon,
+            g.kind,
+            [&arcs[0], &arcs[1]],
+            9,
+            2e-9,
+            1e-12 * polygon.scale(),
+        )?;
+    }
+    Ok(result
+        .grasps
+        .iter()
+        .filter(|g| g.spans.iter().any(|s| s.first != s.last))
+        .count())
+}
+
+fn to_arc(polygon: &Polygon, s: &Span) -> Arc {
+    let (ring, pos) = ring_of(polygon, s.first);
+    let last = ring.iter().position(|e| e.index == s.last).unwrap();
+    Arc {
+        first: s.first,
+        start: s.start,
+        more: (last + ring.len() - pos) % ring.len(),
+        end: s.end,
+    }
+}
+
+#[test]
+fn search_matches_the_lp_reference_on_random_polygons_with_holes() {
+    let spanning = std::cell::Cell::new(0usize);
+    let mut runner = proptest::test_runner::TestRunner::new(Config {
+        cases: 48,
+        failure_persistence: None,
+        ..Config::default()
+    });
+    runner
+        .run(&polygon_spec(9), |spec| {
+            let polygon = spec.polygon();
+            let n = check_against_reference(&polygon, 6).map_err(TestCaseError::fail)?;
+            spanning.set(spanning.get() + n);
+            Ok(())
+        })
+        .unwrap();
+    eprintln!("spanning grasps among the top 6: {}", spanning.get());
+    assert!(spanning.get() > 10);
+}
+
+#[test]
+fn search_matches_the_lp_reference_on_noisy_circles() {
+    for seed in 0..6u64 {
+        let polygon = noisy_circle(12 + 2 * seed as usize, 0.03, seed + 100);
+        let spanning = check_against_reference(&polygon, 4).unwrap();
+        assert!(spanning > 0, "seed {seed}");
+    }
+}
+
+/// Regular polygons: the search equals the reference, beats the per-edge optimum, and the best
+/// arcs stay below the circle's 2·atan μ·r (not monotone in n; the exact n-gon value is not
+/// derived here).
+#[test]
+fn regular_polygons_approach_the_circle() {
+    use fcgrasp::planar::{plan, shapes::regular_polygon};
+    let mu = 0.5;
+    for n in [8, 12, 16, 24] {
+        let polygon = regular_polygon(n, 1.0).unwrap().to_polygon(mu).unwrap();
+        check_against_reference(&polygon, 3).unwrap();
+        let span = plan_spans(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        let edge = plan(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        assert!(
+            span >= edge - 1e-12 && span < 2.0 * mu.atan() + 1e-9,
+            "{n}: {span} {edge}"
+        );
+        eprintln!("{n}-gon: span {span}, per-edge {edge}");
+    }
+}
