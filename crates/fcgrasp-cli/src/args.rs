@@ -1,10 +1,10 @@
 //! Command-line arguments.
 
-use std::num::NonZeroUsize;
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use fcgrasp::{Gripper, KindFilter, PlanOptions, Ranking, SearchMethod, Torsion};
+use fcgrasp::{KindFilter, Ranking};
+use fcgrasp_io::{check_friction, check_min_width, GripperLimits, OptionValues};
 
 /// Two-finger force-closure grasps of polygons and triangle meshes: for the best edge (face)
 /// pairs, one region on each edge (a segment on each face) such that any fingertip placement
@@ -30,6 +30,13 @@ pub enum Command {
     Demo(DemoArgs),
     /// Write a generated test shape (noisy blob, star, comb, regular polygon) as a polygon file.
     Generate(GenerateArgs),
+    /// Plan many objects (files, folders, --list) in parallel into a JSON Lines file, one line
+    /// per object: {"input": path, "result": {…} | null, "error": message | null}.
+    ///
+    /// Resumable: inputs already in the output are skipped. A progress bar is drawn when
+    /// standard error is a terminal, a summary line at the end; the exit status is 1 if any
+    /// object of this run failed.
+    Batch(BatchArgs),
 }
 
 /// Options shared by the commands that plan.
@@ -39,9 +46,6 @@ pub struct SearchArgs {
     /// press apart, e.g. inside a hole) or all.
     #[arg(long, value_enum, default_value_t = KindArg::All)]
     pub kind: KindArg,
-    /// Output format on standard output.
-    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
-    pub format: FormatArg,
     /// Evaluate every edge pair instead of the pruned search (same results, for checking).
     #[arg(long)]
     pub exhaustive: bool,
@@ -86,39 +90,36 @@ pub struct GripperArgs {
 }
 
 impl SearchArgs {
-    /// The library's options (either dimension), reporting the best `top` grasps with the given
-    /// gripper and soft-finger torsion (meshes only).
-    pub fn plan_options(&self, top: u32, gripper: Gripper, torsion: Torsion) -> PlanOptions {
-        PlanOptions {
-            top_k: top as usize,
-            kinds: self.kind.filter(),
-            method: if self.exhaustive {
-                SearchMethod::Exhaustive
-            } else {
-                SearchMethod::Pruned
-            },
+    /// The options of a plan reporting the best `top` grasps, unchecked (the polygon and mesh
+    /// options of `fcgrasp plan` are added by [`PlanArgs::values`]).
+    pub fn values(&self, top: u32) -> OptionValues {
+        let g = &self.gripper;
+        OptionValues {
+            top: top as usize,
+            kind: self.kind.filter(),
             rank: self.rank.ranking(),
-            gripper,
+            exhaustive: self.exhaustive,
+            threads: self.threads.map(|n| n as usize),
+            gripper: GripperLimits {
+                max_aperture: g.max_aperture,
+                min_aperture: g.min_aperture,
+                finger_radius: g.finger_radius,
+            },
+            gripper_file: g.gripper_file.clone(),
             reachable_only: self.reachable_only,
-            torsion,
-            threads: self.threads.and_then(|n| NonZeroUsize::new(n as usize)),
             min_width: self.min_width,
+            ..OptionValues::default()
         }
     }
 }
 
+/// The object options of `fcgrasp plan` and `fcgrasp batch`.
 #[derive(Debug, Args)]
-pub struct PlanArgs {
-    /// Polygon file (.json; also a file without extension) or triangle mesh (.obj, .stl ASCII
-    /// or binary, .off, .ply); at most 1 GiB.
-    pub file: PathBuf,
+pub struct PartArgs {
     /// Friction coefficient μ of every edge (of a mesh: every face), used where the file gives
     /// none, 0 ≤ μ ≤ 1e6 [default: 0.5].
     #[arg(long, value_name = "MU", value_parser = parse_mu, allow_negative_numbers = true)]
     pub friction: Option<f64>,
-    /// Also draw the object and the grasps to this SVG file.
-    #[arg(long, value_name = "OUT.svg")]
-    pub svg: Option<PathBuf>,
     /// How many grasps to report, best first.
     #[arg(long, value_name = "K", default_value_t = 10, value_parser = clap::value_parser!(u32).range(1..))]
     pub top: u32,
@@ -126,9 +127,6 @@ pub struct PlanArgs {
     /// (not oriented outward).
     #[arg(long)]
     pub allow_open: bool,
-    /// Meshes only: also write the mesh with the grasps marked in colour to this PLY file.
-    #[arg(long, value_name = "OUT.ply")]
-    pub scene: Option<PathBuf>,
     /// Meshes only: torsional friction of the soft fingers, κ ≥ 0: each resists a moment
     /// about its contact normal up to κ·μ·L times its normal force (L the part's maximum
     /// radius about its centroid). Only ε depends on it [default: 0.1].
@@ -136,6 +134,58 @@ pub struct PlanArgs {
     pub torsion: Option<f64>,
     #[command(flatten)]
     pub search: SearchArgs,
+}
+
+impl PartArgs {
+    /// Every option, unchecked.
+    pub fn values(&self) -> OptionValues {
+        OptionValues {
+            friction: self.friction,
+            allow_open: self.allow_open,
+            torsion: self.torsion,
+            ..self.search.values(self.top)
+        }
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// Polygon file (.json; also a file without extension) or triangle mesh (.obj, .stl ASCII
+    /// or binary, .off, .ply), at most 1 GiB; - reads standard input (a polygon unless
+    /// --input-format).
+    pub file: PathBuf,
+    /// With FILE -: what standard input holds, json (a polygon, the default), obj, stl, off or
+    /// ply.
+    #[arg(long, value_name = "FORMAT")]
+    pub input_format: Option<String>,
+    /// Output format on standard output.
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    pub format: FormatArg,
+    /// Also draw the object and the grasps to this SVG file.
+    #[arg(long, value_name = "OUT.svg")]
+    pub svg: Option<PathBuf>,
+    /// Meshes only: also write the mesh with the grasps marked in colour to this PLY file.
+    #[arg(long, value_name = "OUT.ply")]
+    pub scene: Option<PathBuf>,
+    #[command(flatten)]
+    pub part: PartArgs,
+}
+
+/// `fcgrasp batch`: many objects, one JSON line each.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Input files, and folders (every .json, .obj, .stl, .off and .ply file inside them, at
+    /// any depth, in name order).
+    pub inputs: Vec<PathBuf>,
+    /// A file naming one input (file or folder) per line; empty lines and lines starting with
+    /// # are skipped.
+    #[arg(long, value_name = "FILE")]
+    pub list: Vec<PathBuf>,
+    /// The results, one JSON line per object; inputs already in it are skipped (resume).
+    #[arg(short = 'o', long = "output", value_name = "OUT.jsonl")]
+    pub output: PathBuf,
+    #[command(flatten)]
+    pub part: PartArgs,
 }
 
 #[derive(Debug, Args)]
@@ -146,6 +196,9 @@ pub struct DemoArgs {
     /// How many grasps to report, best first.
     #[arg(long, value_name = "K", default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..))]
     pub top: u32,
+    /// Output format on standard output.
+    #[arg(long, value_enum, default_value_t = FormatArg::Text)]
+    pub format: FormatArg,
     #[command(flatten)]
     pub search: SearchArgs,
 }
@@ -240,9 +293,6 @@ pub enum FormatArg {
     Json,
 }
 
-/// Default friction coefficient where neither the file nor `--friction` gives one.
-pub const DEFAULT_MU: f64 = 0.5;
-
 /// A number; its range is checked later (gripper limits by `Gripper::try_new`).
 fn parse_number(s: &str) -> Result<f64, String> {
     s.trim()
@@ -251,33 +301,18 @@ fn parse_number(s: &str) -> Result<f64, String> {
 }
 
 fn parse_min_width(s: &str) -> Result<f64, String> {
-    let w = parse_number(s)?;
-    if w.is_finite() && w >= 0.0 {
-        Ok(w)
-    } else {
-        Err(format!("--min-width {s} must be finite and non-negative"))
-    }
+    check_min_width(parse_number(s)?, s)
 }
 
 fn parse_mu(s: &str) -> Result<f64, String> {
-    let mu = parse_number(s)?;
-    if !(mu.is_finite() && mu >= 0.0) {
-        Err(format!(
-            "friction coefficient {s} must be finite and non-negative"
-        ))
-    } else if mu > fcgrasp::MAX_FRICTION {
-        Err(format!(
-            "friction coefficient {s} is out of the supported range (μ ≤ 1e6)"
-        ))
-    } else {
-        Ok(mu)
-    }
+    check_friction(parse_number(s)?, s)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use clap::CommandFactory;
+    use fcgrasp::{PlanOptions, SearchMethod};
     use KindFilter::{Expand, Squeeze};
     use Ranking::Width;
     use SearchMethod::Exhaustive;
@@ -314,10 +349,9 @@ mod tests {
         args
     }
 
-    /// The library's options of `args` with the default gripper and torsion.
+    /// The library's options of `args`.
     fn default_options(args: &PlanArgs) -> PlanOptions {
-        let search = &args.search;
-        search.plan_options(args.top, Gripper::default(), Torsion::DEFAULT)
+        args.part.values().resolve().unwrap().plan
     }
 
     /// The top K, the kinds, the method and the ranking.
@@ -342,7 +376,7 @@ mod tests {
     fn mesh_options() {
         let parse = |extra: &[&str]| parse_plan("m.stl", extra);
         let plain = parse(&["--top", "4", "--kind", "squeeze", "--exhaustive"]);
-        assert!(!plain.allow_open && plain.scene.is_none() && plain.torsion.is_none());
+        assert!(!plain.part.allow_open && plain.scene.is_none() && plain.part.torsion.is_none());
         let opts = default_options(&plain);
         assert_eq!(search_key(&opts), (4, Squeeze, Exhaustive, Width));
         assert_eq!(opts.torsion.get(), 0.1);
@@ -356,12 +390,10 @@ mod tests {
             "--torsion",
             "0.3",
         ]);
-        assert!(mesh.allow_open);
+        assert!(mesh.part.allow_open);
         assert_eq!(mesh.scene.as_deref(), Some(std::path::Path::new("s.ply")));
-        assert_eq!(mesh.torsion, Some(0.3));
-        let opts =
-            mesh.search
-                .plan_options(mesh.top, Gripper::default(), Torsion::try_new(0.3).unwrap());
+        assert_eq!(mesh.part.torsion, Some(0.3));
+        let opts = default_options(&mesh);
         assert_eq!(opts.torsion.get(), 0.3);
         assert_eq!(opts.rank, Ranking::Epsilon);
         assert!(opts.reachable_only);
@@ -397,9 +429,19 @@ mod tests {
             g.gripper_file.as_deref(),
             Some(std::path::Path::new("g.json"))
         );
-        let opts = args
-            .search
-            .plan_options(6, Gripper::default(), Torsion::DEFAULT);
+        let values = args.search.values(6);
+        assert_eq!(values.top, 6);
+        assert_eq!(values.rank, Ranking::MuRequired);
+        assert!(values.reachable_only);
+        let opts = args.search.values(6);
+        let opts = fcgrasp_io::OptionValues {
+            gripper_file: None,
+            gripper: Default::default(),
+            ..opts
+        }
+        .resolve()
+        .unwrap()
+        .plan;
         assert_eq!(opts.rank, Ranking::MuRequired);
         assert!(opts.reachable_only);
         for (name, ranking) in [
@@ -412,7 +454,7 @@ mod tests {
             let Command::Plan(args) = cli.command else {
                 panic!("plan expected")
             };
-            assert_eq!(args.search.rank.ranking(), ranking);
+            assert_eq!(args.part.search.rank.ranking(), ranking);
         }
         assert!(Cli::try_parse_from(["fcgrasp", "plan", "f.json", "--rank", "best"]).is_err());
         assert!(

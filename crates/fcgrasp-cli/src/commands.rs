@@ -1,23 +1,22 @@
 //! The commands: read input, call the library, write the reports.
 
 use std::fs;
-use std::io::Write as _;
+use std::io::{Read as _, Write as _};
 use std::path::{Path, PathBuf};
 
 use fcgrasp::planar::{plan, Plan, Polygon};
 use fcgrasp::spatial;
-use fcgrasp::spatial::{plan_mesh, scene, FaceOptions, MeshOptions, TriangleMesh};
-use fcgrasp::{NarrowGrasps, PlanOptions, Torsion};
+use fcgrasp::spatial::{scene, FaceSet, TriangleMesh};
+use fcgrasp::{NarrowGrasps, PlanOptions};
 use fcgrasp_draw::{render, render_mesh, MeshSvgOptions, SvgOptions};
 use fcgrasp_io::{
-    json_text, load_mesh, mesh_plan_json, parse_polygon, plan_json, read_input, write_scene_ply,
-    InputError, MeshFormat,
+    json_text, load_part, mesh_plan_json, parse_part, plan_json, write_scene_ply, LoadError,
+    Loaded, PartKind, PartPlan, Resolved, MAX_INPUT_BYTES,
 };
 
-use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs, SearchArgs, DEFAULT_MU};
+use crate::args::{Cli, Command, DemoArgs, FormatArg, PlanArgs};
 use crate::demo;
 use crate::error::CliError;
-use crate::gripper::resolve_gripper;
 use crate::report::{mesh_plan_text, narrow_sentence, plan_text};
 
 /// Runs one command.
@@ -26,45 +25,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Plan(args) => plan_file(&args),
         Command::Demo(args) => run_demo(&args),
         Command::Generate(args) => crate::generate::run_generate(&args),
+        Command::Batch(args) => crate::batch::run_batch(&args),
     }
-}
-
-/// Reads a UTF-8 JSON text file within the bounds of [`read_input`]; errors name the file.
-pub fn read_text(path: &Path) -> Result<String, CliError> {
-    let bytes = read_input(path, fcgrasp_io::InputKind::Json).map_err(|e| {
-        let path = path.to_path_buf();
-        match e {
-            InputError::Io(source) => CliError::Read { path, source },
-            source => CliError::Input { path, source },
-        }
-    })?;
-    String::from_utf8(bytes).map_err(|e| CliError::NotUtf8 {
-        path: path.to_path_buf(),
-        offset: e.utf8_error().valid_up_to(),
-    })
-}
-
-/// Reads and validates a polygon file, printing its notes to standard error.
-pub fn load_polygon(path: &Path, cli_mu: Option<f64>) -> Result<Polygon, CliError> {
-    let text = read_text(path)?;
-    let input_error = |source| CliError::Polygon {
-        path: path.to_path_buf(),
-        source,
-    };
-    let input = parse_polygon(&text).map_err(input_error)?;
-    if let (Some(_), Some(mu)) = (&input.friction, cli_mu) {
-        note(
-            path,
-            &format!("the file gives friction; --friction {mu} is not used"),
-        );
-    }
-    let polygon = input
-        .into_polygon(cli_mu.unwrap_or(DEFAULT_MU))
-        .map_err(input_error)?;
-    for n in polygon.notes() {
-        note(path, &n.to_string());
-    }
-    Ok(polygon)
 }
 
 /// Writes one line to standard error; a closed standard error is ignored (never a panic, as
@@ -89,7 +51,7 @@ pub fn note(path: &Path, message: &str) {
 }
 
 /// Warns about grasps the library's own independent check dropped (never expected).
-fn warn_rejected(rejected: usize) {
+pub fn warn_rejected(rejected: usize) {
     if rejected > 0 {
         stderr_line(&format!(
             "fcgrasp: warning: {rejected} grasps failed the independent force-closure check and were dropped (this is a bug)"
@@ -104,70 +66,159 @@ pub fn run_search(polygon: &Polygon, options: &PlanOptions) -> Plan {
     result
 }
 
-/// What `fcgrasp plan` reads, by the file's extension.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum InputKind {
-    /// `.json`, or no extension (e.g. `/dev/stdin`).
-    Polygon,
-    Mesh(MeshFormat),
-}
+/// The name of standard input in messages and titles (`fcgrasp plan -`).
+pub const STDIN_NAME: &str = "<stdin>";
 
-impl InputKind {
-    fn of(path: &Path) -> Result<InputKind, CliError> {
-        let Some(ext) = path.extension() else {
-            return Ok(InputKind::Polygon);
-        };
-        if ext.eq_ignore_ascii_case("json") {
-            return Ok(InputKind::Polygon);
-        }
-        MeshFormat::from_path(path)
-            .map(InputKind::Mesh)
-            .ok_or_else(|| CliError::UnknownExtension {
-                path: path.to_path_buf(),
-                extension: format!(".{}", ext.to_string_lossy()),
-            })
+/// The options of a command, checked, with their notes printed.
+pub fn resolve_options(values: &fcgrasp_io::OptionValues) -> Result<Resolved, CliError> {
+    let resolved = values.resolve()?;
+    for (path, message) in &resolved.notes {
+        note(path, message);
     }
+    Ok(resolved)
 }
 
 fn plan_file(args: &PlanArgs) -> Result<(), CliError> {
-    match InputKind::of(&args.file)? {
-        InputKind::Polygon => plan_polygon_file(args),
-        InputKind::Mesh(_) => plan_mesh_file(args),
+    let stdin = args.file.as_os_str() == "-";
+    let kind =
+        match (&args.input_format, stdin) {
+            (None, true) => PartKind::Polygon,
+            (None, false) => PartKind::of(&args.file)?,
+            (Some(name), true) => PartKind::from_name(name).ok_or_else(|| {
+                CliError::Usage(format!(
+                    "--input-format {name}: expected json, obj, stl, off or ply"
+                ))
+            })?,
+            (Some(_), false) => return Err(CliError::Usage(
+                "--input-format only with - (standard input); files are read by their extension"
+                    .into(),
+            )),
+        };
+    let name = if stdin {
+        PathBuf::from(STDIN_NAME)
+    } else {
+        args.file.clone()
+    };
+    if kind == PartKind::Polygon {
+        check_no_mesh_options(args, &name)?;
     }
+    let resolved = resolve_options(&args.part.values())?;
+    let loaded = if stdin {
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .lock()
+            .take(MAX_INPUT_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|source| LoadError::Read {
+                path: name.clone(),
+                source,
+            })?;
+        if bytes.len() as u64 > MAX_INPUT_BYTES {
+            return Err(LoadError::Bounded {
+                path: name,
+                source: fcgrasp_io::InputError::TooLarge {
+                    limit: MAX_INPUT_BYTES,
+                },
+            }
+            .into());
+        }
+        parse_part(&bytes, kind, &name, &resolved.input)?
+    } else {
+        load_part(&args.file, &resolved.input)?
+    };
+    plan_loaded(args, &name, &loaded, &resolved.plan)
 }
 
-fn plan_polygon_file(args: &PlanArgs) -> Result<(), CliError> {
+/// `--allow-open`, `--scene` and `--torsion` on a polygon are usage errors.
+fn check_no_mesh_options(args: &PlanArgs, name: &Path) -> Result<(), CliError> {
     let mesh_only: Vec<&str> = [
-        ("--allow-open", args.allow_open),
+        ("--allow-open", args.part.allow_open),
         ("--scene", args.scene.is_some()),
-        ("--torsion", args.torsion.is_some()),
+        ("--torsion", args.part.torsion.is_some()),
     ]
     .into_iter()
     .filter_map(|(name, given)| given.then_some(name))
     .collect();
-    if !mesh_only.is_empty() {
-        return Err(CliError::Usage(format!(
-            "{} only for triangle meshes (.obj, .stl, .off, .ply); {} is a polygon file",
-            options_phrase(&mesh_only),
-            args.file.display()
-        )));
+    if mesh_only.is_empty() {
+        return Ok(());
     }
-    let options = search_options(&args.search, args.top)?;
-    let polygon = load_polygon(&args.file, args.friction)?;
-    let result = run_search(&polygon, &options);
-    let title = args.file.display().to_string();
-    report(&title, &polygon, &result, &options, args.search.format)?;
+    Err(CliError::Usage(format!(
+        "{} only for triangle meshes (.obj, .stl, .off, .ply); {} is a polygon file",
+        options_phrase(&mesh_only),
+        name.display()
+    )))
+}
+
+/// Plans a loaded input and writes the report and the pictures.
+fn plan_loaded(
+    args: &PlanArgs,
+    name: &Path,
+    loaded: &Loaded,
+    options: &PlanOptions,
+) -> Result<(), CliError> {
+    for n in &loaded.notes {
+        note(name, n);
+    }
+    let result = loaded.part.plan_named(name, options)?;
+    warn_rejected(result.rejected_by_verification());
+    let title = name.display().to_string();
+    match &result {
+        PartPlan::Polygon { polygon, plan } => {
+            report(&title, polygon, plan, options, args.format)?;
+            if let Some(svg) = &args.svg {
+                let picture = render(
+                    polygon,
+                    &plan.grasps,
+                    &SvgOptions {
+                        title: &title,
+                        search: *options,
+                        ..SvgOptions::default()
+                    },
+                );
+                write_file(svg, &picture)?;
+            }
+        }
+        PartPlan::Mesh { mesh, faces, plan } => {
+            report_mesh(&title, mesh, plan, options, args.format)?;
+            mesh_pictures(args, &title, mesh, faces, plan, options)?;
+        }
+    }
+    Ok(())
+}
+
+/// `--svg` and `--scene` of a mesh.
+fn mesh_pictures(
+    args: &PlanArgs,
+    title: &str,
+    mesh: &TriangleMesh,
+    faces: &FaceSet,
+    result: &spatial::Plan,
+    options: &PlanOptions,
+) -> Result<(), CliError> {
     if let Some(svg) = &args.svg {
-        let picture = render(
-            &polygon,
+        let picture = render_mesh(
+            mesh,
+            faces,
             &result.grasps,
-            &SvgOptions {
-                title: &title,
-                search: options,
-                ..SvgOptions::default()
+            &MeshSvgOptions {
+                title,
+                friction: args.part.friction.unwrap_or(fcgrasp_io::DEFAULT_FRICTION),
+                search: *options,
             },
         );
         write_file(svg, &picture)?;
+    }
+    if let Some(out) = &args.scene {
+        let scene = scene(mesh, &result.grasps);
+        let write_error = |source| CliError::Write {
+            path: out.clone(),
+            source,
+        };
+        let file = fs::File::create(out).map_err(write_error)?;
+        let mut w = std::io::BufWriter::new(file);
+        write_scene_ply(&mut w, &scene)
+            .and_then(|()| w.flush())
+            .map_err(write_error)?;
     }
     Ok(())
 }
@@ -180,64 +231,6 @@ fn options_phrase<S: AsRef<str>>(names: &[S]) -> String {
         Some((last, rest)) => format!("{} and {last} are", rest.join(", ")),
         None => String::new(),
     }
-}
-
-/// `fcgrasp plan` on a triangle mesh.
-fn plan_mesh_file(args: &PlanArgs) -> Result<(), CliError> {
-    let torsion = match args.torsion {
-        None => Torsion::DEFAULT,
-        Some(kappa) => Torsion::try_new(kappa).map_err(|_| {
-            CliError::Usage(format!("--torsion {kappa} must be finite and non-negative"))
-        })?,
-    };
-    let gripper = resolve_gripper(&args.search.gripper)?;
-    let options = args.search.plan_options(args.top, gripper, torsion);
-    let mesh = load_mesh(
-        &args.file,
-        MeshOptions {
-            allow_open: args.allow_open,
-            ..MeshOptions::default()
-        },
-    )?;
-    for n in mesh.notes() {
-        note(&args.file, &n.to_string());
-    }
-    let mu = args.friction.unwrap_or(DEFAULT_MU);
-    let face_options = FaceOptions::uniform(mu);
-    let (faces, result) =
-        plan_mesh(&mesh, &face_options, &options).map_err(|source| CliError::MeshFaces {
-            path: args.file.clone(),
-            source,
-        })?;
-    warn_rejected(result.stats.rejected_by_verification);
-    let title = args.file.display().to_string();
-    report_mesh(&title, &mesh, &result, &options, args.search.format)?;
-    if let Some(svg) = &args.svg {
-        let picture = render_mesh(
-            &mesh,
-            &faces,
-            &result.grasps,
-            &MeshSvgOptions {
-                title: &title,
-                friction: mu,
-                search: options,
-            },
-        );
-        write_file(svg, &picture)?;
-    }
-    if let Some(out) = &args.scene {
-        let scene = scene(&mesh, &result.grasps);
-        let write_error = |source| CliError::Write {
-            path: out.clone(),
-            source,
-        };
-        let file = fs::File::create(out).map_err(write_error)?;
-        let mut w = std::io::BufWriter::new(file);
-        write_scene_ply(&mut w, &scene)
-            .and_then(|()| w.flush())
-            .map_err(write_error)?;
-    }
-    Ok(())
 }
 
 fn report_mesh(
@@ -280,11 +273,11 @@ fn note_narrow(title: &str, narrow: NarrowGrasps, min_width: f64, found: usize, 
 }
 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
-    let options = search_options(&args.search, args.top)?;
+    let options = resolve_options(&args.search.values(args.top))?.plan;
     let polygon = demo::polygon();
     let result = run_search(&polygon, &options);
     let title = demo::TITLE;
-    report(title, &polygon, &result, &options, args.search.format)?;
+    report(title, &polygon, &result, &options, args.format)?;
     let labels = demo::labels();
     let story = demo::story(&polygon, &result.grasps);
     let notes: Vec<&str> = story.notes.iter().map(String::as_str).collect();
@@ -296,7 +289,7 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
         search: options,
     };
     write_file(&args.svg, &render(&polygon, &result.grasps, &options))?;
-    if args.search.format == FormatArg::Text {
+    if args.format == FormatArg::Text {
         stdout_text(&format!(
             "{}\npicture: {}\n",
             story.notes.join(" "),
@@ -304,13 +297,6 @@ fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
         ))?;
     }
     Ok(())
-}
-
-/// The library's options from the search arguments: the gripper from the flags and the
-/// gripper file, the best `top` grasps.
-fn search_options(search: &SearchArgs, top: u32) -> Result<PlanOptions, CliError> {
-    let gripper = resolve_gripper(&search.gripper)?;
-    Ok(search.plan_options(top, gripper, Torsion::DEFAULT))
 }
 
 fn report(

@@ -8,41 +8,16 @@ use std::io;
 use std::path::PathBuf;
 
 use fcgrasp::planar::PolygonError;
-use fcgrasp::spatial::{FaceError, MeshError};
-use fcgrasp_io::{GripperFileError, InputError, MeshReadError, PolygonFileError};
+use fcgrasp_io::{describe_io, LoadError};
 use thiserror::Error;
 
 /// Any failure of a command; see [`CliError::exit_code`].
 #[derive(Debug, Error)]
 pub enum CliError {
-    #[error("{}: {}", path.display(), describe_io(source))]
-    Read { path: PathBuf, source: io::Error },
-    /// Too large, or its first bytes are no JSON text (see [`fcgrasp_io::read_input`]).
-    #[error("{}: {source}", path.display())]
-    Input { path: PathBuf, source: InputError },
-    #[error("{}: not UTF-8 text (invalid byte at offset {offset})", path.display())]
-    NotUtf8 { path: PathBuf, offset: usize },
-    #[error("{}: {source}", path.display())]
-    Polygon {
-        path: PathBuf,
-        source: PolygonFileError,
-    },
-    #[error("{}: {source}", path.display())]
-    GripperFile {
-        path: PathBuf,
-        source: GripperFileError,
-    },
-    /// A mesh file that cannot be read or is not a valid mesh; the message starts with the file
-    /// and names the line, vertex, triangle, face or edge. An open mesh gets the flag that
-    /// accepts it.
-    #[error("{0}{hint}", hint = open_mesh_hint(.0))]
-    Mesh(MeshReadError),
-    /// The planar faces of a mesh could not be built (friction).
-    #[error("{}: {source}", path.display())]
-    MeshFaces { path: PathBuf, source: FaceError },
-    /// A file whose extension is neither a polygon's nor a mesh's.
-    #[error("{}: unknown file type \"{extension}\" (expected .json for a polygon, or .obj, .stl, .off or .ply for a triangle mesh)", path.display())]
-    UnknownExtension { path: PathBuf, extension: String },
+    /// An input or an option that names a file (the messages are shared with the Python
+    /// binding: `fcgrasp_io::LoadError`).
+    #[error(transparent)]
+    Input(#[from] LoadError),
     /// `fcgrasp generate` made a polygon the library rejects (a bug).
     #[error("{}: generated shape is invalid (a bug in the generator): {source}", path.display())]
     Generated { path: PathBuf, source: PolygonError },
@@ -53,15 +28,14 @@ pub enum CliError {
     /// Arguments that parse but do not fit together (exit status 2, like clap's usage errors).
     #[error("{0}")]
     Usage(String),
+    /// `fcgrasp batch`: some objects failed (each has its line in the output); exit status 1.
+    #[error("{0}")]
+    Batch(String),
 }
 
-impl From<MeshReadError> for CliError {
-    /// Mesh read errors; a file that cannot be opened gets the same message as a polygon file.
-    fn from(e: MeshReadError) -> CliError {
-        match e {
-            MeshReadError::Io { path, source } => CliError::Read { path, source },
-            e => CliError::Mesh(e),
-        }
+impl From<fcgrasp_io::MeshReadError> for CliError {
+    fn from(e: fcgrasp_io::MeshReadError) -> CliError {
+        CliError::Input(e.into())
     }
 }
 
@@ -69,36 +43,15 @@ impl CliError {
     /// Exit status: 2 for bad usage, 1 for everything else.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Usage(_) => 2,
+            CliError::Usage(_) | CliError::Input(LoadError::Option(_)) => 2,
             _ => 1,
         }
     }
 
-    /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head -c 0`),
-    /// which ends the program quietly (no message: the reader has gone) with exit status 1, the
-    /// status of a failed write.
+    /// Whether the error is a closed standard output (e.g. `fcgrasp plan f.json | head`), which
+    /// ends the program quietly rather than with a message.
     pub fn is_broken_pipe(&self) -> bool {
         matches!(self, CliError::Stdout(e) if e.kind() == io::ErrorKind::BrokenPipe)
-    }
-}
-
-/// The flag that accepts an open mesh, after the library's message that the mesh is open.
-fn open_mesh_hint(err: &MeshReadError) -> &'static str {
-    match err {
-        MeshReadError::Invalid {
-            source: MeshError::OpenEdge { .. },
-            ..
-        } => "; use --allow-open to accept it",
-        _ => "",
-    }
-}
-
-fn describe_io(err: &io::Error) -> String {
-    match err.kind() {
-        io::ErrorKind::NotFound => "no such file".to_string(),
-        io::ErrorKind::PermissionDenied => "permission denied".to_string(),
-        io::ErrorKind::IsADirectory => "is a directory, not a file".to_string(),
-        _ => err.to_string(),
     }
 }
 
@@ -108,18 +61,18 @@ mod tests {
 
     #[test]
     fn messages_name_the_file_first() {
-        let err = CliError::Read {
+        let err = CliError::Input(LoadError::Read {
             path: PathBuf::from("part.json"),
             source: io::Error::from(io::ErrorKind::NotFound),
-        };
+        });
         assert_eq!(err.to_string(), "part.json: no such file");
-        let err = CliError::Polygon {
+        let err = CliError::Input(LoadError::Polygon {
             path: PathBuf::from("part.json"),
-            source: PolygonFileError::Polygon(PolygonError::NonFiniteCoordinate {
+            source: fcgrasp_io::PolygonFileError::Polygon(PolygonError::NonFiniteCoordinate {
                 ring: 1,
                 vertex: 3,
             }),
-        };
+        });
         assert_eq!(
             err.to_string(),
             "part.json: ring 1, vertex 3: coordinate is not finite"

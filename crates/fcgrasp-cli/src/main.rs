@@ -16,11 +16,11 @@
 //! failed write (a closed standard output too, without a message), 2 for bad usage.
 
 mod args;
+mod batch;
 mod commands;
 mod demo;
 mod error;
 mod generate;
-mod gripper;
 mod report;
 
 use std::process::ExitCode;

@@ -10,6 +10,11 @@
 //! * the plan documents ([`plan_json`], [`mesh_plan_json`], [`PlanJson`], [`GraspJson`], …),
 //!   written by [`json_text`];
 //! * input files read within bounds ([`read_input`], [`MAX_INPUT_BYTES`], [`InputError`]);
+//! * any input file by its extension ([`load_part`], [`parse_part`], [`Part`], [`PartPlan`],
+//!   [`PartDocument`], [`LoadError`]) and the options of a plan ([`OptionValues`],
+//!   [`Resolved`], [`check_friction`], …), shared by the command line and the Python binding
+//!   so that both check and word them the same (these messages name the command line's
+//!   options);
 //! * [`write_scene_ply`]; [`fmt_num`], the numbers of every message.
 
 mod document;
@@ -17,6 +22,8 @@ mod gripper;
 mod input;
 mod json;
 mod mesh;
+mod options;
+mod part;
 mod polygon;
 mod scene;
 mod text;
@@ -34,7 +41,16 @@ pub use gripper::{
 pub use input::{read_input, InputError, InputKind, MAX_INPUT_BYTES, SNIFF_BYTES};
 pub use json::{compact_number_lists, json_text, DuplicateKeyError, JsonError, JsonSyntaxError};
 pub use mesh::{
-    load_mesh, parse_triangles, read_triangles, MeshFormat, MeshReadError, RawTriangles,
+    load_mesh, parse_triangles, read_triangles, validate_triangles, MeshFormat, MeshReadError,
+    RawTriangles,
+};
+pub use options::{
+    check_friction, check_min_width, check_torsion, parse_choice, resolve_gripper, OptionValues,
+    Resolved, KIND_NAMES, RANK_NAMES,
+};
+pub use part::{
+    describe_io, load_part, parse_part, read_text, InputOptions, LoadError, Loaded, Part,
+    PartDocument, PartKind, PartPlan, DEFAULT_FRICTION,
 };
 pub use polygon::{parse_polygon, PolygonFileError, PolygonInput};
 pub use scene::write_scene_ply;

@@ -191,7 +191,16 @@ pub fn parse_triangles(
 
 /// Reads and validates a mesh file.
 pub fn load_mesh(path: &Path, options: MeshOptions) -> Result<TriangleMesh, MeshReadError> {
-    let raw = read_triangles(path)?;
+    validate_triangles(read_triangles(path)?, path, options)
+}
+
+/// Validates the triangles of a mesh read from `path` (which names the file in the error, with
+/// the file's face of the triangle the error is about).
+pub fn validate_triangles(
+    raw: RawTriangles,
+    path: &Path,
+    options: MeshOptions,
+) -> Result<TriangleMesh, MeshReadError> {
     TriangleMesh::try_new(raw.positions, raw.triangles, options).map_err(|source| {
         // Name the file's face (polygon) of the triangle the error is about.
         let triangle = match &source {
