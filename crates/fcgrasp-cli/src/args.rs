@@ -95,11 +95,11 @@ impl SearchArgs {
     pub fn values(&self, top: u32) -> OptionValues {
         let g = &self.gripper;
         OptionValues {
-            top: top as usize,
+            top: top.into(),
             kind: self.kind.filter(),
             rank: self.rank.ranking(),
             exhaustive: self.exhaustive,
-            threads: self.threads.map(|n| n as usize),
+            threads: self.threads.map(i64::from),
             gripper: GripperLimits {
                 max_aperture: g.max_aperture,
                 min_aperture: g.min_aperture,

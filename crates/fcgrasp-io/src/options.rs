@@ -87,12 +87,12 @@ pub struct OptionValues {
     /// `--friction`: where the file gives none.
     pub friction: Option<f64>,
     /// `--top`, at least 1.
-    pub top: usize,
+    pub top: i64,
     pub kind: KindFilter,
     pub rank: Ranking,
     pub exhaustive: bool,
     /// `--threads`, at least 1; `None`: rayon's current pool.
-    pub threads: Option<usize>,
+    pub threads: Option<i64>,
     /// `--max-aperture`, `--min-aperture`, `--finger-radius`.
     pub gripper: GripperLimits,
     /// `--gripper FILE.json`, whose limits the flags override.
@@ -144,21 +144,22 @@ impl OptionValues {
         if let Some(w) = self.min_width {
             check_min_width(w, &fmt_num(w)).map_err(option)?;
         }
-        if self.top == 0 {
-            return Err(option("--top 0 must be at least 1".into()));
-        }
+        let at_least_one = |name: &str, n: i64| {
+            usize::try_from(n)
+                .ok()
+                .and_then(NonZeroUsize::new)
+                .ok_or_else(|| option(format!("--{name} {n} must be at least 1")))
+        };
+        let top_k = at_least_one("top", self.top)?.get();
         let threads = match self.threads {
             None => None,
-            Some(n) => Some(
-                NonZeroUsize::new(n)
-                    .ok_or_else(|| option("--threads 0 must be at least 1".into()))?,
-            ),
+            Some(n) => Some(at_least_one("threads", n)?),
         };
         let torsion = check_torsion(self.torsion).map_err(option)?;
         let mut notes = Vec::new();
         let gripper = resolve_gripper(&self.gripper, self.gripper_file.as_deref(), &mut notes)?;
         let plan = PlanOptions {
-            top_k: self.top,
+            top_k,
             kinds: self.kind,
             method: if self.exhaustive {
                 SearchMethod::Exhaustive

@@ -1,0 +1,335 @@
+"""Exact two-finger force-closure grasps of polygons and triangle meshes.
+
+For the best pairs of edges (polygons) or planar faces (meshes), :func:`plan` returns one
+*region* on each such that every choice of one fingertip position in each region is
+force-closure, the regions as wide as possible. The planning is the Rust library's
+(``fcgrasp``); this package only converts Python objects to its inputs and its results back.
+
+>>> import fcgrasp
+>>> p = fcgrasp.plan([[(0, 0), (2, 0), (2, 1), (0, 1)]], friction=0.5)
+>>> p.grasps[0].kind, p.grasps[0].min_width
+('squeeze', 1.0)
+
+Objects: a path to any file ``fcgrasp plan`` reads (``.json`` polygon, ``.obj``, ``.stl``,
+``.off``, ``.ply`` mesh), a ``trimesh.Trimesh``, a shapely ``Polygon`` (or a ``MultiPolygon``
+of one polygon), ``(vertices, faces)`` arrays of shapes (n, 3) and (m, 3), or a list of rings
+``[outer, hole, ...]`` of (x, y) points (an (n, 2) array alone is an outer ring).
+
+Options are the command line's, with underscores: ``friction``, ``top``, ``kind``
+(``"all"``, ``"squeeze"``, ``"expand"``), ``rank`` (``"width"``, ``"epsilon"``, ``"mu"``,
+``"offset"``), ``exhaustive``, ``threads``, ``max_aperture``, ``min_aperture``,
+``finger_radius``, ``gripper`` (a gripper JSON file), ``reachable_only``, ``min_width``,
+``allow_open`` and ``torsion`` (meshes only; ignored for polygons). A bad value raises
+``ValueError`` with the message ``fcgrasp plan`` prints (naming the option as its flag,
+e.g. ``--max-aperture -1 must be finite and non-negative``); a bad object raises
+``ValueError`` naming the file and the ring, vertex, line, triangle or face; a file that
+cannot be read raises ``FileNotFoundError`` or ``OSError``.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+from dataclasses import dataclass
+from typing import Any, Callable, Iterable, Iterator, List, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _native
+from ._native import Options
+
+__all__ = [
+    "plan",
+    "plan_many",
+    "Plan",
+    "Grasp",
+    "PolygonContact",
+    "MeshContact",
+    "Obstacle",
+    "Options",
+]
+
+Point = Tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class PolygonContact:
+    """One contact region on a polygon's edge.
+
+    ``ring`` 0 is the outer ring, ring r ≥ 1 is hole r − 1; ``edge`` is the input edge on
+    which the region starts; ``region`` its end points in the ring's direction; ``point`` its
+    midpoint (the grasp the regions define); ``width`` its length; ``friction`` the edge's μ.
+    """
+
+    ring: int
+    edge: int
+    region: Tuple[Point, Point]
+    point: Point
+    width: float
+    friction: float
+
+
+@dataclass(frozen=True)
+class MeshContact:
+    """One contact segment on a mesh's planar face.
+
+    ``shell`` is the connected component, ``face`` the planar face (both numbered by their
+    lowest triangle), ``triangles`` the face's input triangles (0-based), ``region`` the
+    segment's end points, ``point`` its midpoint, ``normal`` the face's outward unit normal.
+    """
+
+    shell: int
+    face: int
+    triangles: Tuple[int, ...]
+    region: Tuple[Point, Point]
+    point: Point
+    normal: Point
+    width: float
+    friction: float
+
+
+Contact = Union[PolygonContact, MeshContact]
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """What blocks a finger of an unreachable grasp: the finger (index into the contacts),
+    the point, and the ring and edge (polygons) or the triangle (meshes) it hits."""
+
+    finger: int
+    point: Point
+    ring: Optional[int] = None
+    edge: Optional[int] = None
+    triangle: Optional[int] = None
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """A force-closure grasp: two independent contact regions and the quality of the grasp
+    at their midpoints (``aperture``, ``mu_required`` — ``None`` for +∞ —, ``epsilon``,
+    ``axis_offset``); ``reachable`` tells whether fingers of the gripper's radius get there,
+    else ``obstacle`` says what they hit."""
+
+    kind: str
+    min_width: float
+    max_width: float
+    aperture: float
+    mu_required: Optional[float]
+    epsilon: float
+    axis_offset: float
+    unique: bool
+    reachable: bool
+    obstacle: Optional[Obstacle]
+    contacts: Tuple[Contact, Contact]
+
+    @classmethod
+    def _of(cls, g: dict) -> "Grasp":
+        make = MeshContact if "shell" in g["contacts"][0] else PolygonContact
+        contacts = tuple(make(**_tuples(c)) for c in g["contacts"])
+        o = g["obstacle"]
+        obstacle = None if o is None else Obstacle(**_tuples(o))
+        fields = {k: v for k, v in g.items() if k not in ("contacts", "obstacle")}
+        return cls(contacts=contacts, obstacle=obstacle, **fields)  # type: ignore[arg-type]
+
+
+def _tuples(d: dict) -> dict:
+    """The lists of a contact's document as tuples (hashable, immutable)."""
+
+    def tup(v: Any) -> Any:
+        return tuple(tup(x) for x in v) if isinstance(v, list) else v
+
+    return {k: tup(v) for k, v in d.items()}
+
+
+def _view(key: str, doc: str) -> Any:
+    """A read-only numpy array of the plan, by its key in the native arrays."""
+    return property(lambda self: self._arrays[key], doc=doc)
+
+
+class Plan:
+    """The result of :func:`plan`: ``grasps`` best first, ``stats`` and ``notes``.
+
+    ``to_dict()`` is the document ``fcgrasp plan FILE --format json`` prints (the same
+    values; ``stats["elapsed_ms"]`` is this run's). The numpy views, read-only, with K the
+    number of grasps and D the dimension (2 for a polygon, 3 for a mesh): ``contacts``
+    (K, 2, D), the contact points (region midpoints); ``regions`` (K, 2, 2, D), the regions'
+    end points; ``normals`` (K, 2, D), the outward unit normals of the contacts' edges or
+    faces; ``widths`` (K, 2), the regions' widths. (Gripper poses are not computed yet.)
+    """
+
+    __slots__ = ("_doc", "_arrays", "grasps")
+
+    def __init__(self, document: dict, arrays: dict) -> None:
+        self._doc = document
+        for a in arrays.values():
+            a.flags.writeable = False
+        self._arrays = arrays
+        self.grasps: List[Grasp] = [Grasp._of(g) for g in document["grasps"]]
+
+    @property
+    def dim(self) -> int:
+        """2 for a polygon, 3 for a mesh."""
+        return 3 if "triangles" in self._doc["stats"] else 2
+
+    @property
+    def stats(self) -> dict:
+        """The search's counts (edges or triangles, pairs, ``elapsed_ms``)."""
+        return dict(self._doc["stats"])
+
+    @property
+    def notes(self) -> List[str]:
+        """What was changed about the input (reversed rings, welded vertices, …)."""
+        return list(self._doc["notes"])
+
+    contacts = _view("points", "(K, 2, D) contact points, the midpoints of the regions.")
+    regions = _view("regions", "(K, 2, 2, D) end points of the regions.")
+    normals = _view("normals", "(K, 2, D) outward unit normals at the contacts.")
+    widths = _view("widths", "(K, 2) widths of the regions.")
+
+    def to_dict(self) -> dict:
+        """The JSON document of the plan, as ``fcgrasp plan --format json`` writes it."""
+        return copy.deepcopy(self._doc)
+
+    def __len__(self) -> int:
+        return len(self.grasps)
+
+    def __iter__(self) -> Iterator[Grasp]:
+        return iter(self.grasps)
+
+    def __getitem__(self, k: int) -> Grasp:
+        return self.grasps[k]
+
+    def __repr__(self) -> str:
+        s = self._doc["stats"]
+        what = (
+            f"mesh of {s['triangles']} triangles" if self.dim == 3 else f"polygon of {s['edges']} edges"
+        )
+        if not self.grasps:
+            return f"<Plan: no grasp on a {what}>"
+        g = self.grasps[0]
+        return (
+            f"<Plan: {len(self.grasps)} grasps on a {what}; best {g.kind}, "
+            f"widths {g.min_width:.4g}/{g.max_width:.4g}, epsilon {g.epsilon:.4g}>"
+        )
+
+
+def _array(a: Any, dtype: Any) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=dtype)
+
+
+def _is_mesh_pair(obj: Any) -> bool:
+    """Whether ``obj`` is ``(vertices (n, 3), faces (m, 3) of integers)``."""
+    if len(obj) != 2:
+        return False
+    v, f = np.asarray(obj[0]), np.asarray(obj[1])
+    return v.ndim == 2 and v.shape[1] == 3 and f.ndim == 2 and f.dtype.kind in "iu"
+
+
+def _ring(points: Any) -> np.ndarray:
+    r = _array(points, np.float64)
+    return r.reshape(0, 2) if r.size == 0 else r
+
+
+def _shapely_rings(polygon: Any) -> tuple:
+    """A shapely polygon's rings, without the closing vertex shapely repeats."""
+
+    def ring(coords: Any) -> np.ndarray:
+        r = np.asarray(coords, dtype=np.float64)
+        if r.ndim != 2:
+            return np.zeros((0, 2))
+        if len(r) > 1 and np.array_equal(r[0], r[-1]):
+            r = r[:-1]
+        return _array(r[:, :2], np.float64)
+
+    return ("polygon", ring(polygon.exterior.coords), [ring(h.coords) for h in polygon.interiors])
+
+
+def _item(obj: Any) -> tuple:
+    """The native item of an object: ``("path", str)``, ``("mesh", vertices, faces)`` or
+    ``("polygon", outer, holes)``."""
+    if isinstance(obj, (str, os.PathLike)):
+        return ("path", os.fspath(obj))
+    geom_type = getattr(obj, "geom_type", None)
+    if geom_type == "Polygon":
+        return _shapely_rings(obj)
+    if geom_type == "MultiPolygon":
+        parts = list(obj.geoms)
+        if len(parts) != 1:
+            raise ValueError(
+                f"a MultiPolygon of {len(parts)} polygons: fcgrasp plans one polygon (an outer "
+                "ring and its holes); plan the parts one by one, e.g. plan_many(list(mp.geoms))"
+            )
+        return _shapely_rings(parts[0])
+    if geom_type is not None:
+        raise TypeError(f"a shapely {geom_type} is not a polygon")
+    if hasattr(obj, "vertices") and hasattr(obj, "faces"):  # trimesh.Trimesh and alike
+        return ("mesh", _array(obj.vertices, np.float64), _array(obj.faces, np.int64))
+    if isinstance(obj, np.ndarray) and obj.ndim == 2:
+        return ("polygon", _ring(obj), [])
+    if isinstance(obj, (list, tuple)) and obj:
+        if _is_mesh_pair(obj):
+            return ("mesh", _array(obj[0], np.float64), _array(obj[1], np.int64))
+        rings = [_ring(r) for r in obj]
+        return ("polygon", rings[0], rings[1:])
+    raise TypeError(
+        f"cannot plan a {type(obj).__name__}: expected a path, a trimesh.Trimesh, a shapely "
+        "Polygon, (vertices, faces) arrays or a list of rings"
+    )
+
+
+def plan(obj: Any, **options: Any) -> Plan:
+    """Plans the grasps of one object (see the module's documentation for objects and
+    options). The GIL is released while planning; ``threads=N`` plans in N threads."""
+    opts = Options(**options)
+    kind, *args = _item(obj)
+    if kind == "path":
+        return Plan(*_native.plan_file(args[0], opts))
+    if kind == "mesh":
+        return Plan(*_native.plan_mesh(args[0], args[1], opts))
+    return Plan(*_native.plan_polygon(args[0], args[1], opts))
+
+
+def _progress(progress: Any, total: int) -> Tuple[Optional[Callable[[int], Any]], Callable[[], None]]:
+    """The tick and the closing of a progress argument: ``None``; ``True`` (a tqdm bar); a
+    class such as ``tqdm.tqdm`` (made with ``total=``, closed at the end); an object with
+    ``update(n)`` (a tqdm bar); or a callable taking the number of objects just finished."""
+    if progress is None or progress is False:
+        return None, lambda: None
+    if progress is True:
+        from tqdm import tqdm
+
+        progress = tqdm
+    if isinstance(progress, type):
+        bar = progress(total=total)
+        return bar.update, bar.close
+    if hasattr(progress, "update"):
+        return progress.update, lambda: None
+    if callable(progress):
+        return progress, lambda: None
+    raise TypeError(f"progress: expected a tqdm-like object or a callable, found {type(progress).__name__}")
+
+
+def plan_many(
+    objs: Iterable[Any],
+    workers: Optional[int] = None,
+    progress: Any = None,
+    **options: Any,
+) -> List[Union[Plan, BaseException]]:
+    """Plans many objects in parallel, ``workers`` at a time (default: one per core), without
+    the GIL. Returns, in input order, a :class:`Plan` or the exception raised for each object
+    (errors are isolated). ``progress`` is tqdm-compatible: ``True``, ``tqdm.tqdm``, a bar
+    (its ``update(1)`` is called as each object finishes) or a callable called with 1.
+    Ctrl-C stops the run (``KeyboardInterrupt``)."""
+    opts = Options(**options)
+    items: List[Any] = []
+    for obj in objs:
+        try:
+            items.append(_item(obj))
+        except Exception as e:  # isolated: this object's result is its exception
+            items.append(e)
+    tick, close = _progress(progress, len(items))
+    try:
+        results = _native.plan_many(items, opts, workers, tick)
+    finally:
+        close()
+    return [r if isinstance(r, BaseException) else Plan(*r) for r in results]
