@@ -11,12 +11,12 @@ mod many;
 
 use std::path::PathBuf;
 
-use fcgrasp::planar::Polygon;
+use fcgrasp::planar::{Friction, Polygon};
 use fcgrasp::spatial::{MeshOptions, TriangleMesh};
 use fcgrasp::{DVec2, DVec3, PlanOptions};
 use fcgrasp_io::{
-    load_part, parse_choice, GripperLimits, LoadError, OptionValues, Part, Resolved, KIND_NAMES,
-    RANK_NAMES,
+    load_part, parse_choice, GripperLimits, LoadError, OptionValues, Part, Resolved,
+    DEFAULT_FRICTION, KIND_NAMES, RANK_NAMES,
 };
 use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
@@ -108,32 +108,69 @@ pub(crate) fn py_error(e: LoadError) -> PyErr {
     }
 }
 
-/// An object to plan, converted from Python and owned (planned without the GIL).
+/// An object to plan, converted from Python and owned: validated and planned without the GIL.
 pub(crate) enum Job {
     Path(PathBuf),
-    Part(Part),
+    Mesh {
+        positions: Vec<DVec3>,
+        triangles: Vec<[usize; 3]>,
+    },
+    Polygon {
+        outer: Vec<DVec2>,
+        holes: Vec<Vec<DVec2>>,
+    },
+}
+
+/// Why a job failed: an input file's error, or an invalid object (`ValueError`).
+pub(crate) enum JobError {
+    Load(LoadError),
+    Invalid(String),
+}
+
+impl From<LoadError> for JobError {
+    fn from(e: LoadError) -> JobError {
+        JobError::Load(e)
+    }
+}
+
+impl JobError {
+    pub(crate) fn into_py(self) -> PyErr {
+        match self {
+            JobError::Load(e) => py_error(e),
+            JobError::Invalid(message) => PyValueError::new_err(message),
+        }
+    }
 }
 
 impl Job {
-    /// Loads (a path) and plans; the document and the arrays.
-    pub(crate) fn run(
-        &self,
-        resolved: &Resolved,
-        plan: &PlanOptions,
-    ) -> Result<Planned, LoadError> {
-        match self {
+    /// Loads (a path) or validates the object, and plans; the document and the arrays.
+    pub(crate) fn run(self, resolved: &Resolved, plan: &PlanOptions) -> Result<Planned, JobError> {
+        let invalid = |e: &dyn std::fmt::Display| JobError::Invalid(e.to_string());
+        let mu = resolved.input.friction.unwrap_or(DEFAULT_FRICTION);
+        let part = match self {
             Job::Path(path) => {
-                let loaded = load_part(path, &resolved.input)?;
-                let result = loaded.part.plan_named(path, plan)?;
-                Ok(Planned::of(&result))
+                let loaded = load_part(&path, &resolved.input)?;
+                let result = loaded.part.plan_named(&path, plan)?;
+                return Ok(Planned::of(&result));
             }
-            Job::Part(part) => {
-                let result = part
-                    .plan(plan)
-                    .map_err(|e| LoadError::Option(e.to_string()))?;
-                Ok(Planned::of(&result))
+            Job::Mesh {
+                positions,
+                triangles,
+            } => {
+                let mesh_options = MeshOptions {
+                    allow_open: resolved.input.allow_open,
+                    ..MeshOptions::default()
+                };
+                let mesh = TriangleMesh::try_new(positions, triangles, mesh_options)
+                    .map_err(|e| invalid(&e))?;
+                Part::Mesh { mesh, friction: mu }
             }
-        }
+            Job::Polygon { outer, holes } => Part::Polygon(
+                Polygon::try_new(outer, holes, Friction::Uniform(mu)).map_err(|e| invalid(&e))?,
+            ),
+        };
+        let result = part.plan(plan).map_err(|e| invalid(&e))?;
+        Ok(Planned::of(&result))
     }
 }
 
@@ -157,12 +194,11 @@ fn rows<T: numpy::Element + Copy, const K: usize>(
         .collect())
 }
 
-/// A validated mesh from vertex and face arrays.
-fn mesh_part(
+/// The job of vertex and face arrays (checked by the library when it runs).
+fn mesh_job(
     vertices: PyReadonlyArray2<'_, f64>,
     faces: PyReadonlyArray2<'_, i64>,
-    options: &Options,
-) -> PyResult<Part> {
+) -> PyResult<Job> {
     let positions: Vec<DVec3> = rows::<f64, 3>(&vertices, "vertices")?
         .into_iter()
         .map(DVec3::from_array)
@@ -176,26 +212,17 @@ fn mesh_part(
         };
         triangles.push([index(a)?, index(b)?, index(c)?]);
     }
-    let mesh_options = MeshOptions {
-        allow_open: options.resolved.input.allow_open,
-        ..MeshOptions::default()
-    };
-    let mesh = TriangleMesh::try_new(positions, triangles, mesh_options)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let friction = options
-        .resolved
-        .input
-        .friction
-        .unwrap_or(fcgrasp_io::DEFAULT_FRICTION);
-    Ok(Part::Mesh { mesh, friction })
+    Ok(Job::Mesh {
+        positions,
+        triangles,
+    })
 }
 
-/// A validated polygon from ring arrays.
-fn polygon_part(
+/// The job of ring arrays (checked by the library when it runs).
+fn polygon_job(
     outer: PyReadonlyArray2<'_, f64>,
     holes: Vec<PyReadonlyArray2<'_, f64>>,
-    options: &Options,
-) -> PyResult<Part> {
+) -> PyResult<Job> {
     let ring = |r: &PyReadonlyArray2<'_, f64>, ring: usize| -> PyResult<Vec<DVec2>> {
         let what = format!("ring {ring}");
         Ok(rows::<f64, 2>(r, &what)?
@@ -208,18 +235,10 @@ fn polygon_part(
         .enumerate()
         .map(|(h, r)| ring(r, h + 1))
         .collect::<PyResult<Vec<_>>>()?;
-    let mu = options
-        .resolved
-        .input
-        .friction
-        .unwrap_or(fcgrasp_io::DEFAULT_FRICTION);
-    let polygon = Polygon::try_new(
-        ring(&outer, 0)?,
+    Ok(Job::Polygon {
+        outer: ring(&outer, 0)?,
         holes,
-        fcgrasp::planar::Friction::Uniform(mu),
-    )
-    .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    Ok(Part::Polygon(polygon))
+    })
 }
 
 /// Plans one job without the GIL; the document (a dict) and the arrays.
@@ -227,7 +246,7 @@ fn plan_job(py: Python<'_>, job: Job, options: &Options) -> PyResult<(Py<PyAny>,
     let resolved = &options.resolved;
     let planned = py
         .detach(|| job.run(resolved, &resolved.plan))
-        .map_err(py_error)?;
+        .map_err(JobError::into_py)?;
     planned.into_python(py)
 }
 
@@ -245,8 +264,7 @@ fn plan_mesh(
     faces: PyReadonlyArray2<'_, i64>,
     options: &Options,
 ) -> PyResult<(Py<PyAny>, Arrays)> {
-    let part = mesh_part(vertices, faces, options)?;
-    plan_job(py, Job::Part(part), options)
+    plan_job(py, mesh_job(vertices, faces)?, options)
 }
 
 /// Plans a polygon: its outer ring and holes as `(n, 2)` float64 arrays, in either orientation.
@@ -257,26 +275,17 @@ fn plan_polygon(
     holes: Vec<PyReadonlyArray2<'_, f64>>,
     options: &Options,
 ) -> PyResult<(Py<PyAny>, Arrays)> {
-    let part = polygon_part(outer, holes, options)?;
-    plan_job(py, Job::Part(part), options)
+    plan_job(py, polygon_job(outer, holes)?, options)
 }
 
 /// The job of one converted item of `plan_many`: `("path", str)`, `("mesh", vertices,
 /// faces)` or `("polygon", outer, holes)`.
-pub(crate) fn job_of(item: &Bound<'_, PyAny>, options: &Options) -> PyResult<Job> {
+pub(crate) fn job_of(item: &Bound<'_, PyAny>) -> PyResult<Job> {
     let tag: String = item.get_item(0)?.extract()?;
     match tag.as_str() {
         "path" => Ok(Job::Path(item.get_item(1)?.extract()?)),
-        "mesh" => Ok(Job::Part(mesh_part(
-            item.get_item(1)?.extract()?,
-            item.get_item(2)?.extract()?,
-            options,
-        )?)),
-        "polygon" => Ok(Job::Part(polygon_part(
-            item.get_item(1)?.extract()?,
-            item.get_item(2)?.extract()?,
-            options,
-        )?)),
+        "mesh" => mesh_job(item.get_item(1)?.extract()?, item.get_item(2)?.extract()?),
+        "polygon" => polygon_job(item.get_item(1)?.extract()?, item.get_item(2)?.extract()?),
         other => Err(PyValueError::new_err(format!(
             "unknown item kind {other:?}"
         ))),
@@ -291,6 +300,6 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(plan_polygon, m)?)?;
     m.add_function(wrap_pyfunction!(many::plan_many, m)?)?;
-    m.add("DEFAULT_FRICTION", fcgrasp_io::DEFAULT_FRICTION)?;
+    m.add("DEFAULT_FRICTION", DEFAULT_FRICTION)?;
     Ok(())
 }

@@ -8,19 +8,18 @@ use std::sync::Mutex;
 use std::time::Duration;
 
 use fcgrasp::PlanOptions;
-use fcgrasp_io::LoadError;
 use pyo3::exceptions::{PyBaseException, PyRuntimeError};
 use pyo3::prelude::*;
 use pyo3::IntoPyObjectExt;
 use rayon::prelude::*;
 
 use crate::convert::Planned;
-use crate::{job_of, py_error, Job, Options};
+use crate::{job_of, Job, JobError, Options};
 
 /// What became of one job.
 enum Outcome {
     Planned(Planned),
-    Failed(LoadError),
+    Failed(JobError),
     Panicked(String),
 }
 
@@ -28,7 +27,7 @@ enum Outcome {
 /// outcome in its slot and sending its index when done; skips what is left once `cancel` is
 /// set.
 fn run_all(
-    jobs: &[(usize, Job)],
+    jobs: Vec<(usize, Job)>,
     slots: &[Mutex<Option<Outcome>>],
     options: &Options,
     workers: Option<usize>,
@@ -42,7 +41,7 @@ fn run_all(
         ..resolved.plan
     };
     let run = || {
-        jobs.par_iter().for_each_with(done, |done, (i, job)| {
+        jobs.into_par_iter().for_each_with(done, |done, (i, job)| {
             if cancel.load(Ordering::Relaxed) {
                 return;
             }
@@ -57,8 +56,8 @@ fn run_all(
                         .unwrap_or_default(),
                 ),
             };
-            *slots[*i].lock().unwrap_or_else(|e| e.into_inner()) = Some(outcome);
-            let _ = done.send(*i);
+            *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(outcome);
+            let _ = done.send(i);
         })
     };
     let pool = workers.and_then(|n| rayon::ThreadPoolBuilder::new().num_threads(n).build().ok());
@@ -69,7 +68,8 @@ fn run_all(
 }
 
 /// Plans `items` (each an exception from the conversion, or an item of
-/// [`crate::job_of`]), `workers` objects at a time; calls `progress(1)` as each finishes.
+/// [`crate::job_of`]), `workers` objects at a time; calls `progress(n)` as objects finish
+/// (first with the number of those that failed in the conversion).
 /// Returns, in input order, `(document, arrays)` or the exception of each object.
 #[pyfunction]
 #[pyo3(signature = (items, options, workers=None, progress=None))]
@@ -92,10 +92,15 @@ pub fn plan_many(
             results[i] = Some(item.clone().unbind());
             continue;
         }
-        match job_of(item, options) {
+        match job_of(item) {
             Ok(job) => jobs.push((i, job)),
             Err(e) => results[i] = Some(e.into_value(py).into_any()),
         }
+    }
+    let early = items.len() - jobs.len();
+    if let (Some(p), true) = (&progress, early > 0) {
+        // The objects that failed in the conversion are finished too.
+        p.call1(py, (early,))?;
     }
     let slots: Vec<Mutex<Option<Outcome>>> = (0..items.len()).map(|_| Mutex::new(None)).collect();
     let cancel = AtomicBool::new(false);
@@ -105,7 +110,7 @@ pub fn plan_many(
         // Moved in: a receiver is not shared between threads.
         let finished = finished;
         std::thread::scope(|s| {
-            s.spawn(|| run_all(&jobs, &slots, options, workers, done, &cancel));
+            s.spawn(|| run_all(jobs, &slots, options, workers, done, &cancel));
             loop {
                 let tick = match finished.recv_timeout(Duration::from_millis(100)) {
                     Ok(_) => true,
@@ -137,7 +142,7 @@ pub fn plan_many(
         let value = match outcome {
             None => continue,
             Some(Outcome::Planned(planned)) => planned.into_python(py)?.into_py_any(py)?,
-            Some(Outcome::Failed(e)) => py_error(e).into_value(py).into_any(),
+            Some(Outcome::Failed(e)) => e.into_py().into_value(py).into_any(),
             Some(Outcome::Panicked(what)) => {
                 PyRuntimeError::new_err(format!("internal error (a bug): {what}"))
                     .into_value(py)

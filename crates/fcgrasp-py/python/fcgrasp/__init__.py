@@ -318,7 +318,8 @@ def plan_many(
     """Plans many objects in parallel, ``workers`` at a time (default: one per core), without
     the GIL. Returns, in input order, a :class:`Plan` or the exception raised for each object
     (errors are isolated). ``progress`` is tqdm-compatible: ``True``, ``tqdm.tqdm``, a bar
-    (its ``update(1)`` is called as each object finishes) or a callable called with 1.
+    (its ``update(n)`` is called as objects finish) or a callable called with the number of
+    objects just finished.
     Ctrl-C stops the run (``KeyboardInterrupt``)."""
     opts = Options(**options)
     items: List[Any] = []
