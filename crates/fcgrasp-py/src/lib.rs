@@ -3,7 +3,7 @@
 //!
 //! It only converts: Python values to the inputs and options of `fcgrasp-io` (checked by
 //! [`OptionValues::resolve`], with the command line's messages), and the plan's JSON document
-//! (the `--format json` document of `fcgrasp plan`, [`PartPlan::document`]) and its arrays
+//! (the `--format json` document of `fcgrasp plan`, [`fcgrasp_io::PartPlan::document`]) and its arrays
 //! back to Python. Planning runs without the GIL.
 
 mod convert;
