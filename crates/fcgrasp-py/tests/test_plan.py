@@ -78,9 +78,14 @@ def test_shapely_multipolygon():
         fcgrasp.plan(sg.LineString([(0, 0), (1, 1)]))
 
 
-def test_numpy_rings():
+def test_numpy_rings_and_a_single_ring():
     outer = np.array(SQUARE, dtype=float)
-    assert untimed(fcgrasp.plan(outer).to_dict()) == untimed(fcgrasp.plan([SQUARE]).to_dict())
+    base = untimed(fcgrasp.plan([SQUARE]).to_dict())
+    assert untimed(fcgrasp.plan(outer).to_dict()) == base
+    assert untimed(fcgrasp.plan(SQUARE).to_dict()) == base
+    assert untimed(fcgrasp.plan([outer, np.array(HOLE)]).to_dict()) == untimed(fcgrasp.plan([SQUARE, HOLE]).to_dict())
+    with pytest.raises(ValueError, match=r"^ring 1: expected \(x, y\) points, found an array of shape \(2, 2, 2\)$"):
+        fcgrasp.plan([SQUARE, [[(0, 0), (1, 1)], [(0, 0), (1, 1)]]])
     with pytest.raises(TypeError, match="cannot plan a int"):
         fcgrasp.plan(3)
 

@@ -13,7 +13,8 @@ force-closure, the regions as wide as possible. The planning is the Rust library
 Objects: a path to any file ``fcgrasp plan`` reads (``.json`` polygon, ``.obj``, ``.stl``,
 ``.off``, ``.ply`` mesh), a ``trimesh.Trimesh``, a shapely ``Polygon`` (or a ``MultiPolygon``
 of one polygon), ``(vertices, faces)`` arrays of shapes (n, 3) and (m, 3), or a list of rings
-``[outer, hole, ...]`` of (x, y) points (an (n, 2) array alone is an outer ring).
+``[outer, hole, ...]`` of (x, y) points (one ring alone, a list of points or an (n, 2)
+array, is an outer ring without holes).
 
 Options are the command line's, with underscores: ``friction``, ``top``, ``kind``
 (``"all"``, ``"squeeze"``, ``"expand"``), ``rank`` (``"width"``, ``"epsilon"``, ``"mu"``,
@@ -225,9 +226,14 @@ def _is_mesh_pair(obj: Any) -> bool:
     return v.ndim == 2 and v.shape[1] == 3 and f.ndim == 2 and f.dtype.kind in "iu"
 
 
-def _ring(points: Any) -> np.ndarray:
+def _ring(points: Any, k: int) -> np.ndarray:
+    """Ring `k` as an (n, 2) float64 array (its shape is checked by the native module)."""
     r = _array(points, np.float64)
-    return r.reshape(0, 2) if r.size == 0 else r
+    if r.size == 0:
+        return r.reshape(0, 2)
+    if r.ndim != 2:
+        raise ValueError(f"ring {k}: expected (x, y) points, found an array of shape {r.shape}")
+    return r
 
 
 def _shapely_rings(polygon: Any) -> tuple:
@@ -265,11 +271,13 @@ def _item(obj: Any) -> tuple:
     if hasattr(obj, "vertices") and hasattr(obj, "faces"):  # trimesh.Trimesh and alike
         return ("mesh", _array(obj.vertices, np.float64), _array(obj.faces, np.int64))
     if isinstance(obj, np.ndarray) and obj.ndim == 2:
-        return ("polygon", _ring(obj), [])
+        return ("polygon", _ring(obj, 0), [])
     if isinstance(obj, (list, tuple)) and obj:
         if _is_mesh_pair(obj):
             return ("mesh", _array(obj[0], np.float64), _array(obj[1], np.int64))
-        rings = [_ring(r) for r in obj]
+        if np.ndim(obj[0]) == 1:  # one ring of (x, y) points
+            return ("polygon", _ring(obj, 0), [])
+        rings = [_ring(r, k) for k, r in enumerate(obj)]
         return ("polygon", rings[0], rings[1:])
     raise TypeError(
         f"cannot plan a {type(obj).__name__}: expected a path, a trimesh.Trimesh, a shapely "
