@@ -10,6 +10,7 @@ tables for docs/BENCHMARKS.md. Timings are medians of repeated runs, wall clock.
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -50,17 +51,25 @@ def test_meshes():
 
 
 def overhead(bin_, repeat):
+    """Per object: the CLI process; the native call (read, plan, the document as dicts, the
+    arrays); the whole `fcgrasp.plan` with its grasps built. The Python overhead is what the
+    package adds to the native call, and what it adds to the CLI's own work."""
     start = wall(lambda: run(bin_, "--version"), repeat)
     print(f"Process start and exit of the CLI (`fcgrasp --version`): {start:.2f} ms\n")
-    print("| mesh | triangles | CLI `plan --format json` | CLI minus start | `fcgrasp.plan(path)` | Python overhead | of the CLI's time |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print("| mesh | triangles | CLI process | CLI minus start | native call | `fcgrasp.plan(path).grasps` | Python layer | Python layer / CLI | plan − (CLI − start) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    options = fcgrasp.Options()
     for path in test_meshes():
         cli = wall(lambda: run(bin_, "plan", path, "--format", "json"), repeat)
-        py = wall(lambda: fcgrasp.plan(path), repeat)
+        native = wall(lambda: fcgrasp._native.plan_file(str(path), options), repeat)
+        py = wall(lambda: fcgrasp.plan(path).grasps, repeat)
         work = cli - start
-        over = py - work
+        layer = py - native
         tri = fcgrasp.plan(path).stats["triangles"]
-        print(f"| {path.name} | {tri} | {cli:.2f} ms | {work:.2f} ms | {py:.2f} ms | {over:+.2f} ms | {100 * over / cli:+.1f} % |")
+        print(
+            f"| {path.name} | {tri} | {cli:.2f} ms | {work:.2f} ms | {native:.3f} ms | {py:.3f} ms "
+            f"| {1e3 * layer:.0f} µs | {100 * layer / cli:.1f} % | {py - work:+.2f} ms |"
+        )
     print()
 
 
@@ -79,6 +88,20 @@ def make_folder(folder: Path, n: int):
         mesh.export(folder / f"m{k:03d}{exts[(k // 4) % 4]}")
 
 
+def timed(f, repeat, child):
+    """Median wall and CPU milliseconds of `f()`: the CPU time of the child processes
+    (`child`) or of this process, all threads."""
+    walls, cpus = [], []
+    for _ in range(repeat):
+        r0, c0, t0 = resource.getrusage(resource.RUSAGE_CHILDREN), time.process_time(), time.perf_counter()
+        f()
+        t1, c1, r1 = time.perf_counter(), time.process_time(), resource.getrusage(resource.RUSAGE_CHILDREN)
+        walls.append((t1 - t0) * 1e3)
+        cpu = (r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime) if child else (c1 - c0)
+        cpus.append(cpu * 1e3)
+    return statistics.median(walls), statistics.median(cpus)
+
+
 def throughput(bin_, n, repeat):
     cores = os.cpu_count()
     with tempfile.TemporaryDirectory() as tmp:
@@ -88,23 +111,39 @@ def throughput(bin_, n, repeat):
         files = sorted(folder.iterdir())
         tris = [fcgrasp.plan(f, top=1).stats["triangles"] for f in files]
         print(f"{n} meshes of {min(tris)}–{max(tris)} triangles (median {int(np.median(tris))}); {cores} cores.\n")
-        singles_cli = sum(wall(lambda: run(bin_, "plan", f, "--format", "json", "--threads", "1"), repeat) for f in files)
-        singles_py = sum(wall(lambda: fcgrasp.plan(f, threads=1), repeat) for f in files)
-        planning = sum(fcgrasp.plan(f, threads=1).stats["elapsed_ms"] for f in files)
         out = Path(tmp) / "out.jsonl"
 
         def batch():
             out.unlink(missing_ok=True)
             run(bin_, "batch", folder, "-o", out)
 
-        t_batch = wall(batch, repeat)
+        def sums(f, child):
+            pairs = [timed(lambda: f(x), repeat, child) for x in files]
+            return sum(w for w, _ in pairs), sum(c for _, c in pairs)
+
+        rows = [
+            (
+                "`fcgrasp batch DIR -o out.jsonl`",
+                timed(batch, repeat, True),
+                "`fcgrasp plan FILE --format json`",
+                sums(lambda f: run(bin_, "plan", f, "--format", "json"), True),
+            ),
+            (
+                "`[p.grasps for p in fcgrasp.plan_many(files)]`",
+                timed(lambda: [p.grasps for p in fcgrasp.plan_many(files)], repeat, False),
+                "`fcgrasp.plan(f).grasps`",
+                sums(lambda f: fcgrasp.plan(f).grasps, False),
+            ),
+        ]
         assert len(out.read_text().splitlines()) == n
-        t_many = wall(lambda: fcgrasp.plan_many(files), repeat)
-        ideal_cli, ideal_py = singles_cli / cores, singles_py / cores
-        print("| run | wall | ideal: sum of single runs / cores | ratio |")
-        print("|---|---:|---:|---:|")
-        print(f"| `fcgrasp batch DIR -o out.jsonl` | {t_batch:.0f} ms | {ideal_cli:.0f} ms (CLI processes, {singles_cli:.0f} ms in all) | {t_batch / ideal_cli:.2f} |")
-        print(f"| `fcgrasp.plan_many(files)` | {t_many:.0f} ms | {ideal_py:.0f} ms (`fcgrasp.plan`, {singles_py:.0f} ms in all) | {t_many / ideal_py:.2f} |")
+        print("| run | wall | CPU | single runs | their wall, summed | / cores | batch wall ÷ that | batch CPU ÷ their CPU |")
+        print("|---|---:|---:|---|---:|---:|---:|---:|")
+        for name, (wall_b, cpu_b), single, (wall_s, cpu_s) in rows:
+            print(
+                f"| {name} | {wall_b:.0f} ms | {cpu_b:.0f} ms | {single} | {wall_s:.0f} ms | {wall_s / cores:.0f} ms "
+                f"| {wall_b / (wall_s / cores):.2f} | {cpu_b / cpu_s:.2f} |"
+            )
+        planning = sum(fcgrasp.plan(f, threads=1).stats["elapsed_ms"] for f in files)
         print(f"\nPlanning alone (the documents' `elapsed_ms`, one thread): {planning:.0f} ms in all, {planning / cores:.0f} ms / core.")
 
 

@@ -112,19 +112,28 @@ pub fn plan_many(
         std::thread::scope(|s| {
             s.spawn(|| run_all(jobs, &slots, options, workers, done, &cancel));
             loop {
-                let tick = match finished.recv_timeout(Duration::from_millis(100)) {
-                    Ok(_) => true,
-                    Err(RecvTimeoutError::Timeout) => false,
+                let finished_job = match finished.recv_timeout(Duration::from_millis(100)) {
+                    Ok(i) => Some(i),
+                    Err(RecvTimeoutError::Timeout) => None,
                     Err(RecvTimeoutError::Disconnected) => break,
                 };
                 if stopped.is_some() {
                     continue;
                 }
+                // Each result becomes Python objects as soon as it is done, while the workers
+                // go on: the conversion overlaps the planning.
                 let reported = Python::attach(|py| -> PyResult<()> {
                     py.check_signals()?;
-                    match (&progress, tick) {
-                        (Some(p), true) => p.call1(py, (1,)).map(drop),
-                        _ => Ok(()),
+                    let Some(i) = finished_job else {
+                        return Ok(());
+                    };
+                    let outcome = slots[i].lock().unwrap_or_else(|e| e.into_inner()).take();
+                    if let Some(outcome) = outcome {
+                        results[i] = Some(to_python(py, outcome)?);
+                    }
+                    match &progress {
+                        Some(p) => p.call1(py, (1,)).map(drop),
+                        None => Ok(()),
                     }
                 });
                 if let Err(e) = reported {
@@ -134,25 +143,22 @@ pub fn plan_many(
             }
         })
     });
-    if let Some(e) = stopped {
-        return Err(e);
+    match stopped {
+        Some(e) => Err(e),
+        None => Ok(results
+            .into_iter()
+            .map(|r| r.unwrap_or_else(|| py.None()))
+            .collect()),
     }
-    for (i, slot) in slots.into_iter().enumerate() {
-        let outcome = slot.into_inner().unwrap_or_else(|e| e.into_inner());
-        let value = match outcome {
-            None => continue,
-            Some(Outcome::Planned(planned)) => planned.into_python(py)?.into_py_any(py)?,
-            Some(Outcome::Failed(e)) => e.into_py().into_value(py).into_any(),
-            Some(Outcome::Panicked(what)) => {
-                PyRuntimeError::new_err(format!("internal error (a bug): {what}"))
-                    .into_value(py)
-                    .into_any()
-            }
-        };
-        results[i] = Some(value);
-    }
-    Ok(results
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| py.None()))
-        .collect())
+}
+
+/// The Python value of an outcome: `(document, arrays)` or the exception.
+fn to_python(py: Python<'_>, outcome: Outcome) -> PyResult<Py<PyAny>> {
+    Ok(match outcome {
+        Outcome::Planned(planned) => planned.into_python(py)?.into_py_any(py)?,
+        Outcome::Failed(e) => e.into_py().into_value(py).into_any(),
+        Outcome::Panicked(what) => PyRuntimeError::new_err(format!("internal error (a bug): {what}"))
+            .into_value(py)
+            .into_any(),
+    })
 }

@@ -158,14 +158,21 @@ class Plan:
     faces; ``widths`` (K, 2), the regions' widths. (Gripper poses are not computed yet.)
     """
 
-    __slots__ = ("_doc", "_arrays", "grasps")
+    __slots__ = ("_doc", "_arrays", "_grasps")
 
     def __init__(self, document: dict, arrays: dict) -> None:
         self._doc = document
         for a in arrays.values():
             a.flags.writeable = False
         self._arrays = arrays
-        self.grasps: List[Grasp] = [Grasp._of(g) for g in document["grasps"]]
+        self._grasps: Optional[List[Grasp]] = None
+
+    @property
+    def grasps(self) -> List[Grasp]:
+        """The grasps, best first (made from the document when first asked for)."""
+        if self._grasps is None:
+            self._grasps = [Grasp._of(g) for g in self._doc["grasps"]]
+        return self._grasps
 
     @property
     def dim(self) -> int:
