@@ -125,21 +125,48 @@ class Grasp:
 
     @classmethod
     def _of(cls, g: dict) -> "Grasp":
-        make = MeshContact if "shell" in g["contacts"][0] else PolygonContact
-        contacts = tuple(make(**_tuples(c)) for c in g["contacts"])
+        """The grasp of its document (field by field: this runs for every grasp)."""
+        a, b = g["contacts"]
+        contact = _mesh_contact if "shell" in a else _polygon_contact
         o = g["obstacle"]
-        obstacle = None if o is None else Obstacle(**_tuples(o))
-        fields = {k: v for k, v in g.items() if k not in ("contacts", "obstacle")}
-        return cls(contacts=contacts, obstacle=obstacle, **fields)  # type: ignore[arg-type]
+        obstacle = None
+        if o is not None:
+            obstacle = Obstacle(o["finger"], tuple(o["point"]), o.get("ring"), o.get("edge"), o.get("triangle"))
+        return cls(
+            g["kind"],
+            g["min_width"],
+            g["max_width"],
+            g["aperture"],
+            g["mu_required"],
+            g["epsilon"],
+            g["axis_offset"],
+            g["unique"],
+            g["reachable"],
+            obstacle,
+            (contact(a), contact(b)),
+        )
 
 
-def _tuples(d: dict) -> dict:
-    """The lists of a contact's document as tuples (hashable, immutable)."""
+def _region(c: dict) -> Tuple[Point, Point]:
+    start, end = c["region"]
+    return (tuple(start), tuple(end))
 
-    def tup(v: Any) -> Any:
-        return tuple(tup(x) for x in v) if isinstance(v, list) else v
 
-    return {k: tup(v) for k, v in d.items()}
+def _polygon_contact(c: dict) -> PolygonContact:
+    return PolygonContact(c["ring"], c["edge"], _region(c), tuple(c["point"]), c["width"], c["friction"])
+
+
+def _mesh_contact(c: dict) -> MeshContact:
+    return MeshContact(
+        c["shell"],
+        c["face"],
+        tuple(c["triangles"]),
+        _region(c),
+        tuple(c["point"]),
+        tuple(c["normal"]),
+        c["width"],
+        c["friction"],
+    )
 
 
 def _view(key: str, doc: str) -> Any:
