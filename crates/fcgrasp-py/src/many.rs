@@ -157,8 +157,10 @@ fn to_python(py: Python<'_>, outcome: Outcome) -> PyResult<Py<PyAny>> {
     Ok(match outcome {
         Outcome::Planned(planned) => planned.into_python(py)?.into_py_any(py)?,
         Outcome::Failed(e) => e.into_py().into_value(py).into_any(),
-        Outcome::Panicked(what) => PyRuntimeError::new_err(format!("internal error (a bug): {what}"))
-            .into_value(py)
-            .into_any(),
+        Outcome::Panicked(what) => {
+            PyRuntimeError::new_err(format!("internal error (a bug): {what}"))
+                .into_value(py)
+                .into_any()
+        }
     })
 }
