@@ -8,12 +8,15 @@
 //! fcgrasp plan part.obj|.stl|.off|.ply [--friction MU] [--top K] [--kind ...] [--format ...]
 //!                        [--svg OUT.svg] [--exhaustive] [--threads N] [--allow-open]
 //!                        [--scene OUT.ply]
+//! fcgrasp plan - [--input-format json|obj|stl|off|ply] [options as above]
+//! fcgrasp batch INPUTS… [--list FILE] -o OUT.jsonl [options as plan]
 //! fcgrasp demo [same search options]
 //! fcgrasp generate blob|star|comb|regular --edges N [--seed S] [--holes H] -o OUT.json
 //! ```
 //!
 //! Exit status: 0 on success (also when no force-closure grasp exists), 1 for bad input or a
-//! failed write (a closed standard output too, without a message), 2 for bad usage.
+//! failed write (a closed standard output too, without a message), 2 for bad usage; `batch`
+//! exits 1 when any object of the run failed.
 
 mod args;
 mod batch;
