@@ -43,6 +43,9 @@ def test_vertex_and_face_arrays_of_any_integer_type():
     for faces in (box.faces.astype(np.int32), box.faces.astype(np.uint16), box.faces.tolist()):
         assert untimed(fcgrasp.plan((box.vertices, faces)).to_dict()) == base
     assert untimed(fcgrasp.plan([np.asarray(box.vertices, np.float32), box.faces]).to_dict()) == base
+    assert untimed(fcgrasp.plan((box.vertices, box.faces.astype(float))).to_dict()) == base
+    with pytest.raises(ValueError, match="faces: expected integer vertex indices"):
+        fcgrasp.plan((box.vertices, box.faces + 0.5))
 
 
 def test_shapely_polygon_closed_rings_give_no_note():
@@ -122,6 +125,16 @@ def test_numpy_views_of_a_polygon():
     g = p.grasps[0]
     assert isinstance(g.contacts[0], fcgrasp.PolygonContact)
     assert (g.kind, g.min_width, g.reachable, g.obstacle) == ("squeeze", 1.0, True, None)
+
+
+def test_plans_pickle_with_read_only_views():
+    import pickle
+
+    p = fcgrasp.plan(DATA / "l_plate.obj")
+    q = pickle.loads(pickle.dumps(p))
+    assert q.to_dict() == p.to_dict() and q.grasps == p.grasps
+    assert not q.contacts.flags.writeable
+    np.testing.assert_array_equal(q.regions, p.regions)
 
 
 def test_reprs_are_useful():

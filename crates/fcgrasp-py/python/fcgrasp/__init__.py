@@ -221,6 +221,13 @@ class Plan:
     normals = _view("normals", "(K, 2, D) outward unit normals at the contacts.")
     widths = _view("widths", "(K, 2) widths of the regions.")
 
+    def __getstate__(self) -> tuple:
+        return (self._doc, self._arrays)
+
+    def __setstate__(self, state: tuple) -> None:
+        """Unpickled (e.g. from another process), with read-only views again."""
+        self.__init__(*state)  # type: ignore[misc]
+
     def to_dict(self) -> dict:
         """The JSON document of the plan, as ``fcgrasp plan --format json`` writes it."""
         return copy.deepcopy(self._doc)
@@ -253,11 +260,20 @@ def _array(a: Any, dtype: Any) -> np.ndarray:
 
 
 def _is_mesh_pair(obj: Any) -> bool:
-    """Whether ``obj`` is ``(vertices (n, 3), faces (m, 3) of integers)``."""
+    """Whether ``obj`` is ``(vertices (n, 3), faces)`` (the points of rings have 2 coordinates)."""
     if len(obj) != 2:
         return False
     v, f = np.asarray(obj[0]), np.asarray(obj[1])
-    return v.ndim == 2 and v.shape[1] == 3 and f.ndim == 2 and f.dtype.kind in "iu"
+    return v.ndim == 2 and v.shape[1] == 3 and f.ndim == 2
+
+
+def _faces(faces: Any) -> np.ndarray:
+    """Face indices as int64; floats must hold whole numbers."""
+    f = np.asarray(faces)
+    if f.dtype.kind not in "iu":
+        if not (f.dtype.kind == "f" and np.all(np.isfinite(f)) and np.all(f == np.round(f))):
+            raise ValueError(f"faces: expected integer vertex indices, found {f.dtype} values that are not")
+    return _array(f, np.int64)
 
 
 def _ring(points: Any, k: int) -> np.ndarray:
@@ -303,12 +319,12 @@ def _item(obj: Any) -> tuple:
     if geom_type is not None:
         raise TypeError(f"a shapely {geom_type} is not a polygon")
     if hasattr(obj, "vertices") and hasattr(obj, "faces"):  # trimesh.Trimesh and alike
-        return ("mesh", _array(obj.vertices, np.float64), _array(obj.faces, np.int64))
+        return ("mesh", _array(obj.vertices, np.float64), _faces(obj.faces))
     if isinstance(obj, np.ndarray) and obj.ndim == 2:
         return ("polygon", _ring(obj, 0), [])
     if isinstance(obj, (list, tuple)) and obj:
         if _is_mesh_pair(obj):
-            return ("mesh", _array(obj[0], np.float64), _array(obj[1], np.int64))
+            return ("mesh", _array(obj[0], np.float64), _faces(obj[1]))
         if np.ndim(obj[0]) == 1:  # one ring of (x, y) points
             return ("polygon", _ring(obj, 0), [])
         rings = [_ring(r, k) for k, r in enumerate(obj)]
