@@ -37,10 +37,11 @@ fn main() {
         edge_time.as_secs_f64()
     );
     println!(
-        "span:     best {} in {:.3} s ({} LPs, {} rejected)",
+        "span:     best {} in {:.3} s ({} LPs, {} pairs, {} rejected)",
         best(span.grasps.first().map(|g| (g.min_width(), g.max_width()))),
         span_time.as_secs_f64(),
         span.stats.runs_evaluated,
+        span.stats.pairs_evaluated,
         span.stats.rejected_by_verification
     );
 }

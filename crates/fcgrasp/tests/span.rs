@@ -17,6 +17,15 @@ use support::shapes::polygon_spec;
 use support::span::{dense_check, ring_of, Arc};
 use support::span_lp::{candidate_run_pairs, reference_runs};
 
+/// A proptest runner of `cases` cases that stores no failures.
+fn runner(cases: u32) -> proptest::test_runner::TestRunner {
+    proptest::test_runner::TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    })
+}
+
 fn to_span(polygon: &Polygon, a: &Arc) -> Span {
     let (ring, pos) = ring_of(polygon, a.first);
     Span {
@@ -132,11 +141,7 @@ fn run_pairs(
 #[test]
 fn certificate_matches_the_dense_sampler_on_random_polygons() {
     let all = std::cell::RefCell::new(Tally::default());
-    let mut runner = proptest::test_runner::TestRunner::new(Config {
-        cases: 96,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner(96);
     runner
         .run(&(polygon_spec(12), any::<u64>()), |(spec, seed)| {
             let mut tally = all.borrow_mut();
@@ -214,7 +219,8 @@ fn reference_ranking(
     kinds: &[GraspKind],
 ) -> Vec<(f64, f64, usize, usize, GraspKind)> {
     use std::collections::BTreeMap;
-    let mut best: BTreeMap<(usize, usize, u8), (f64, f64)> = BTreeMap::new();
+    type Ends = [[DVec2; 2]; 2];
+    let mut best: BTreeMap<(usize, usize, u8), (f64, f64, Ends)> = BTreeMap::new();
     for runs in candidate_run_pairs(polygon, usize::MAX) {
         for &kind in kinds {
             let Some(opt) = reference_runs(polygon, kind, runs) else {
@@ -234,36 +240,50 @@ fn reference_ranking(
                 .unwrap_or_else(|e| panic!("reference regions fail: {e}"));
             }
             let key = (runs[0].first, runs[1].first, kind as u8);
-            let entry = best
-                .entry(key)
-                .or_insert((f64::NEG_INFINITY, f64::NEG_INFINITY));
+            let entry = best.entry(key).or_insert((
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+                [[DVec2::ZERO; 2]; 2],
+            ));
             // Smaller widths within 1e-10 of the scale tie (the library's rule); the larger decides.
             let tie = MIN_WIDTH_REL * polygon.scale();
             if opt.min_width > entry.0 + tie
                 || (opt.min_width >= entry.0 - tie && opt.max_width > entry.1)
             {
-                *entry = (opt.min_width, opt.max_width);
+                let ends = opt.arcs.map(|a| {
+                    let path = to_span(polygon, &a).path(polygon);
+                    [path[0], path[path.len() - 1]]
+                });
+                *entry = (opt.min_width, opt.max_width, ends);
             }
         }
     }
-    let mut out: Vec<_> = best
+    let mut all: Vec<_> = best
         .into_iter()
-        .map(|((a, b, k), (lo, hi))| {
-            (
-                lo,
-                hi,
-                a,
-                b,
-                if k == 0 {
-                    GraspKind::Squeeze
-                } else {
-                    GraspKind::Expand
-                },
-            )
-        })
-        .filter(|x| x.0 > MIN_WIDTH_REL * polygon.scale())
+        .filter(|x| x.1 .0 > MIN_WIDTH_REL * polygon.scale())
         .collect();
-    out.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    all.sort_by(|x, y| y.1 .0.total_cmp(&x.1 .0).then(y.1 .1.total_cmp(&x.1 .1)));
+    // One region pair found from different first edges (a region starting at the head of its
+    // first edge, or ending at the tail of its last) counts once: same kind, same end points.
+    let tol = 1e-9 * polygon.scale();
+    let near = |x: &Ends, y: &Ends| {
+        (0..2).all(|s| (0..2).all(|e| x[s][e].distance(y[s][e]) <= tol))
+            || (0..2).all(|s| (0..2).all(|e| x[s][e].distance(y[1 - s][e]) <= tol))
+    };
+    let mut out: Vec<(f64, f64, usize, usize, GraspKind)> = Vec::new();
+    let mut kept: Vec<(u8, Ends)> = Vec::new();
+    for ((a, b, k), (lo, hi, ends)) in all {
+        if kept.iter().any(|(kk, e)| *kk == k && near(e, &ends)) {
+            continue;
+        }
+        kept.push((k, ends));
+        let kind = if k == 0 {
+            GraspKind::Squeeze
+        } else {
+            GraspKind::Expand
+        };
+        out.push((lo, hi, a, b, kind));
+    }
     out
 }
 
@@ -291,14 +311,15 @@ fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, Str
         ));
     }
     for (k, (g, r)) in result.grasps.iter().zip(&reference).enumerate() {
-        // Rank k has the reference's k-th smaller width; its own first edges have the
-        // reference's widths (ties in the smaller width may order other pairs differently).
-        let same = reference
-            .iter()
-            .find(|x| (x.2, x.3, x.4) == (g.spans[0].first, g.spans[1].first, g.kind));
-        let ok = same.is_some_and(|x| {
-            (g.min_width() - x.0).abs() <= tol && (g.max_width() - x.1).abs() <= tol
+        // Rank k has the reference's k-th smaller width, and the reference has a grasp of its
+        // kind with its widths (ties in the smaller width may order other pairs differently;
+        // its first edges may be a neighbour's when a region starts at a vertex).
+        let same = reference.iter().find(|x| {
+            x.4 == g.kind
+                && (g.min_width() - x.0).abs() <= tol
+                && (g.max_width() - x.1).abs() <= tol
         });
+        let ok = same.is_some();
         if (g.min_width() - r.0).abs() > tol || !ok {
             return Err(format!(
                 "rank {k}: widths ({}, {}) vs the reference's {r:?} / {same:?}; {g:?}",
@@ -338,11 +359,7 @@ fn to_arc(polygon: &Polygon, s: &Span) -> Arc {
 #[test]
 fn search_matches_the_lp_reference_on_random_polygons_with_holes() {
     let spanning = std::cell::Cell::new(0usize);
-    let mut runner = proptest::test_runner::TestRunner::new(Config {
-        cases: 48,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner(48);
     runner
         .run(&polygon_spec(9), |spec| {
             let polygon = spec.polygon();
@@ -381,5 +398,82 @@ fn regular_polygons_approach_the_circle() {
             "{n}: {span} {edge}"
         );
         eprintln!("{n}-gon: span {span}, per-edge {edge}");
+    }
+}
+
+/// The branch and bound against the exhaustive staircase over every pair of first edges: the
+/// same number of grasps, and at every rank the same smaller and larger widths to 10⁻⁹ of the
+/// scale (ties within the staircase's 10⁻¹⁰ tie may pick other, equally wide regions).
+fn pruned_matches_exhaustive(polygon: &Polygon, top_k: usize) -> Result<usize, String> {
+    let run = |method| {
+        let options = PlanOptions {
+            top_k,
+            method,
+            ..PlanOptions::default()
+        };
+        plan_spans(polygon, &options)
+    };
+    let pruned = run(fcgrasp::SearchMethod::Pruned);
+    let exhaustive = run(fcgrasp::SearchMethod::Exhaustive);
+    let tol = 1e-9 * polygon.scale();
+    if pruned.grasps.len() != exhaustive.grasps.len() {
+        return Err(format!(
+            "{} pruned vs {} exhaustive grasps",
+            pruned.grasps.len(),
+            exhaustive.grasps.len()
+        ));
+    }
+    for (k, (p, e)) in pruned.grasps.iter().zip(&exhaustive.grasps).enumerate() {
+        if (p.min_width() - e.min_width()).abs() > tol
+            || (p.max_width() - e.max_width()).abs() > tol
+        {
+            return Err(format!("rank {k}: {p:?} vs {e:?}"));
+        }
+        verify_spans(polygon, p.kind, [&p.spans[0], &p.spans[1]])
+            .map_err(|f| format!("rank {k} not certified: {f:?}"))?;
+    }
+    Ok(pruned.grasps.len())
+}
+
+#[test]
+fn pruned_search_equals_the_exhaustive_staircase_on_random_polygons() {
+    let found = std::cell::Cell::new(0usize);
+    let mut runner = runner(64);
+    runner
+        .run(&(polygon_spec(12), 1usize..8), |(spec, k)| {
+            let n = pruned_matches_exhaustive(&spec.polygon(), k).map_err(TestCaseError::fail)?;
+            found.set(found.get() + n);
+            Ok(())
+        })
+        .unwrap();
+    assert!(found.get() > 64, "{}", found.get());
+}
+
+#[test]
+fn pruned_search_equals_the_exhaustive_staircase_on_curves() {
+    use fcgrasp::planar::shapes::{regular_polygon, NoisyBlob};
+    for seed in 0..6u64 {
+        let polygon = noisy_circle(40 + 16 * seed as usize, 0.01 * seed as f64, seed + 3);
+        assert!(
+            pruned_matches_exhaustive(&polygon, 5).unwrap() == 5,
+            "seed {seed}"
+        );
+    }
+    for n in [16, 48, 96] {
+        let polygon = regular_polygon(n, 1.0).unwrap().to_polygon(0.5).unwrap();
+        assert_eq!(
+            pruned_matches_exhaustive(&polygon, 4).unwrap(),
+            4,
+            "{n}-gon"
+        );
+    }
+    for seed in [1, 2] {
+        let polygon = NoisyBlob::new(300, seed)
+            .with_holes(2, 24)
+            .generate()
+            .unwrap()
+            .to_polygon(0.6)
+            .unwrap();
+        assert_eq!(pruned_matches_exhaustive(&polygon, 10).unwrap(), 10);
     }
 }

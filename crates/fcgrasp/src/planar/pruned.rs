@@ -44,11 +44,11 @@ use crate::planar::search::{evaluate, Candidate, SearchContext};
 use crate::planar::PairSolution;
 
 /// Slack added to every angular window, in radians.
-const WINDOW_SLACK: f64 = 1e-9;
+pub(crate) const WINDOW_SLACK: f64 = 1e-9;
 
 /// Block sizes grow from this to [`MAX_BLOCK`], doubling.
-const FIRST_BLOCK: usize = 64;
-const MAX_BLOCK: usize = 1024;
+pub(crate) const FIRST_BLOCK: usize = 64;
+pub(crate) const MAX_BLOCK: usize = 1024;
 
 /// An edge in visiting order: longest first, ties by smaller index.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -75,12 +75,12 @@ impl PartialOrd for ByLength {
 }
 
 /// Visited edges bucketed by the direction angle of **u** in (−π, π].
-struct AngleIndex {
+pub(crate) struct AngleIndex {
     buckets: Vec<Vec<u32>>,
 }
 
 impl AngleIndex {
-    fn new(n: usize) -> AngleIndex {
+    pub(crate) fn new(n: usize) -> AngleIndex {
         let count = (n / 4).clamp(16, 4096);
         AngleIndex {
             buckets: vec![Vec::new(); count],
@@ -93,14 +93,19 @@ impl AngleIndex {
         ((t * b as f64).floor() as isize).rem_euclid(b as isize) as usize
     }
 
-    fn insert(&mut self, angle: f64, edge: usize) {
+    pub(crate) fn insert(&mut self, angle: f64, edge: usize) {
         let b = self.bucket_of(angle);
         self.buckets[b].push(edge as u32);
     }
 
     /// Calls `f` for every edge whose bucket meets the window `centre ± half_width`, bucket by
     /// bucket in insertion order; `f` returns `false` to skip the rest of the current bucket.
-    fn for_each_in_window(&self, centre: f64, half_width: f64, mut f: impl FnMut(usize) -> bool) {
+    pub(crate) fn for_each_in_window(
+        &self,
+        centre: f64,
+        half_width: f64,
+        mut f: impl FnMut(usize) -> bool,
+    ) {
         let b = self.buckets.len();
         let mut scan = |bucket: &Vec<u32>| {
             for &e in bucket {

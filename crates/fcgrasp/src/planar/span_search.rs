@@ -18,7 +18,8 @@ use std::time::{Duration, Instant};
 use glam::DVec2;
 use rayon::prelude::*;
 
-use crate::model::{resolve_min_width, GraspKind, RankKey, Ranked, TopK};
+use crate::model::{resolve_min_width, GraspKind, RankKey, Ranked, SearchMethod, TopK};
+use crate::planar::pruned::{AngleIndex, FIRST_BLOCK, MAX_BLOCK, WINDOW_SLACK};
 use crate::planar::simplex::maximize;
 use crate::planar::span::ring_edges;
 use crate::planar::{criterion_1, verify_spans, Edge, Polygon, Span};
@@ -55,6 +56,22 @@ impl Ranked for SpanGrasp {
             kind: self.kind,
         }
     }
+
+    /// Regions are canonical (see [`canonical`]), so one region pair found from different first
+    /// edges has the same edges and ends to rounding.
+    const MAY_REPEAT: bool = true;
+
+    fn same_grasp(&self, other: &Self) -> bool {
+        let tol = 1e-9 * self.max_width().max(other.max_width());
+        let near = |x: &Span, y: &Span| {
+            (x.first, x.last) == (y.first, y.last)
+                && (x.start - y.start).abs() <= tol
+                && (x.end - y.end).abs() <= tol
+        };
+        self.kind == other.kind
+            && ((near(&self.spans[0], &other.spans[0]) && near(&self.spans[1], &other.spans[1]))
+                || (near(&self.spans[0], &other.spans[1]) && near(&self.spans[1], &other.spans[0])))
+    }
 }
 
 /// Counters of [`plan_spans`].
@@ -64,6 +81,8 @@ pub struct SpanStats {
     pub edges: usize,
     /// LPs solved (one per run pair and kind tried).
     pub runs_evaluated: u64,
+    /// Pairs of first edges whose staircase was walked.
+    pub pairs_evaluated: u64,
     /// Grasps the certificate rejected (a bug if ever non-zero).
     pub rejected_by_verification: usize,
     pub elapsed: Duration,
@@ -88,6 +107,12 @@ struct Rings<'a> {
     edges: &'a [Edge],
     /// For each edge, the range of its ring's edges.
     ring: Vec<std::ops::Range<usize>>,
+    scale: f64,
+    /// For each edge, the length of its ring's edges before it.
+    before: Vec<f64>,
+    /// For each edge, the direction angle ψ and φ = atan μ.
+    angle: Vec<f64>,
+    phi: Vec<f64>,
 }
 
 impl<'a> Rings<'a> {
@@ -95,13 +120,50 @@ impl<'a> Rings<'a> {
         let ranges: Vec<_> = (0..polygon.rings().len())
             .map(|r| ring_edges(polygon, r))
             .collect();
+        let edges = polygon.edges();
+        let mut before = vec![0.0; edges.len()];
+        for r in &ranges {
+            let mut sum = 0.0;
+            for e in r.clone() {
+                before[e] = sum;
+                sum += edges[e].length;
+            }
+        }
         Rings {
-            edges: polygon.edges(),
-            ring: polygon
-                .edges()
-                .iter()
-                .map(|e| ranges[e.ring].clone())
-                .collect(),
+            edges,
+            ring: edges.iter().map(|e| ranges[e.ring].clone()).collect(),
+            scale: polygon.scale(),
+            before,
+            angle: edges.iter().map(|e| e.dir.y.atan2(e.dir.x)).collect(),
+            phi: edges.iter().map(|e| e.friction.atan()).collect(),
+        }
+    }
+
+    /// [`criterion_1`] of edges `e` and `f`, decided from the stored angles unless the angle
+    /// between the directions is within [`WINDOW_SLACK`] of π − φₑ − φ_f (both angles are
+    /// within a few ulps of the true ones), where [`criterion_1`] itself decides.
+    fn criterion_1(&self, e: usize, f: usize) -> bool {
+        let need = std::f64::consts::PI - self.phi[e] - self.phi[f];
+        let theta = circle_distance(self.angle[e], self.angle[f]);
+        if theta < need - WINDOW_SLACK {
+            false
+        } else if theta > need + WINDOW_SLACK {
+            true
+        } else {
+            criterion_1(&self.edges[e], &self.edges[f])
+        }
+    }
+
+    /// The total length of the edges of `run` (an upper bound on a region's width on it).
+    fn run_length(&self, run: Run) -> f64 {
+        let r = &self.ring[run.first];
+        let last = self.step(run.first, run.more);
+        let through = self.before[last] + self.edges[last].length - self.before[run.first];
+        if last >= run.first {
+            through
+        } else {
+            let perimeter = self.before[r.end - 1] + self.edges[r.end - 1].length;
+            through + perimeter
         }
     }
 
@@ -288,7 +350,7 @@ fn may_join(rings: &Rings, e: usize, partner: Run) -> bool {
     edges[e].friction > 0.0
         && rings
             .run_edges(partner)
-            .all(|p| p != e && criterion_1(&edges[e], &edges[p]))
+            .all(|p| p != e && rings.criterion_1(e, p))
 }
 
 /// Whether `g` beats `x` among the runs from one pair of first edges: smaller widths closer than
@@ -300,13 +362,12 @@ fn better_run(g: &SpanGrasp, x: &SpanGrasp, scale: f64) -> bool {
         || (g.min_width() >= x.min_width() - tie && g.max_width() > x.max_width())
 }
 
-/// The best grasp of `kind` with regions starting on edges `a` and `b`: the staircase of
-/// feasible run lengths, walked with one LP per run pair.
+/// The best grasp of `kind` with regions starting on edges `a` and `b`: the whole staircase of
+/// feasible run lengths, walked with one LP per run pair (the exhaustive reference).
 fn best_from(
     rings: &Rings,
     kind: GraspKind,
-    a: usize,
-    b: usize,
+    [a, b]: [usize; 2],
     scale: f64,
     count: &mut u64,
 ) -> Option<SpanGrasp> {
@@ -351,49 +412,435 @@ fn best_from(
             break;
         }
     }
-    best
+    best.map(|g| canonical(rings, g))
 }
 
-/// The best grasps on spanning regions, ranked by (smaller, larger) perimeter length; every run
-/// pair whose first edges pass Criterion 1 is tried. Every grasp is re-checked by
-/// [`verify_spans`]. Uses `top_k`, `kinds`, `min_width` and `threads` of `options`.
+/// [`best_from`] by branch and bound, for regions that can enter a top K whose smaller widths
+/// are at least `floor` (less the tie).
+///
+/// Feasibility is monotone: a valid region on a longer run, cut at the old last vertex, is
+/// valid on the shorter one, so the feasible (run A, run B) lengths form a staircase whose
+/// corner `c(ma)` (the longest feasible run B for run A) does not grow with run A. Each row
+/// (run A) finds its corner by bisection below the previous corner and the Criterion 1 cap (an
+/// edge pair failing Criterion 1 is infeasible in every longer run too), then walks down from
+/// it. Along a row the bound min(Σ run A, Σ run B) on the smaller width only decreases, so the
+/// row stops, or is skipped, once the bound is below `floor` or below the best's smaller width
+/// less the tie of [`better_run`] (such a pair never beats the best). The walk ends when
+/// (ma, 0) is infeasible. The feasible pairs skipped are each unable to change the result by
+/// more than the tie.
+fn best_from_pruned(
+    rings: &Rings,
+    kind: GraspKind,
+    [a, b]: [usize; 2],
+    (scale, floor): (f64, f64),
+    count: &mut u64,
+) -> Option<SpanGrasp> {
+    let tie = MIN_WIDTH_REL * scale;
+    let slack = BOUND_SLACK * scale;
+    let mut best: Option<SpanGrasp> = None;
+    // Largest B run whose edges all pass Criterion 1 with every A edge so far.
+    let mut cap = rings.ring[b].len() - 1;
+    for ma in 0..rings.ring[a].len() {
+        let run_a = Run { first: a, more: ma };
+        let new_a = rings.step(a, ma);
+        let joins = (0..=cap)
+            .take_while(|&mb| {
+                let e = rings.step(b, mb);
+                rings.edges[e].friction > 0.0 && may_join(rings, new_a, Run { first: e, more: 0 })
+            })
+            .count();
+        if joins == 0 {
+            break;
+        }
+        cap = joins - 1;
+        let len_a = rings.run_length(run_a);
+        let bound = |mb: usize| len_a.min(rings.run_length(Run { first: b, more: mb })) + slack;
+        let loses = |bound: f64, best: &Option<SpanGrasp>| {
+            bound < floor || best.is_some_and(|x| bound < x.min_width() - tie)
+        };
+        if loses(bound(cap), &best) {
+            continue;
+        }
+        let mut solve = |mb: usize, best: &mut Option<SpanGrasp>| {
+            *count += 1;
+            let g = solve_runs(rings, kind, [run_a, Run { first: b, more: mb }], scale);
+            if let Some(g) = g {
+                if best.is_none_or(|x| better_run(&g, &x, scale)) {
+                    *best = Some(g);
+                }
+            }
+            g.is_some()
+        };
+        // The row's corner by bisection: `feasible` is known feasible (or −1), `infeasible`
+        // known infeasible (or cap + 1).
+        let (mut feasible, mut infeasible) = (-1isize, cap as isize + 1);
+        while infeasible - feasible > 1 {
+            let mid = feasible + (infeasible - feasible) / 2;
+            if solve(mid as usize, &mut best) {
+                feasible = mid;
+            } else {
+                infeasible = mid;
+            }
+        }
+        if feasible < 0 {
+            break;
+        }
+        cap = feasible as usize;
+        for mb in (0..cap).rev() {
+            if loses(bound(mb), &best) {
+                break;
+            }
+            solve(mb, &mut best);
+        }
+    }
+    best.map(|g| canonical(rings, g))
+}
+
+/// Pairs of first edges solved together against one threshold.
+const PAIR_CHUNK: usize = 16;
+
+/// Relative slack added to the length bounds against rounding in the prefix sums.
+const BOUND_SLACK: f64 = 1e-9;
+
+/// `g` with regions that do not start at the head of their first edge or end at the tail of
+/// their last (within 10⁻¹² of the scale): such an end moves onto the neighbouring edge, which
+/// only drops the cone of the edge left behind from the certificate (the region shrinks by at
+/// most the rounding). The same region pair found from different first edges then has the same
+/// [`Span`]s, and the top-K keeps one ([`Ranked::same_grasp`]).
+fn canonical(rings: &Rings, mut g: SpanGrasp) -> SpanGrasp {
+    let eps = 1e-12 * rings.scale;
+    for (s, span) in g.spans.iter_mut().enumerate() {
+        let mut changed = false;
+        if span.first != span.last && span.start >= rings.edges[span.first].length - eps {
+            span.first = rings.step(span.first, 1);
+            span.start = 0.0;
+            changed = true;
+        }
+        if span.first != span.last && span.end <= eps {
+            let r = &rings.ring[span.last];
+            span.last = rings.step(span.last, r.len() - 1);
+            span.end = rings.edges[span.last].length;
+            changed = true;
+        }
+        if changed {
+            g.widths[s] = span_length(rings, span);
+        }
+    }
+    g
+}
+
+/// The perimeter length of `span` (as [`Span::length`], from the prefix sums).
+fn span_length(rings: &Rings, span: &Span) -> f64 {
+    let r = &rings.ring[span.first];
+    let more = (span.last + r.len() - span.first) % r.len();
+    let run = Run {
+        first: span.first,
+        more,
+    };
+    rings.run_length(run) - span.start - (rings.edges[span.last].length - span.end)
+}
+
+/// Whether edges `a` and `b` can start a pair of regions: friction on both, Criterion 1.
+fn may_start(rings: &Rings, a: usize, b: usize) -> bool {
+    rings.edges[a].friction > 0.0 && rings.edges[b].friction > 0.0 && rings.criterion_1(a, b)
+}
+
+/// The longest prefix of edges from `a` along its ring (as a total length) whose edges all pass
+/// `admits`, at most the whole ring.
+fn prefix_length(rings: &Rings, a: usize, admits: impl Fn(usize) -> bool) -> f64 {
+    let mut sum = 0.0;
+    for k in 0..rings.ring[a].len() {
+        let e = rings.step(a, k);
+        if !admits(e) {
+            break;
+        }
+        sum += rings.edges[e].length;
+    }
+    sum
+}
+
+/// Upper bound on the width of a region starting on `a` whose partner starts on `b`: every edge
+/// of the region passes Criterion 1 with `b` (`b` belongs to the partner; Criterion 1 is
+/// necessary for any force-closure pair of contacts on the two edges), so the region lies in
+/// the longest prefix from `a` of such edges.
+fn pair_bound(rings: &Rings, a: usize, b: usize) -> f64 {
+    prefix_length(rings, a, |e| may_join(rings, e, Run { first: b, more: 0 }))
+}
+
+/// Whether regions from `a` and `b` can both be at least `floor` wide: a region that wide
+/// covers the shortest prefix of edges from its first edge whose total length reaches `floor`,
+/// so every edge of one such prefix must pass Criterion 1 with every edge of the other (and
+/// they must be distinct and have friction).
+fn prefixes_join(rings: &Rings, [a, b]: [usize; 2], floor: f64) -> bool {
+    if floor <= 0.0 || !floor.is_finite() {
+        return true;
+    }
+    let prefix = |x: usize| {
+        let mut sum = 0.0;
+        let mut out = Vec::new();
+        for k in 0..rings.ring[x].len() {
+            let e = rings.step(x, k);
+            out.push(e);
+            sum += rings.edges[e].length;
+            if sum >= floor {
+                return Some(out);
+            }
+        }
+        None
+    };
+    let (Some(pa), Some(pb)) = (prefix(a), prefix(b)) else {
+        return false;
+    };
+    // The far ends first: they fail most often.
+    pa.iter().rev().all(|&e| {
+        pb.iter().rev().all(|&f| {
+            may_join(rings, e, Run { first: f, more: 0 }) && rings.edges[f].friction > 0.0
+        })
+    })
+}
+
+/// Upper bound on the width of any region starting on edge `a`, whatever the partner: with ψ
+/// the direction angle of an edge and φ = atan μ, Criterion 1 of `e` and of `a` with the
+/// partner's first edge `b` puts ψₑ and ψₐ within φₑ + φ_b and φₐ + φ_b of ψ_b + π, so
+/// |ψₑ − ψₐ| < φₑ + φₐ + 2φ_max for every edge e of the region (angles on the circle), and the
+/// region lies in the longest prefix from `a` of such edges. It bounds [`pair_bound`] from
+/// above.
+fn edge_bound(rings: &Rings, phi_max: f64, a: usize) -> f64 {
+    if rings.edges[a].friction == 0.0 {
+        return 0.0;
+    }
+    let phi = &rings.phi;
+    prefix_length(rings, a, |e| {
+        let d = circle_distance(rings.angle[e], rings.angle[a]);
+        rings.edges[e].friction > 0.0 && d <= phi[e] + phi[a] + 2.0 * phi_max + WINDOW_SLACK
+    })
+}
+
+/// Whether edge `a` can start a region at least `floor` wide (with any partner): such a region
+/// covers the shortest prefix P of edges from `a` reaching `floor`, and the partner's first edge
+/// f passes Criterion 1 with each e ∈ P, so ψ_f lies within φₑ + φ_max of ψₑ + π for every e:
+/// the intersection of these arcs must not be empty. The arcs are intersected as intervals of
+/// angles relative to ψₐ + π, which is exact when 4φ_max < π (two arcs that meet are then within
+/// π of each other and no wrap-around copy meets them); otherwise nothing is pruned.
+fn can_start(rings: &Rings, a: usize, floor: f64, phi_max: f64) -> bool {
+    if floor <= 0.0 || !floor.is_finite() || 4.0 * phi_max + WINDOW_SLACK >= std::f64::consts::PI {
+        return true;
+    }
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    let mut sum = 0.0;
+    for k in 0..rings.ring[a].len() {
+        let e = rings.step(a, k);
+        if rings.edges[e].friction == 0.0 {
+            return false;
+        }
+        let d = (rings.angle[e] - rings.angle[a] + std::f64::consts::PI)
+            .rem_euclid(std::f64::consts::TAU)
+            - std::f64::consts::PI;
+        let h = rings.phi[e] + phi_max + WINDOW_SLACK;
+        lo = lo.max(d - h);
+        hi = hi.min(d + h);
+        if lo > hi {
+            return false;
+        }
+        sum += rings.edges[e].length;
+        if sum >= floor {
+            return true;
+        }
+    }
+    false
+}
+
+/// The distance of two angles on the circle, in [0, π].
+fn circle_distance(x: f64, y: f64) -> f64 {
+    let d = (x - y).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// The search's shared state.
+struct SpanSearch<'a> {
+    rings: Rings<'a>,
+    kinds: Vec<GraspKind>,
+    scale: f64,
+    min_width: f64,
+}
+
+/// One worker's results: the top K and the LPs and pairs counted.
+type Found = (TopK<SpanGrasp>, u64, u64);
+
+impl SpanSearch<'_> {
+    /// The pair of first edges {x, y} as (bound on the smaller width, a, b) with a < b, or
+    /// `None` when it cannot start regions or its bound ([`pair_bound`] on both sides) misses
+    /// `floor` or the minimum width.
+    fn bounded_pair(&self, x: usize, y: usize, floor: f64) -> Option<(f64, usize, usize)> {
+        let (a, b) = (x.min(y), x.max(y));
+        if !may_start(&self.rings, a, b) {
+            return None;
+        }
+        let slack = BOUND_SLACK * self.scale;
+        let bound = pair_bound(&self.rings, a, b).min(pair_bound(&self.rings, b, a)) + slack;
+        let wide = bound >= floor && bound > self.min_width;
+        (wide && prefixes_join(&self.rings, [a, b], floor.max(self.min_width) - slack))
+            .then_some((bound, a, b))
+    }
+
+    /// Solves regions from first edges a < b into `found`: every kind, by the exhaustive
+    /// staircase when `floor` is `None`.
+    fn solve_pair(&self, [a, b]: [usize; 2], floor: Option<f64>, found: &mut Found) {
+        found.2 += 1;
+        for &kind in &self.kinds {
+            let g = match floor {
+                None => best_from(&self.rings, kind, [a, b], self.scale, &mut found.1),
+                Some(floor) => {
+                    best_from_pruned(&self.rings, kind, [a, b], (self.scale, floor), &mut found.1)
+                }
+            };
+            if let Some(g) = g {
+                if g.min_width() > self.min_width && found.0.accepts(&g) {
+                    found.0.push(g);
+                }
+            }
+        }
+    }
+
+    /// Every pair of first edges that passes Criterion 1.
+    fn exhaustive(&self, k: usize) -> Found {
+        let n = self.rings.edges.len();
+        (0..n)
+            .into_par_iter()
+            .fold(
+                || (TopK::new(k), 0u64, 0u64),
+                |mut found, a| {
+                    for b in a + 1..n {
+                        if may_start(&self.rings, a, b) {
+                            self.solve_pair([a, b], None, &mut found);
+                        }
+                    }
+                    found
+                },
+            )
+            .reduce(|| (TopK::new(k), 0, 0), merge_found)
+    }
+
+    /// Branch and bound: edges visited by [`edge_bound`] from the largest (ties by index), each
+    /// paired with the visited edges in its Criterion 1 window (the partner's bound is at least
+    /// its own, so the pair's bound is the visited edge's); the search stops once the next
+    /// edge's bound is below the K-th best smaller width less twice the tie of [`better_run`].
+    /// Blocks of edges run in parallel against the threshold held when the block started.
+    fn pruned(&self, k: usize) -> Found {
+        let edges = self.rings.edges;
+        let n = edges.len();
+        let angle = &self.rings.angle;
+        let phi_max = edges.iter().map(|e| e.friction).fold(0.0, f64::max).atan();
+        let bound: Vec<f64> = (0..n)
+            .into_par_iter()
+            .map(|a| edge_bound(&self.rings, phi_max, a))
+            .collect();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&x, &y| bound[y].total_cmp(&bound[x]).then(x.cmp(&y)));
+        let tie = MIN_WIDTH_REL * self.scale;
+        let slack = BOUND_SLACK * self.scale;
+        let mut index = AngleIndex::new(n);
+        let mut found: Found = (TopK::new(k), 0, 0);
+        let mut next = 0;
+        let mut block_size = FIRST_BLOCK;
+        while next < n && k > 0 {
+            let floor = found.0.threshold() - 2.0 * tie;
+            let mut block = Vec::with_capacity(block_size);
+            while next < n && block.len() < block_size {
+                let x = order[next];
+                let b = bound[x] + slack;
+                if b < floor || b <= self.min_width {
+                    break;
+                }
+                next += 1;
+                // An edge that cannot start a region this wide never can (the floor only rises).
+                if can_start(&self.rings, x, floor.max(self.min_width) - slack, phi_max) {
+                    block.push(x);
+                }
+            }
+            if block.is_empty() {
+                if next < n && bound[order[next]] + slack >= floor.max(self.min_width) {
+                    continue;
+                }
+                break;
+            }
+            let block = &block[..];
+            // The block's pairs by bound, best first; solved in chunks of a fixed size, each
+            // against the threshold held when it started.
+            let mut pairs: Vec<(f64, usize, usize)> = block
+                .par_iter()
+                .enumerate()
+                .flat_map_iter(|(pos, &x)| {
+                    let mut out = Vec::new();
+                    let centre = angle[x] + std::f64::consts::PI;
+                    let half = self.rings.phi[x] + phi_max + WINDOW_SLACK;
+                    index.for_each_in_window(centre, half, |y| {
+                        out.extend(self.bounded_pair(x, y, floor));
+                        true
+                    });
+                    out.extend(
+                        block[..pos]
+                            .iter()
+                            .filter_map(|&y| self.bounded_pair(x, y, floor)),
+                    );
+                    out
+                })
+                .collect();
+            pairs.sort_by(|p, q| q.0.total_cmp(&p.0).then((p.1, p.2).cmp(&(q.1, q.2))));
+            for chunk in pairs.chunks(PAIR_CHUNK) {
+                let floor = found.0.threshold() - 2.0 * tie;
+                if chunk[0].0 < floor {
+                    break;
+                }
+                let result = chunk
+                    .par_iter()
+                    .filter(|p| p.0 >= floor)
+                    .map(|&(_, a, b)| {
+                        let mut local: Found = (TopK::new(k), 0, 0);
+                        self.solve_pair([a, b], Some(floor), &mut local);
+                        local
+                    })
+                    .reduce(|| (TopK::new(k), 0, 0), merge_found);
+                found = merge_found(found, result);
+            }
+            for &x in block {
+                index.insert(angle[x], x);
+            }
+            block_size = (block_size * 2).min(MAX_BLOCK);
+        }
+        found
+    }
+}
+
+fn merge_found(a: Found, b: Found) -> Found {
+    (a.0.merge(b.0), a.1 + b.1, a.2 + b.2)
+}
+
+/// The best grasps on spanning regions, ranked by (smaller, larger) perimeter length, one per
+/// region pair (the best over the run pairs from each pair of first edges; a region pair found
+/// from different first edges is reported once). [`SearchMethod::Pruned`] is the branch and
+/// bound of `SpanSearch::pruned`, [`SearchMethod::Exhaustive`] walks the staircase of every
+/// pair of first edges that passes Criterion 1; both return the same grasps. Every grasp is
+/// re-checked by [`verify_spans`]. Uses `top_k`, `kinds`, `method`, `min_width` and `threads`
+/// of `options`.
 pub fn plan_spans(polygon: &Polygon, options: &PlanOptions) -> SpanPlan {
     options.install(|| {
         let start = Instant::now();
-        let rings = Rings::new(polygon);
-        let edges = polygon.edges();
-        let n = edges.len();
+        let n = polygon.edges().len();
         let scale = polygon.scale();
-        let min_width = resolve_min_width(options.min_width, scale);
-        let kinds: Vec<GraspKind> = [GraspKind::Squeeze, GraspKind::Expand]
-            .into_iter()
-            .filter(|&k| options.kinds.admits(k))
-            .collect();
-        let k = options.top_k;
-        let (top, count) = (0..n)
-            .into_par_iter()
-            .fold(
-                || (TopK::new(k), 0u64),
-                |(mut top, mut count), a| {
-                    for b in a + 1..n {
-                        if edges[a].friction == 0.0
-                            || edges[b].friction == 0.0
-                            || !criterion_1(&edges[a], &edges[b])
-                        {
-                            continue;
-                        }
-                        for &kind in &kinds {
-                            if let Some(g) = best_from(&rings, kind, a, b, scale, &mut count) {
-                                if g.min_width() > min_width && top.accepts(&g) {
-                                    top.push(g);
-                                }
-                            }
-                        }
-                    }
-                    (top, count)
-                },
-            )
-            .reduce(|| (TopK::new(k), 0), |(a, x), (b, y)| (a.merge(b), x + y));
+        let search = SpanSearch {
+            rings: Rings::new(polygon),
+            kinds: [GraspKind::Squeeze, GraspKind::Expand]
+                .into_iter()
+                .filter(|&k| options.kinds.admits(k))
+                .collect(),
+            scale,
+            min_width: resolve_min_width(options.min_width, scale),
+        };
+        let (top, lps, pairs) = match options.method {
+            SearchMethod::Pruned => search.pruned(options.top_k),
+            SearchMethod::Exhaustive => search.exhaustive(options.top_k),
+        };
         let all: Vec<SpanGrasp> = top.into_sorted();
         let total = all.len();
         let grasps: Vec<SpanGrasp> = all
@@ -403,7 +850,8 @@ pub fn plan_spans(polygon: &Polygon, options: &PlanOptions) -> SpanPlan {
         SpanPlan {
             stats: SpanStats {
                 edges: n,
-                runs_evaluated: count,
+                runs_evaluated: lps,
+                pairs_evaluated: pairs,
                 rejected_by_verification: total - grasps.len(),
                 elapsed: start.elapsed(),
             },
