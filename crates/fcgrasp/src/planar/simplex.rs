@@ -130,8 +130,17 @@ pub(crate) fn maximize(c: &[f64], rows: &[(Vec<f64>, f64)]) -> Option<Vec<f64>> 
             x[b] = t.rows[r][width - 1];
         }
     }
-    Some(x)
+    // Rounding in a long pivot sequence can leave a basis that violates a row: such a result
+    // is a numerical failure, reported as `None`, never returned.
+    let holds = rows.iter().all(|(a, b)| {
+        let lhs: f64 = a.iter().zip(&x).map(|(a, x)| a * x).sum();
+        lhs <= b + CHECK_TOL * (1.0 + b.abs())
+    });
+    (holds && x.iter().all(|&v| v >= -CHECK_TOL)).then_some(x)
 }
+
+/// Tolerance of the final check of a solution against its rows.
+const CHECK_TOL: f64 = 1e-9;
 
 #[cfg(test)]
 mod tests {
