@@ -311,3 +311,29 @@ fn glyph_grasps_are_expand_inside_holes_and_squeeze_outside() {
         }
     }
 }
+
+/// Spanning regions on curved glyphs (issue 11): the branch and bound equals the exhaustive
+/// staircase, every grasp certified and re-checked by the dense sampler
+/// (`support::span_plans`); the best spanning grasp is at least the per-edge optimum (a region
+/// on one edge is a spanning region) and, on these curved outlines, at least 4× wider (6.8–10.6×
+/// at μ = 0.5 when written).
+#[test]
+fn curved_glyphs_have_spanning_regions_wider_than_per_edge() {
+    use support::span_plans::pruned_matches_exhaustive;
+    let data = font_data();
+    let face = Face::parse(&data, 0).expect("DejaVu Sans parses");
+    for ch in ['O', 'e', 'S', '8'] {
+        for (outer, holes) in glyph_polygons(&face, ch) {
+            let polygon = Polygon::try_new(outer, holes, Friction::Uniform(0.5)).unwrap();
+            let spans = pruned_matches_exhaustive(&polygon, 4).unwrap();
+            let edge = plan(&polygon, &PlanOptions::default()).grasps[0].min_width();
+            let best = spans[0].min_width();
+            eprintln!("{ch:?}: spanning {best}, per-edge {edge}");
+            assert!(
+                best >= 4.0 * edge,
+                "glyph {ch:?}: {best} vs per-edge {edge}"
+            );
+            assert!(spans[0].spans.iter().any(|s| s.first != s.last), "{ch:?}");
+        }
+    }
+}

@@ -16,6 +16,7 @@ use support::rng::Rng;
 use support::shapes::polygon_spec;
 use support::span::{dense_check, ring_of, Arc};
 use support::span_lp::{candidate_run_pairs, reference_runs};
+use support::span_plans::{pruned_matches_exhaustive, sampled};
 
 /// A proptest runner of `cases` cases that stores no failures.
 fn runner(cases: u32) -> proptest::test_runner::TestRunner {
@@ -328,32 +329,13 @@ fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, Str
             ));
         }
         // Every reported pair re-checked by the dense sampler.
-        let arcs = g.spans.map(|s| to_arc(polygon, &s));
-        dense_check(
-            polygon,
-            g.kind,
-            [&arcs[0], &arcs[1]],
-            9,
-            2e-9,
-            1e-12 * polygon.scale(),
-        )?;
+        sampled(polygon, g)?;
     }
     Ok(result
         .grasps
         .iter()
         .filter(|g| g.spans.iter().any(|s| s.first != s.last))
         .count())
-}
-
-fn to_arc(polygon: &Polygon, s: &Span) -> Arc {
-    let (ring, pos) = ring_of(polygon, s.first);
-    let last = ring.iter().position(|e| e.index == s.last).unwrap();
-    Arc {
-        first: s.first,
-        start: s.start,
-        more: (last + ring.len() - pos) % ring.len(),
-        end: s.end,
-    }
 }
 
 #[test]
@@ -401,47 +383,15 @@ fn regular_polygons_approach_the_circle() {
     }
 }
 
-/// The branch and bound against the exhaustive staircase over every pair of first edges: the
-/// same number of grasps, and at every rank the same smaller and larger widths to 10⁻⁹ of the
-/// scale (ties within the staircase's 10⁻¹⁰ tie may pick other, equally wide regions).
-fn pruned_matches_exhaustive(polygon: &Polygon, top_k: usize) -> Result<usize, String> {
-    let run = |method| {
-        let options = PlanOptions {
-            top_k,
-            method,
-            ..PlanOptions::default()
-        };
-        plan_spans(polygon, &options)
-    };
-    let pruned = run(fcgrasp::SearchMethod::Pruned);
-    let exhaustive = run(fcgrasp::SearchMethod::Exhaustive);
-    let tol = 1e-9 * polygon.scale();
-    if pruned.grasps.len() != exhaustive.grasps.len() {
-        return Err(format!(
-            "{} pruned vs {} exhaustive grasps",
-            pruned.grasps.len(),
-            exhaustive.grasps.len()
-        ));
-    }
-    for (k, (p, e)) in pruned.grasps.iter().zip(&exhaustive.grasps).enumerate() {
-        if (p.min_width() - e.min_width()).abs() > tol
-            || (p.max_width() - e.max_width()).abs() > tol
-        {
-            return Err(format!("rank {k}: {p:?} vs {e:?}"));
-        }
-        verify_spans(polygon, p.kind, [&p.spans[0], &p.spans[1]])
-            .map_err(|f| format!("rank {k} not certified: {f:?}"))?;
-    }
-    Ok(pruned.grasps.len())
-}
-
 #[test]
 fn pruned_search_equals_the_exhaustive_staircase_on_random_polygons() {
     let found = std::cell::Cell::new(0usize);
     let mut runner = runner(64);
     runner
         .run(&(polygon_spec(12), 1usize..8), |(spec, k)| {
-            let n = pruned_matches_exhaustive(&spec.polygon(), k).map_err(TestCaseError::fail)?;
+            let n = pruned_matches_exhaustive(&spec.polygon(), k)
+                .map_err(TestCaseError::fail)?
+                .len();
             found.set(found.get() + n);
             Ok(())
         })
@@ -454,15 +404,13 @@ fn pruned_search_equals_the_exhaustive_staircase_on_curves() {
     use fcgrasp::planar::shapes::{regular_polygon, NoisyBlob};
     for seed in 0..6u64 {
         let polygon = noisy_circle(40 + 16 * seed as usize, 0.01 * seed as f64, seed + 3);
-        assert!(
-            pruned_matches_exhaustive(&polygon, 5).unwrap() == 5,
-            "seed {seed}"
-        );
+        let found = pruned_matches_exhaustive(&polygon, 5).unwrap();
+        assert_eq!(found.len(), 5, "seed {seed}");
     }
     for n in [16, 48, 96] {
         let polygon = regular_polygon(n, 1.0).unwrap().to_polygon(0.5).unwrap();
         assert_eq!(
-            pruned_matches_exhaustive(&polygon, 4).unwrap(),
+            pruned_matches_exhaustive(&polygon, 4).unwrap().len(),
             4,
             "{n}-gon"
         );
@@ -474,6 +422,92 @@ fn pruned_search_equals_the_exhaustive_staircase_on_curves() {
             .unwrap()
             .to_polygon(0.6)
             .unwrap();
-        assert_eq!(pruned_matches_exhaustive(&polygon, 10).unwrap(), 10);
+        assert_eq!(pruned_matches_exhaustive(&polygon, 10).unwrap().len(), 10);
     }
+}
+
+/// A rectangle 2 × 1 with corners rounded to radius `r` (`per_quarter` segments per corner), or
+/// sharp when r = 0.
+fn rounded_rectangle(r: f64, per_quarter: usize, mu: f64) -> Polygon {
+    let centres = [
+        DVec2::new(2.0 - r, r),
+        DVec2::new(2.0 - r, 1.0 - r),
+        DVec2::new(r, 1.0 - r),
+        DVec2::new(r, r),
+    ];
+    let mut outer = Vec::new();
+    for (c, centre) in centres.iter().enumerate() {
+        let from = -std::f64::consts::FRAC_PI_2 + c as f64 * std::f64::consts::FRAC_PI_2;
+        let steps = if r > 0.0 { per_quarter } else { 0 };
+        for k in 0..=steps {
+            let t = from + std::f64::consts::FRAC_PI_2 * k as f64 / per_quarter.max(1) as f64;
+            outer.push(*centre + r * DVec2::from_angle(t));
+        }
+    }
+    outer.dedup_by(|a, b| a.distance(*b) < 1e-12);
+    Polygon::try_new(outer, Vec::new(), Friction::Uniform(mu)).unwrap()
+}
+
+/// Rounding the corners must not lower the flat sides' answer where the cones limit it. On the
+/// sharp 2 × 1 rectangle with μ = 0.3, parallel sides at distance d hold regions of equal width w
+/// centred opposite iff w < μ·d (the largest offset of two contacts is w): 0.6 across the short
+/// sides (length 1 ≥ 0.6), 0.3 across the long ones, so the per-edge optimum is 0.6. Rounding the
+/// corners to r ≤ 0.2 leaves flat short sides of 1 − 2r ≥ 0.6, so the spanning optimum must
+/// stay ≥ 0.6. (Where the side length limits it instead, as at μ = 0.5 — whole short sides,
+/// width 1 — rounding does lower it: the flat part shrinks by 2r and a region can only continue
+/// into an arc while its normal turns by less than about φ.)
+#[test]
+fn rounded_rectangles_keep_the_flat_side_answer() {
+    use fcgrasp::planar::plan;
+    let mu = 0.3;
+    let flat = (mu * 2.0f64).min(1.0);
+    let sharp = rounded_rectangle(0.0, 0, mu);
+    let edge = plan(&sharp, &PlanOptions::default()).grasps[0].min_width();
+    assert!((edge - flat).abs() < 1e-12, "{edge}");
+    for (r, per_quarter) in [(0.0, 0), (0.05, 4), (0.1, 6), (0.2, 8)] {
+        let polygon = rounded_rectangle(r, per_quarter, mu);
+        let best = pruned_matches_exhaustive(&polygon, 3).unwrap()[0];
+        eprintln!(
+            "r = {r}: spanning {} / {}",
+            best.min_width(),
+            best.max_width()
+        );
+        assert!(
+            best.min_width() >= flat - 1e-9 * polygon.scale(),
+            "r = {r}: {best:?}"
+        );
+    }
+}
+
+/// Ellipses with semi-axes 2 and 1: the spanning optimum exceeds the per-edge one, changes by
+/// little under refinement, and stays below the circle bound 2·atan μ·R of the larger
+/// curvature radius R = a²/b = 4 at the flat ends (a region turns by less than 2·atan μ).
+#[test]
+fn ellipses_beat_per_edge_regions_and_converge() {
+    use fcgrasp::planar::plan;
+    let mu = 0.5;
+    let mut widths = Vec::new();
+    for n in [48, 96, 192] {
+        let outer: Vec<DVec2> = (0..n)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / n as f64;
+                DVec2::new(2.0 * t.cos(), t.sin())
+            })
+            .collect();
+        let polygon = Polygon::try_new(outer, Vec::new(), Friction::Uniform(mu)).unwrap();
+        let best = pruned_matches_exhaustive(&polygon, 2).unwrap()[0];
+        let edge = plan(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        assert!(best.min_width() > 2.0 * edge, "{n}: {best:?} vs {edge}");
+        assert!(
+            best.spans.iter().all(|s| s.first != s.last),
+            "{n}: {best:?}"
+        );
+        assert!(best.min_width() < 2.0 * mu.atan() * 4.0, "{n}: {best:?}");
+        widths.push(best.min_width());
+    }
+    eprintln!("ellipse widths {widths:?}");
+    assert!(
+        (widths[2] - widths[1]).abs() < 0.05 * widths[2],
+        "{widths:?}"
+    );
 }

@@ -11,3 +11,4 @@ pub mod rng;
 pub mod shapes;
 pub mod span;
 pub mod span_lp;
+pub mod span_plans;
