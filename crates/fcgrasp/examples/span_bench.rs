@@ -1,4 +1,5 @@
-//! Spanning regions against per-edge regions on one shape: best widths and times.
+//! Spanning regions against per-edge regions on one shape, in the same run: best widths, times
+//! and their ratio (top 10, default options).
 //!
 //! `cargo run --release -p fcgrasp --example span_bench -- regular 256 0.5`
 //! `cargo run --release -p fcgrasp --example span_bench -- blob 10000 0.5`
@@ -43,5 +44,9 @@ fn main() {
         span.stats.runs_evaluated,
         span.stats.pairs_evaluated,
         span.stats.rejected_by_verification
+    );
+    println!(
+        "ratio:    {:.0}× the per-edge time",
+        span_time.as_secs_f64() / edge_time.as_secs_f64().max(1e-9)
     );
 }

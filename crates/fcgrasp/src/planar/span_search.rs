@@ -420,14 +420,16 @@ fn best_from(
 ///
 /// Feasibility is monotone: a valid region on a longer run, cut at the old last vertex, is
 /// valid on the shorter one, so the feasible (run A, run B) lengths form a staircase whose
-/// corner `c(ma)` (the longest feasible run B for run A) does not grow with run A. Each row
-/// (run A) finds its corner by bisection below the previous corner and the Criterion 1 cap (an
-/// edge pair failing Criterion 1 is infeasible in every longer run too), then walks down from
-/// it. Along a row the bound min(Σ run A, Σ run B) on the smaller width only decreases, so the
-/// row stops, or is skipped, once the bound is below `floor` or below the best's smaller width
-/// less the tie of [`better_run`] (such a pair never beats the best). The walk ends when
-/// (ma, 0) is infeasible. The feasible pairs skipped are each unable to change the result by
-/// more than the tie.
+/// corner c(ma) (the longest feasible run B for run A) does not grow with run A, and run A is
+/// feasible at all iff (ma, 0) is. An edge pair failing Criterion 1 is infeasible in every
+/// longer run too, which caps run B for each run A (`caps`). The walk finds the longest
+/// feasible run A by bisection on (ma, 0), then takes the rows from the longest run A down:
+/// each row's corner by bisection between the corner of the row above (feasible here too) and
+/// the cap, then the row from its corner down. The bound min(Σ run A, Σ run B) on the smaller
+/// width only decreases along a row and with run A, so a row stops, and the walk ends, once it
+/// is below `floor` or below the best's smaller width less the tie of [`better_run`] (such a
+/// pair never beats the best). The feasible pairs skipped are each unable to change the result
+/// by more than the tie.
 fn best_from_pruned(
     rings: &Rings,
     kind: GraspKind,
@@ -437,11 +439,10 @@ fn best_from_pruned(
 ) -> Option<SpanGrasp> {
     let tie = MIN_WIDTH_REL * scale;
     let slack = BOUND_SLACK * scale;
-    let mut best: Option<SpanGrasp> = None;
-    // Largest B run whose edges all pass Criterion 1 with every A edge so far.
+    // caps[ma]: the largest run B whose edges all pass Criterion 1 with every edge of run A.
+    let mut caps: Vec<usize> = Vec::new();
     let mut cap = rings.ring[b].len() - 1;
     for ma in 0..rings.ring[a].len() {
-        let run_a = Run { first: a, more: ma };
         let new_a = rings.step(a, ma);
         let joins = (0..=cap)
             .take_while(|&mb| {
@@ -453,44 +454,58 @@ fn best_from_pruned(
             break;
         }
         cap = joins - 1;
-        let len_a = rings.run_length(run_a);
-        let bound = |mb: usize| len_a.min(rings.run_length(Run { first: b, more: mb })) + slack;
-        let loses = |bound: f64, best: &Option<SpanGrasp>| {
-            bound < floor || best.is_some_and(|x| bound < x.min_width() - tie)
-        };
-        if loses(bound(cap), &best) {
-            continue;
-        }
-        let mut solve = |mb: usize, best: &mut Option<SpanGrasp>| {
-            *count += 1;
-            let g = solve_runs(rings, kind, [run_a, Run { first: b, more: mb }], scale);
-            if let Some(g) = g {
-                if best.is_none_or(|x| better_run(&g, &x, scale)) {
-                    *best = Some(g);
-                }
+        caps.push(cap);
+    }
+    let mut best: Option<SpanGrasp> = None;
+    let loses = |bound: f64, best: &Option<SpanGrasp>| {
+        bound < floor || best.is_some_and(|x| bound < x.min_width() - tie)
+    };
+    let mut solve = |ma: usize, mb: usize, best: &mut Option<SpanGrasp>| {
+        *count += 1;
+        let runs = [Run { first: a, more: ma }, Run { first: b, more: mb }];
+        let g = solve_runs(rings, kind, runs, scale);
+        if let Some(g) = g {
+            if best.is_none_or(|x| better_run(&g, &x, scale)) {
+                *best = Some(g);
             }
-            g.is_some()
-        };
-        // The row's corner by bisection: `feasible` is known feasible (or −1), `infeasible`
-        // known infeasible (or cap + 1).
-        let (mut feasible, mut infeasible) = (-1isize, cap as isize + 1);
-        while infeasible - feasible > 1 {
-            let mid = feasible + (infeasible - feasible) / 2;
-            if solve(mid as usize, &mut best) {
-                feasible = mid;
+        }
+        g.is_some()
+    };
+    // Bisection for the last feasible index in (known, unknown): `known` feasible (or −1),
+    // `unknown` infeasible (or one past the range).
+    let bisect = |mut known: isize, mut unknown: isize, probe: &mut dyn FnMut(usize) -> bool| {
+        while unknown - known > 1 {
+            let mid = known + (unknown - known) / 2;
+            if probe(mid as usize) {
+                known = mid;
             } else {
-                infeasible = mid;
+                unknown = mid;
             }
         }
-        if feasible < 0 {
+        known
+    };
+    let top = bisect(-1, caps.len() as isize, &mut |ma| solve(ma, 0, &mut best));
+    if top < 0 {
+        return None;
+    }
+    let mut corner = 0usize;
+    for ma in (0..=top as usize).rev() {
+        let len_a = rings.run_length(Run { first: a, more: ma });
+        if loses(len_a + slack, &best) {
             break;
         }
-        cap = feasible as usize;
-        for mb in (0..cap).rev() {
+        let bound = |mb: usize| len_a.min(rings.run_length(Run { first: b, more: mb })) + slack;
+        if loses(bound(caps[ma]), &best) {
+            continue;
+        }
+        corner = bisect(corner as isize, caps[ma] as isize + 1, &mut |mb| {
+            solve(ma, mb, &mut best)
+        }) as usize;
+        for mb in (0..=corner).rev() {
             if loses(bound(mb), &best) {
                 break;
             }
-            solve(mb, &mut best);
+            solve(ma, mb, &mut best);
         }
     }
     best.map(|g| canonical(rings, g))
