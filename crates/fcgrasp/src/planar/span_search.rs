@@ -562,7 +562,7 @@ fn may_start(rings: &Rings, a: usize, b: usize) -> bool {
 
 /// The longest prefix of edges from `a` along its ring (as a total length) whose edges all pass
 /// `admits`, at most the whole ring.
-fn prefix_length(rings: &Rings, a: usize, admits: impl Fn(usize) -> bool) -> f64 {
+fn prefix_length(rings: &Rings, a: usize, mut admits: impl FnMut(usize) -> bool) -> f64 {
     let mut sum = 0.0;
     for k in 0..rings.ring[a].len() {
         let e = rings.step(a, k);
@@ -631,38 +631,74 @@ fn edge_bound(rings: &Rings, phi_max: f64, a: usize) -> f64 {
     })
 }
 
-/// Whether edge `a` can start a region at least `floor` wide (with any partner): such a region
-/// covers the shortest prefix P of edges from `a` reaching `floor`, and the partner's first edge
-/// f passes Criterion 1 with each e ∈ P, so ψ_f lies within φₑ + φ_max of ψₑ + π for every e:
-/// the intersection of these arcs must not be empty. The arcs are intersected as intervals of
-/// angles relative to ψₐ + π, which is exact when 4φ_max < π (two arcs that meet are then within
-/// π of each other and no wrap-around copy meets them); otherwise nothing is pruned.
-fn can_start(rings: &Rings, a: usize, floor: f64, phi_max: f64) -> bool {
-    if floor <= 0.0 || !floor.is_finite() || 4.0 * phi_max + WINDOW_SLACK >= std::f64::consts::PI {
-        return true;
-    }
-    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-    let mut sum = 0.0;
-    for k in 0..rings.ring[a].len() {
-        let e = rings.step(a, k);
-        if rings.edges[e].friction == 0.0 {
-            return false;
+/// The intersection of the arcs ψₑ + π ± (φₑ + φ_max) of partner directions, as an interval of
+/// angles relative to ψₐ + π (see [`common_partner_bound`] for when that is exact).
+struct PartnerArcs {
+    lo: f64,
+    hi: f64,
+}
+
+impl PartnerArcs {
+    fn new() -> PartnerArcs {
+        PartnerArcs {
+            lo: f64::NEG_INFINITY,
+            hi: f64::INFINITY,
         }
+    }
+
+    /// Intersects with the arc of edge `e`; whether the intersection is still non-empty.
+    fn meet(&mut self, rings: &Rings, a: usize, e: usize, phi_max: f64) -> bool {
         let d = (rings.angle[e] - rings.angle[a] + std::f64::consts::PI)
             .rem_euclid(std::f64::consts::TAU)
             - std::f64::consts::PI;
         let h = rings.phi[e] + phi_max + WINDOW_SLACK;
-        lo = lo.max(d - h);
-        hi = hi.min(d + h);
-        if lo > hi {
-            return false;
+        self.lo = self.lo.max(d - h);
+        self.hi = self.hi.min(d + h);
+        self.lo <= self.hi
+    }
+}
+
+/// Upper bound on the width of a region starting on edge `a` (with any partner): a region at
+/// least τ wide covers the shortest prefix P of edges from `a` reaching τ, and the partner's
+/// first edge f passes Criterion 1 with each e ∈ P, so ψ_f lies within φₑ + φ_max of ψₑ + π for
+/// every e: the intersection of these arcs must not be empty. The bound is the length of the
+/// longest prefix whose arcs meet (the whole ring if they always do). The arcs are intersected
+/// as intervals of angles relative to ψₐ + π, which is exact when 4φ_max < π (two arcs that meet
+/// are then within π of each other and no wrap-around copy meets them); otherwise the bound is
+/// +∞.
+fn common_partner_bound(rings: &Rings, a: usize, phi_max: f64) -> f64 {
+    if 4.0 * phi_max + WINDOW_SLACK >= std::f64::consts::PI {
+        return f64::INFINITY;
+    }
+    let mut arcs = PartnerArcs::new();
+    prefix_length(rings, a, |e| {
+        rings.edges[e].friction > 0.0 && arcs.meet(rings, a, e, phi_max)
+    })
+}
+
+/// The directions ψ_f (as centre ± half width) where the first edge f of the partner of a
+/// region at least `tau` wide starting on `a` can lie: the arcs of [`common_partner_bound`] over
+/// the shortest prefix reaching `tau` (`None`: they do not meet, or the ring is too short).
+/// Without a finite positive `tau`, or when 4φ_max ≥ π, the Criterion 1 window of `a` alone.
+fn partner_window(rings: &Rings, a: usize, tau: f64, phi_max: f64) -> Option<(f64, f64)> {
+    let centre = rings.angle[a] + std::f64::consts::PI;
+    if tau <= 0.0 || !tau.is_finite() || 4.0 * phi_max + WINDOW_SLACK >= std::f64::consts::PI {
+        return Some((centre, rings.phi[a] + phi_max + WINDOW_SLACK));
+    }
+    let mut arcs = PartnerArcs::new();
+    let mut sum = 0.0;
+    for k in 0..rings.ring[a].len() {
+        let e = rings.step(a, k);
+        if rings.edges[e].friction == 0.0 || !arcs.meet(rings, a, e, phi_max) {
+            return None;
         }
         sum += rings.edges[e].length;
-        if sum >= floor {
-            return true;
+        if sum >= tau {
+            let (lo, hi) = (arcs.lo, arcs.hi);
+            return Some((centre + 0.5 * (lo + hi), 0.5 * (hi - lo) + WINDOW_SLACK));
         }
     }
-    false
+    None
 }
 
 /// The distance of two angles on the circle, in [0, π].
@@ -691,11 +727,13 @@ impl SpanSearch<'_> {
         if !may_start(&self.rings, a, b) {
             return None;
         }
+        // The required prefixes first: usually a few edges, and the most selective test.
         let slack = BOUND_SLACK * self.scale;
+        if !prefixes_join(&self.rings, [a, b], floor.max(self.min_width) - slack) {
+            return None;
+        }
         let bound = pair_bound(&self.rings, a, b).min(pair_bound(&self.rings, b, a)) + slack;
-        let wide = bound >= floor && bound > self.min_width;
-        (wide && prefixes_join(&self.rings, [a, b], floor.max(self.min_width) - slack))
-            .then_some((bound, a, b))
+        (bound >= floor && bound > self.min_width).then_some((bound, a, b))
     }
 
     /// Solves regions from first edges a < b into `found`: every kind, by the exhaustive
@@ -748,7 +786,13 @@ impl SpanSearch<'_> {
         let phi_max = edges.iter().map(|e| e.friction).fold(0.0, f64::max).atan();
         let bound: Vec<f64> = (0..n)
             .into_par_iter()
-            .map(|a| edge_bound(&self.rings, phi_max, a))
+            .map(|a| {
+                edge_bound(&self.rings, phi_max, a).min(common_partner_bound(
+                    &self.rings,
+                    a,
+                    phi_max,
+                ))
+            })
             .collect();
         let mut order: Vec<usize> = (0..n).collect();
         order.sort_by(|&x, &y| bound[y].total_cmp(&bound[x]).then(x.cmp(&y)));
@@ -768,15 +812,9 @@ impl SpanSearch<'_> {
                     break;
                 }
                 next += 1;
-                // An edge that cannot start a region this wide never can (the floor only rises).
-                if can_start(&self.rings, x, floor.max(self.min_width) - slack, phi_max) {
-                    block.push(x);
-                }
+                block.push(x);
             }
             if block.is_empty() {
-                if next < n && bound[order[next]] + slack >= floor.max(self.min_width) {
-                    continue;
-                }
                 break;
             }
             let block = &block[..];
@@ -787,8 +825,10 @@ impl SpanSearch<'_> {
                 .enumerate()
                 .flat_map_iter(|(pos, &x)| {
                     let mut out = Vec::new();
-                    let centre = angle[x] + std::f64::consts::PI;
-                    let half = self.rings.phi[x] + phi_max + WINDOW_SLACK;
+                    let tau = floor.max(self.min_width) - slack;
+                    let Some((centre, half)) = partner_window(&self.rings, x, tau, phi_max) else {
+                        return out;
+                    };
                     index.for_each_in_window(centre, half, |y| {
                         out.extend(self.bounded_pair(x, y, floor));
                         true
