@@ -16,6 +16,16 @@ use support::rng::Rng;
 use support::shapes::polygon_spec;
 use support::span::{dense_check, ring_of, Arc};
 use support::span_lp::{candidate_run_pairs, reference_runs};
+use support::span_plans::{pruned_matches_exhaustive, sampled};
+
+/// A proptest runner of `cases` cases that stores no failures.
+fn runner(cases: u32) -> proptest::test_runner::TestRunner {
+    proptest::test_runner::TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        ..Config::default()
+    })
+}
 
 fn to_span(polygon: &Polygon, a: &Arc) -> Span {
     let (ring, pos) = ring_of(polygon, a.first);
@@ -132,11 +142,7 @@ fn run_pairs(
 #[test]
 fn certificate_matches_the_dense_sampler_on_random_polygons() {
     let all = std::cell::RefCell::new(Tally::default());
-    let mut runner = proptest::test_runner::TestRunner::new(Config {
-        cases: 96,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner(96);
     runner
         .run(&(polygon_spec(12), any::<u64>()), |(spec, seed)| {
             let mut tally = all.borrow_mut();
@@ -214,7 +220,8 @@ fn reference_ranking(
     kinds: &[GraspKind],
 ) -> Vec<(f64, f64, usize, usize, GraspKind)> {
     use std::collections::BTreeMap;
-    let mut best: BTreeMap<(usize, usize, u8), (f64, f64)> = BTreeMap::new();
+    type Ends = [[DVec2; 2]; 2];
+    let mut best: BTreeMap<(usize, usize, u8), (f64, f64, Ends)> = BTreeMap::new();
     for runs in candidate_run_pairs(polygon, usize::MAX) {
         for &kind in kinds {
             let Some(opt) = reference_runs(polygon, kind, runs) else {
@@ -234,36 +241,50 @@ fn reference_ranking(
                 .unwrap_or_else(|e| panic!("reference regions fail: {e}"));
             }
             let key = (runs[0].first, runs[1].first, kind as u8);
-            let entry = best
-                .entry(key)
-                .or_insert((f64::NEG_INFINITY, f64::NEG_INFINITY));
+            let entry = best.entry(key).or_insert((
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+                [[DVec2::ZERO; 2]; 2],
+            ));
             // Smaller widths within 1e-10 of the scale tie (the library's rule); the larger decides.
             let tie = MIN_WIDTH_REL * polygon.scale();
             if opt.min_width > entry.0 + tie
                 || (opt.min_width >= entry.0 - tie && opt.max_width > entry.1)
             {
-                *entry = (opt.min_width, opt.max_width);
+                let ends = opt.arcs.map(|a| {
+                    let path = to_span(polygon, &a).path(polygon);
+                    [path[0], path[path.len() - 1]]
+                });
+                *entry = (opt.min_width, opt.max_width, ends);
             }
         }
     }
-    let mut out: Vec<_> = best
+    let mut all: Vec<_> = best
         .into_iter()
-        .map(|((a, b, k), (lo, hi))| {
-            (
-                lo,
-                hi,
-                a,
-                b,
-                if k == 0 {
-                    GraspKind::Squeeze
-                } else {
-                    GraspKind::Expand
-                },
-            )
-        })
-        .filter(|x| x.0 > MIN_WIDTH_REL * polygon.scale())
+        .filter(|x| x.1 .0 > MIN_WIDTH_REL * polygon.scale())
         .collect();
-    out.sort_by(|x, y| y.0.total_cmp(&x.0).then(y.1.total_cmp(&x.1)));
+    all.sort_by(|x, y| y.1 .0.total_cmp(&x.1 .0).then(y.1 .1.total_cmp(&x.1 .1)));
+    // One region pair found from different first edges (a region starting at the head of its
+    // first edge, or ending at the tail of its last) counts once: same kind, same end points.
+    let tol = 1e-9 * polygon.scale();
+    let near = |x: &Ends, y: &Ends| {
+        (0..2).all(|s| (0..2).all(|e| x[s][e].distance(y[s][e]) <= tol))
+            || (0..2).all(|s| (0..2).all(|e| x[s][e].distance(y[1 - s][e]) <= tol))
+    };
+    let mut out: Vec<(f64, f64, usize, usize, GraspKind)> = Vec::new();
+    let mut kept: Vec<(u8, Ends)> = Vec::new();
+    for ((a, b, k), (lo, hi, ends)) in all {
+        if kept.iter().any(|(kk, e)| *kk == k && near(e, &ends)) {
+            continue;
+        }
+        kept.push((k, ends));
+        let kind = if k == 0 {
+            GraspKind::Squeeze
+        } else {
+            GraspKind::Expand
+        };
+        out.push((lo, hi, a, b, kind));
+    }
     out
 }
 
@@ -291,14 +312,15 @@ fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, Str
         ));
     }
     for (k, (g, r)) in result.grasps.iter().zip(&reference).enumerate() {
-        // Rank k has the reference's k-th smaller width; its own first edges have the
-        // reference's widths (ties in the smaller width may order other pairs differently).
-        let same = reference
-            .iter()
-            .find(|x| (x.2, x.3, x.4) == (g.spans[0].first, g.spans[1].first, g.kind));
-        let ok = same.is_some_and(|x| {
-            (g.min_width() - x.0).abs() <= tol && (g.max_width() - x.1).abs() <= tol
+        // Rank k has the reference's k-th smaller width, and the reference has a grasp of its
+        // kind with its widths (ties in the smaller width may order other pairs differently;
+        // its first edges may be a neighbour's when a region starts at a vertex).
+        let same = reference.iter().find(|x| {
+            x.4 == g.kind
+                && (g.min_width() - x.0).abs() <= tol
+                && (g.max_width() - x.1).abs() <= tol
         });
+        let ok = same.is_some();
         if (g.min_width() - r.0).abs() > tol || !ok {
             return Err(format!(
                 "rank {k}: widths ({}, {}) vs the reference's {r:?} / {same:?}; {g:?}",
@@ -307,15 +329,7 @@ fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, Str
             ));
         }
         // Every reported pair re-checked by the dense sampler.
-        let arcs = g.spans.map(|s| to_arc(polygon, &s));
-        dense_check(
-            polygon,
-            g.kind,
-            [&arcs[0], &arcs[1]],
-            9,
-            2e-9,
-            1e-12 * polygon.scale(),
-        )?;
+        sampled(polygon, g)?;
     }
     Ok(result
         .grasps
@@ -324,25 +338,10 @@ fn check_against_reference(polygon: &Polygon, top_k: usize) -> Result<usize, Str
         .count())
 }
 
-fn to_arc(polygon: &Polygon, s: &Span) -> Arc {
-    let (ring, pos) = ring_of(polygon, s.first);
-    let last = ring.iter().position(|e| e.index == s.last).unwrap();
-    Arc {
-        first: s.first,
-        start: s.start,
-        more: (last + ring.len() - pos) % ring.len(),
-        end: s.end,
-    }
-}
-
 #[test]
 fn search_matches_the_lp_reference_on_random_polygons_with_holes() {
     let spanning = std::cell::Cell::new(0usize);
-    let mut runner = proptest::test_runner::TestRunner::new(Config {
-        cases: 48,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner(48);
     runner
         .run(&polygon_spec(9), |spec| {
             let polygon = spec.polygon();
@@ -382,4 +381,133 @@ fn regular_polygons_approach_the_circle() {
         );
         eprintln!("{n}-gon: span {span}, per-edge {edge}");
     }
+}
+
+#[test]
+fn pruned_search_equals_the_exhaustive_staircase_on_random_polygons() {
+    let found = std::cell::Cell::new(0usize);
+    let mut runner = runner(64);
+    runner
+        .run(&(polygon_spec(12), 1usize..8), |(spec, k)| {
+            let n = pruned_matches_exhaustive(&spec.polygon(), k)
+                .map_err(TestCaseError::fail)?
+                .len();
+            found.set(found.get() + n);
+            Ok(())
+        })
+        .unwrap();
+    assert!(found.get() > 64, "{}", found.get());
+}
+
+#[test]
+fn pruned_search_equals_the_exhaustive_staircase_on_curves() {
+    use fcgrasp::planar::shapes::{regular_polygon, NoisyBlob};
+    for seed in 0..6u64 {
+        let polygon = noisy_circle(40 + 16 * seed as usize, 0.01 * seed as f64, seed + 3);
+        let found = pruned_matches_exhaustive(&polygon, 5).unwrap();
+        assert_eq!(found.len(), 5, "seed {seed}");
+    }
+    for n in [16, 48, 96] {
+        let polygon = regular_polygon(n, 1.0).unwrap().to_polygon(0.5).unwrap();
+        assert_eq!(
+            pruned_matches_exhaustive(&polygon, 4).unwrap().len(),
+            4,
+            "{n}-gon"
+        );
+    }
+    for seed in [1, 2] {
+        let polygon = NoisyBlob::new(300, seed)
+            .with_holes(2, 24)
+            .generate()
+            .unwrap()
+            .to_polygon(0.6)
+            .unwrap();
+        assert_eq!(pruned_matches_exhaustive(&polygon, 10).unwrap().len(), 10);
+    }
+}
+
+/// A rectangle 2 × 1 with corners rounded to radius `r` (`per_quarter` segments per corner), or
+/// sharp when r = 0.
+fn rounded_rectangle(r: f64, per_quarter: usize, mu: f64) -> Polygon {
+    let centres = [
+        DVec2::new(2.0 - r, r),
+        DVec2::new(2.0 - r, 1.0 - r),
+        DVec2::new(r, 1.0 - r),
+        DVec2::new(r, r),
+    ];
+    let mut outer = Vec::new();
+    for (c, centre) in centres.iter().enumerate() {
+        let from = -std::f64::consts::FRAC_PI_2 + c as f64 * std::f64::consts::FRAC_PI_2;
+        let steps = if r > 0.0 { per_quarter } else { 0 };
+        for k in 0..=steps {
+            let t = from + std::f64::consts::FRAC_PI_2 * k as f64 / per_quarter.max(1) as f64;
+            outer.push(*centre + r * DVec2::from_angle(t));
+        }
+    }
+    outer.dedup_by(|a, b| a.distance(*b) < 1e-12);
+    Polygon::try_new(outer, Vec::new(), Friction::Uniform(mu)).unwrap()
+}
+
+/// Rounding the corners must not lower the flat sides' answer where the cones limit it. On the
+/// sharp 2 × 1 rectangle with μ = 0.3, parallel sides at distance d hold regions of equal width w
+/// centred opposite iff w < μ·d (the largest offset of two contacts is w): 0.6 across the short
+/// sides (length 1 ≥ 0.6), 0.3 across the long ones, so the per-edge optimum is 0.6. Rounding the
+/// corners to r ≤ 0.2 leaves flat short sides of 1 − 2r ≥ 0.6, so the spanning optimum must
+/// stay ≥ 0.6. (Where the side length limits it instead, as at μ = 0.5 — whole short sides,
+/// width 1 — rounding does lower it: the flat part shrinks by 2r and a region can only continue
+/// into an arc while its normal turns by less than about φ.)
+#[test]
+fn rounded_rectangles_keep_the_flat_side_answer() {
+    use fcgrasp::planar::plan;
+    let mu = 0.3;
+    let flat = (mu * 2.0f64).min(1.0);
+    let sharp = rounded_rectangle(0.0, 0, mu);
+    let edge = plan(&sharp, &PlanOptions::default()).grasps[0].min_width();
+    assert!((edge - flat).abs() < 1e-12, "{edge}");
+    for (r, per_quarter) in [(0.0, 0), (0.05, 4), (0.1, 6), (0.2, 8)] {
+        let polygon = rounded_rectangle(r, per_quarter, mu);
+        let best = pruned_matches_exhaustive(&polygon, 3).unwrap()[0];
+        eprintln!(
+            "r = {r}: spanning {} / {}",
+            best.min_width(),
+            best.max_width()
+        );
+        assert!(
+            best.min_width() >= flat - 1e-9 * polygon.scale(),
+            "r = {r}: {best:?}"
+        );
+    }
+}
+
+/// Ellipses with semi-axes 2 and 1: the spanning optimum exceeds the per-edge one, changes by
+/// little under refinement, and stays below the circle bound 2·atan μ·R of the larger
+/// curvature radius R = a²/b = 4 at the flat ends (a region turns by less than 2·atan μ).
+#[test]
+fn ellipses_beat_per_edge_regions_and_converge() {
+    use fcgrasp::planar::plan;
+    let mu = 0.5;
+    let mut widths = Vec::new();
+    for n in [48, 96, 192] {
+        let outer: Vec<DVec2> = (0..n)
+            .map(|k| {
+                let t = std::f64::consts::TAU * k as f64 / n as f64;
+                DVec2::new(2.0 * t.cos(), t.sin())
+            })
+            .collect();
+        let polygon = Polygon::try_new(outer, Vec::new(), Friction::Uniform(mu)).unwrap();
+        let best = pruned_matches_exhaustive(&polygon, 2).unwrap()[0];
+        let edge = plan(&polygon, &PlanOptions::default()).grasps[0].min_width();
+        assert!(best.min_width() > 2.0 * edge, "{n}: {best:?} vs {edge}");
+        assert!(
+            best.spans.iter().all(|s| s.first != s.last),
+            "{n}: {best:?}"
+        );
+        assert!(best.min_width() < 2.0 * mu.atan() * 4.0, "{n}: {best:?}");
+        widths.push(best.min_width());
+    }
+    eprintln!("ellipse widths {widths:?}");
+    assert!(
+        (widths[2] - widths[1]).abs() < 0.05 * widths[2],
+        "{widths:?}"
+    );
 }
