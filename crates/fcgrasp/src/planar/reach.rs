@@ -29,6 +29,7 @@ use crate::model::GraspKind;
 use crate::model::Gripper;
 use crate::planar::Grasp;
 use crate::planar::Polygon;
+use crate::spatial::Obstacles;
 
 /// What first blocks a finger's approach.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,8 +91,35 @@ pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<
 
 /// Checks every sweep of [`grasp_sweeps`] against every edge of the polygon, in one pass over
 /// the edges with bounding-box rejection. Reports the obstacle met first along the first blocked
-/// sweep (in the order of [`grasp_sweeps`]; ties by edge index).
+/// sweep (in the order of [`grasp_sweeps`]; ties by edge index). O(n) per call; a search that
+/// checks many candidates uses [`edge_index`] instead (the same verdict, O(log n + nearby
+/// edges)).
 pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach {
+    check_reach_indexed(polygon, None, gripper, grasp)
+}
+
+/// The polygon's edges as degenerate triangles (tail, head, head) at z = 0 in the spatial
+/// planner's bounding-volume hierarchy, for [`check_reach_indexed`]: built once in
+/// O(n log n), it finds the edges near a sweep without visiting the others.
+pub(crate) fn edge_index(polygon: &Polygon) -> Obstacles {
+    let flat = |p: DVec2| p.extend(0.0);
+    let triangles = polygon
+        .edges()
+        .iter()
+        .map(|e| [flat(e.tail), flat(e.head), flat(e.head)])
+        .collect();
+    Obstacles::new(triangles, polygon.scale())
+}
+
+/// [`check_reach`], with the edges near each sweep taken from `index` ([`edge_index`] of the
+/// same polygon) when given. The exact tests and the choice of the first obstacle (smallest
+/// parameter, then edge index) are the same, so is the verdict.
+pub(crate) fn check_reach_indexed(
+    polygon: &Polygon,
+    index: Option<&Obstacles>,
+    gripper: &Gripper,
+    grasp: &Grasp,
+) -> Reach {
     let r = gripper.finger_radius();
     let sweeps = grasp_sweeps(polygon, gripper, grasp);
     let boxes: Vec<(DVec2, DVec2)> = sweeps
@@ -103,31 +131,42 @@ pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach
             )
         })
         .collect();
-    let (lo, hi) = boxes.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), b| (lo.min(b.0), hi.max(b.1)),
-    );
     let overlaps = |(lo, hi): (DVec2, DVec2), elo: DVec2, ehi: DVec2| {
         !(ehi.x < lo.x || elo.x > hi.x || ehi.y < lo.y || elo.y > hi.y)
     };
-    // First hit per sweep: (parameter along the sweep, edge index, nearest point on the edge).
     let mut first: Vec<Option<(f64, usize, DVec2)>> = vec![None; sweeps.len()];
-    for edge in polygon.edges() {
+    let mut test = |k: usize, edge: &crate::planar::Edge| {
+        let sweep = &sweeps[k];
         let (elo, ehi) = (edge.tail.min(edge.head), edge.tail.max(edge.head));
-        if !overlaps((lo, hi), elo, ehi) {
-            continue;
+        if !overlaps(boxes[k], elo, ehi) {
+            return;
         }
-        for (k, sweep) in sweeps.iter().enumerate() {
-            if !overlaps(boxes[k], elo, ehi) {
-                continue;
+        let hit = segments_intersect(sweep.from, sweep.to, edge.tail, edge.head);
+        let (dist, t) = segment_closest(sweep.from, sweep.to, edge.tail, edge.head);
+        if hit || dist < r {
+            let x = sweep.from + t * (sweep.to - sweep.from);
+            let s = point_segment_param(x, edge.tail, edge.head);
+            if first[k].is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
+                first[k] = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
             }
-            let hit = segments_intersect(sweep.from, sweep.to, edge.tail, edge.head);
-            let (dist, t) = segment_closest(sweep.from, sweep.to, edge.tail, edge.head);
-            if hit || dist < r {
-                let x = sweep.from + t * (sweep.to - sweep.from);
-                let s = point_segment_param(x, edge.tail, edge.head);
-                if first[k].is_none_or(|(ft, fe, _)| (t, edge.index) < (ft, fe)) {
-                    first[k] = Some((t, edge.index, edge.tail + s * (edge.head - edge.tail)));
+        }
+    };
+    match index {
+        Some(index) => {
+            for (k, sweep) in sweeps.iter().enumerate() {
+                let (p, q) = (sweep.from.extend(0.0), sweep.to.extend(0.0));
+                index.for_each_near(p, q, r, |e| test(k, &polygon.edges()[e]));
+            }
+        }
+        None => {
+            let (lo, hi) = boxes.iter().fold(
+                (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+                |(lo, hi), b| (lo.min(b.0), hi.max(b.1)),
+            );
+            for edge in polygon.edges() {
+                let (elo, ehi) = (edge.tail.min(edge.head), edge.tail.max(edge.head));
+                if overlaps((lo, hi), elo, ehi) {
+                    (0..sweeps.len()).for_each(|k| test(k, edge));
                 }
             }
         }
@@ -152,6 +191,40 @@ mod tests {
     use super::*;
     use crate::planar::shapes::rectangle;
     use crate::planar::{plan, PlanOptions};
+
+    #[test]
+    fn the_edge_hierarchy_gives_the_same_verdicts_as_the_scan_of_every_edge() {
+        use crate::planar::shapes::NoisyBlob;
+        let mut blocked = 0;
+        for seed in 0..6 {
+            let shape = NoisyBlob::new(300, seed)
+                .with_holes(2, 24)
+                .generate()
+                .unwrap();
+            let polygon = shape.to_polygon(0.6).unwrap();
+            let index = edge_index(&polygon);
+            let grasps = plan(
+                &polygon,
+                &PlanOptions {
+                    top_k: 200,
+                    ..PlanOptions::default()
+                },
+            )
+            .grasps;
+            for r in [0.0, 1e-3, 0.01, 0.05] {
+                let gripper = Gripper::try_with_finger_radius(r).unwrap();
+                for g in &grasps {
+                    let scan = check_reach(&polygon, &gripper, g);
+                    assert_eq!(
+                        check_reach_indexed(&polygon, Some(&index), &gripper, g),
+                        scan
+                    );
+                    blocked += usize::from(!scan.is_reachable());
+                }
+            }
+        }
+        assert!(blocked > 100, "{blocked}");
+    }
 
     #[test]
     fn point_fingers_reach_a_square_from_outside() {

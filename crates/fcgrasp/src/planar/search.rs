@@ -13,11 +13,13 @@ use crate::model::{
     SearchMethod, TopK,
 };
 use crate::planar::quality::grasp_quality;
+use crate::planar::reach::{check_reach_indexed, edge_index};
 use crate::planar::verify_grasp;
 use crate::planar::Polygon;
-use crate::planar::{check_reach, Reach};
+use crate::planar::Reach;
 use crate::planar::{solve_edge_pair_outcome, PairOutcome, PairSolution};
 use crate::planar::{ContactRegion, Grasp};
+use crate::spatial::Obstacles;
 
 /// Counters of one search.
 #[derive(Clone, Copy, Debug, Default)]
@@ -72,6 +74,21 @@ pub(crate) struct SearchContext<'a> {
     pub rank: Ranking,
     pub gripper: Gripper,
     pub reachable_only: bool,
+    /// The edges' hierarchy for the reach checks of `reachable_only`, which may run on every
+    /// pair (O(log n) each instead of O(n)).
+    pub reach_index: Option<Obstacles>,
+}
+
+impl SearchContext<'_> {
+    /// The reach verdict of `grasp`, with the edge hierarchy if there is one.
+    fn reach(&self, grasp: &Grasp) -> Reach {
+        check_reach_indexed(
+            self.polygon,
+            self.reach_index.as_ref(),
+            &self.gripper,
+            grasp,
+        )
+    }
 }
 
 /// Plans the best force-closure grasps of `polygon`.
@@ -92,6 +109,7 @@ fn plan_in_current_pool(polygon: &Polygon, options: &PlanOptions) -> Plan {
         rank: options.rank,
         gripper: options.gripper,
         reachable_only: options.reachable_only,
+        reach_index: options.reachable_only.then(|| edge_index(polygon)),
     };
     let (top, narrow, evaluated) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx, options.top_k),
@@ -179,9 +197,7 @@ pub(crate) fn evaluate(ctx: &SearchContext, i: usize, j: usize, top: &mut TopK<C
     if !top.accepts(&candidate) {
         return;
     }
-    if ctx.reachable_only
-        && !check_reach(ctx.polygon, &ctx.gripper, &to_grasp(ctx, &candidate, false)).is_reachable()
-    {
+    if ctx.reachable_only && !ctx.reach(&to_grasp(ctx, &candidate, false)).is_reachable() {
         return;
     }
     top.push(candidate);
@@ -253,7 +269,7 @@ pub(crate) fn to_grasp(ctx: &SearchContext, c: &Candidate, with_reach: bool) -> 
         reach: Reach::Reachable,
     };
     if with_reach {
-        grasp.reach = check_reach(polygon, &ctx.gripper, &grasp);
+        grasp.reach = ctx.reach(&grasp);
     }
     grasp
 }

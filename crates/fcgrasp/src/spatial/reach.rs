@@ -185,6 +185,39 @@ impl Obstacles {
     /// index), if any.
     pub fn sweep_obstacle(&self, sweep: &Sweep, radius: f64) -> Option<Obstacle> {
         let (p, q) = (sweep.from, sweep.to);
+        let mut best: Option<(f64, usize, DVec3)> = None;
+        self.for_each_near(p, q, radius, |t| {
+            let tri = self.triangles[t];
+            let c = segment_triangle_closest(p, q, tri);
+            let hit = if radius > 0.0 {
+                c.distance < radius
+            } else {
+                c.meets
+            };
+            if hit {
+                let entry = entry_parameter(p, q, tri, radius, c.t);
+                if best.is_none_or(|(bt, bi, _)| (entry, t) < (bt, bi)) {
+                    best = Some((entry, t, c.on_triangle));
+                }
+            }
+        });
+        best.map(|(_, triangle, point)| Obstacle {
+            finger: sweep.finger,
+            triangle,
+            point,
+        })
+    }
+
+    /// Calls `visit` with every triangle whose bounding box, grown by `radius`, the segment
+    /// [**p**, **q**] meets (a superset of those within `radius` of it), in no set order:
+    /// O(log n + the boxes met) with the hierarchy.
+    pub(crate) fn for_each_near(
+        &self,
+        p: DVec3,
+        q: DVec3,
+        radius: f64,
+        mut visit: impl FnMut(usize),
+    ) {
         // Boxes are grown by r and a margin far above the rounding of the slab test (relative
         // to the coordinates' magnitude), so that the prefilter never drops a triangle the
         // exact test would count, touching ones included.
@@ -194,7 +227,6 @@ impl Obstacles {
                 .first()
                 .map_or(0.0, |n| n.lo.abs().max(n.hi.abs()).max_element());
         let grow = DVec3::splat(radius + 1e-12 * magnitude);
-        let mut best: Option<(f64, usize, DVec3)> = None;
         let mut stack = Vec::with_capacity(64);
         if !self.nodes.is_empty() {
             stack.push(0usize);
@@ -212,31 +244,12 @@ impl Obstacles {
             let range = node.first as usize..(node.first + node.count) as usize;
             for &t in &self.order[range] {
                 let t = t as usize;
-                let tri = self.triangles[t];
-                let (lo, hi) = triangle_box(&tri);
-                if !segment_hits_box(p, q, lo - grow, hi + grow) {
-                    continue;
-                }
-                let c = segment_triangle_closest(p, q, tri);
-                let hit = if radius > 0.0 {
-                    c.distance < radius
-                } else {
-                    c.meets
-                };
-                if !hit {
-                    continue;
-                }
-                let entry = entry_parameter(p, q, tri, radius, c.t);
-                if best.is_none_or(|(bt, bi, _)| (entry, t) < (bt, bi)) {
-                    best = Some((entry, t, c.on_triangle));
+                let (lo, hi) = triangle_box(&self.triangles[t]);
+                if segment_hits_box(p, q, lo - grow, hi + grow) {
+                    visit(t);
                 }
             }
         }
-        best.map(|(_, triangle, point)| Obstacle {
-            finger: sweep.finger,
-            triangle,
-            point,
-        })
     }
 
     /// How far the triangles of a contact's face ([`ContactRegion::triangles`], indices into
