@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use fcgrasp::{KindFilter, Ranking};
-use fcgrasp_io::{check_friction, check_min_width, GripperLimits, OptionValues};
+use fcgrasp_io::{check_friction, check_min_width, check_time_limit, GripperLimits, OptionValues};
 
 /// Two-finger force-closure grasps of polygons and triangle meshes: for the best edge (face)
 /// pairs, one region on each edge (a segment on each face) such that any fingertip placement
@@ -49,7 +49,8 @@ pub struct SearchArgs {
     /// Evaluate every edge pair instead of the pruned search (same results, for checking).
     #[arg(long)]
     pub exhaustive: bool,
-    /// Number of worker threads (default: one per core). Results do not depend on it.
+    /// Number of worker threads (default: one per core; more than the machine's cores is
+    /// clamped to them, with a note). Results do not depend on it.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
     pub threads: Option<u32>,
     /// Order of the report: width (the paper's: wider regions first), epsilon (larger
@@ -67,6 +68,10 @@ pub struct SearchArgs {
     /// region is not wider are discarded and counted [default: 1e-10 × the object's size].
     #[arg(long, value_name = "W", value_parser = parse_min_width, allow_negative_numbers = true)]
     pub min_width: Option<f64>,
+    /// Stop the search after SECONDS and report the best grasps found by then, marked
+    /// incomplete (a note on standard error, "complete": false in the JSON stats).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_time_limit)]
+    pub time_limit: Option<f64>,
 }
 
 /// Gripper limits; unset means unconstrained. Checked by `fcgrasp::Gripper::try_new`.
@@ -108,6 +113,7 @@ impl SearchArgs {
             gripper_file: g.gripper_file.clone(),
             reachable_only: self.reachable_only,
             min_width: self.min_width,
+            time_limit: self.time_limit,
             ..OptionValues::default()
         }
     }
@@ -302,6 +308,11 @@ fn parse_number(s: &str) -> Result<f64, String> {
 
 fn parse_min_width(s: &str) -> Result<f64, String> {
     check_min_width(parse_number(s)?, s)
+}
+
+fn parse_time_limit(s: &str) -> Result<f64, String> {
+    let seconds = parse_number(s)?;
+    check_time_limit(seconds, s).map(|_| seconds)
 }
 
 fn parse_mu(s: &str) -> Result<f64, String> {

@@ -59,11 +59,61 @@ pub fn warn_rejected(rejected: usize) {
     }
 }
 
-/// Plans with the library and warns about rejected grasps.
-pub fn run_search(polygon: &Polygon, options: &PlanOptions) -> Plan {
-    let result = plan(polygon, options);
+/// Plans with the library (with a progress line, see [`with_progress`]) and warns about
+/// rejected grasps and a search the time limit stopped.
+pub fn run_search(what: &str, polygon: &Polygon, options: &PlanOptions) -> Plan {
+    let result = with_progress(what, || plan(polygon, options));
     warn_rejected(result.stats.rejected_by_verification);
+    note_incomplete(what, result.stats.complete);
     result
+}
+
+/// Notes a search that `--time-limit` stopped.
+pub fn note_incomplete(what: &str, complete: bool) {
+    if !complete {
+        stderr_line(&format!(
+            "fcgrasp: note: {what}: the time limit stopped the search; the grasps are the best found by then, not necessarily the best"
+        ));
+    }
+}
+
+/// Runs `work`; when it takes more than a second and standard error is a terminal, a line
+/// there says what is being planned and for how long, updated every second and erased at the
+/// end.
+pub fn with_progress<T>(what: &str, work: impl FnOnce() -> T) -> T {
+    use std::io::IsTerminal;
+    use std::sync::mpsc;
+    use std::time::{Duration, Instant};
+    if !std::io::stderr().is_terminal() {
+        return work();
+    }
+    let (done, wait) = mpsc::channel::<()>();
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            let start = Instant::now();
+            let mut shown = false;
+            while let Err(mpsc::RecvTimeoutError::Timeout) =
+                wait.recv_timeout(Duration::from_secs(1))
+            {
+                let mut err = std::io::stderr().lock();
+                let secs = start.elapsed().as_secs();
+                let _ = write!(
+                    err,
+                    "\rfcgrasp: planning {what}: {secs} s (--time-limit SECONDS caps it)"
+                );
+                let _ = err.flush();
+                shown = true;
+            }
+            if shown {
+                let mut err = std::io::stderr().lock();
+                let _ = write!(err, "\r\x1b[2K");
+                let _ = err.flush();
+            }
+        });
+        let out = work();
+        let _ = done.send(());
+        out
+    })
 }
 
 /// The name of standard input in messages and titles (`fcgrasp plan -`).
@@ -73,7 +123,10 @@ pub const STDIN_NAME: &str = "<stdin>";
 pub fn resolve_options(values: &fcgrasp_io::OptionValues) -> Result<Resolved, CliError> {
     let resolved = values.resolve()?;
     for (path, message) in &resolved.notes {
-        note(path, message);
+        match path {
+            Some(path) => note(path, message),
+            None => stderr_line(&format!("fcgrasp: note: {message}")),
+        }
     }
     Ok(resolved)
 }
@@ -159,9 +212,10 @@ fn plan_loaded(
     for n in &loaded.notes {
         note(name, n);
     }
-    let result = loaded.part.plan_named(name, options)?;
-    warn_rejected(result.rejected_by_verification());
     let title = name.display().to_string();
+    let result = with_progress(&title, || loaded.part.plan_named(name, options))?;
+    warn_rejected(result.rejected_by_verification());
+    note_incomplete(&title, result.complete());
     match &result {
         PartPlan::Polygon { polygon, plan } => {
             report(&title, polygon, plan, options, args.format)?;
@@ -275,8 +329,8 @@ fn note_narrow(title: &str, narrow: NarrowGrasps, min_width: f64, found: usize, 
 fn run_demo(args: &DemoArgs) -> Result<(), CliError> {
     let options = resolve_options(&args.search.values(args.top))?.plan;
     let polygon = demo::polygon();
-    let result = run_search(&polygon, &options);
     let title = demo::TITLE;
+    let result = run_search(title, &polygon, &options);
     report(title, &polygon, &result, &options, args.format)?;
     let labels = demo::labels();
     let story = demo::story(&polygon, &result.grasps);

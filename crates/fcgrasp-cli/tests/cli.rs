@@ -1961,3 +1961,62 @@ fn narrow_grasps_are_reported_as_discarded_and_min_width_brings_them_back() {
         );
     }
 }
+
+// ---------------------------------------------------------------- resource bounds
+
+#[test]
+fn threads_beyond_the_cores_are_clamped_with_a_note() {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let many = (cores * 1000).to_string();
+    let out = run(&["plan", &data("square.json"), "--threads", &many]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let err = stderr(&out);
+    assert!(
+        err.contains(&format!("--threads {many} is more than the {cores} cores")),
+        "{err}"
+    );
+    // At most the cores: no note, same grasps.
+    let plain = run(&[
+        "plan",
+        &data("square.json"),
+        "--threads",
+        &cores.to_string(),
+    ]);
+    assert!(stderr(&plain).is_empty(), "{}", stderr(&plain));
+    let grasps = |o: &Output| {
+        let text = stdout(o);
+        text.lines()
+            .filter(|l| !l.starts_with("stats:"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(grasps(&plain), grasps(&out));
+}
+
+#[test]
+fn time_limit_marks_the_plan_incomplete() {
+    let dir = scratch("time_limit");
+    let blob = dir.join("blob.json").display().to_string();
+    let gen = run(&["generate", "blob", "--edges", "3000", "-o", &blob]);
+    assert_eq!(gen.status.code(), Some(0), "{}", stderr(&gen));
+    // A nanosecond has passed before the search looks at the clock.
+    let out = run(&["plan", &blob, "--format", "json", "--time-limit", "1e-9"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert_eq!(json(&out)["stats"]["complete"], false);
+    assert!(
+        stderr(&out).contains("the time limit stopped the search"),
+        "{}",
+        stderr(&out)
+    );
+    let full = plan_json(&blob, &["--time-limit", "3600"]);
+    assert_eq!(full["stats"]["complete"], true);
+    for bad in ["0", "-1", "nan", "inf", "soon"] {
+        let out = run(&["plan", &blob, "--time-limit", bad]);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "--time-limit {bad}: {}",
+            stderr(&out)
+        );
+    }
+}

@@ -8,6 +8,7 @@
 
 use std::num::NonZeroUsize;
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use fcgrasp::{Gripper, GripperError, KindFilter, PlanOptions, Ranking, SearchMethod, Torsion};
 
@@ -71,6 +72,35 @@ pub fn check_min_width(width: f64, text: &str) -> Result<f64, String> {
     }
 }
 
+/// A time limit in seconds, as given: positive and finite.
+pub fn check_time_limit(seconds: f64, text: &str) -> Result<Duration, String> {
+    if seconds > 0.0 && seconds.is_finite() {
+        Duration::try_from_secs_f64(seconds).map_err(|e| format!("--time-limit {text}: {e}"))
+    } else {
+        Err(format!(
+            "--time-limit {text} must be a positive, finite number of seconds"
+        ))
+    }
+}
+
+/// `requested` threads, at most the machine's `cores`; a larger request is clamped, with the
+/// note that says so.
+pub fn clamp_threads(requested: NonZeroUsize, cores: NonZeroUsize) -> (NonZeroUsize, Option<String>) {
+    if requested > cores {
+        let note = format!(
+            "--threads {requested} is more than the {cores} cores of this machine; using {cores}"
+        );
+        (cores, Some(note))
+    } else {
+        (requested, None)
+    }
+}
+
+/// The machine's cores (`available_parallelism`, 1 if unknown).
+fn cores() -> NonZeroUsize {
+    std::thread::available_parallelism().unwrap_or(NonZeroUsize::MIN)
+}
+
 /// The soft fingers' torsional friction κ, `None` for the default.
 pub fn check_torsion(kappa: Option<f64>) -> Result<Torsion, String> {
     match kappa {
@@ -91,7 +121,8 @@ pub struct OptionValues {
     pub kind: KindFilter,
     pub rank: Ranking,
     pub exhaustive: bool,
-    /// `--threads`, at least 1; `None`: rayon's current pool.
+    /// `--threads`, at least 1 (more than the machine's cores is clamped, with a note);
+    /// `None`: rayon's current pool.
     pub threads: Option<i64>,
     /// `--max-aperture`, `--min-aperture`, `--finger-radius`.
     pub gripper: GripperLimits,
@@ -99,6 +130,8 @@ pub struct OptionValues {
     pub gripper_file: Option<PathBuf>,
     pub reachable_only: bool,
     pub min_width: Option<f64>,
+    /// `--time-limit` in seconds, positive; `None`: no limit.
+    pub time_limit: Option<f64>,
     /// Meshes only.
     pub allow_open: bool,
     /// Meshes only.
@@ -118,6 +151,7 @@ impl Default for OptionValues {
             gripper_file: None,
             reachable_only: false,
             min_width: None,
+            time_limit: None,
             allow_open: false,
             torsion: None,
         }
@@ -125,12 +159,13 @@ impl Default for OptionValues {
 }
 
 /// Checked options: the library's and the reader's, and notes for the user (`(file, sentence)`,
-/// e.g. a flag that overrides a value of the gripper file).
+/// e.g. a flag that overrides a value of the gripper file; no file for a note about an option
+/// alone, e.g. `--threads` clamped to the cores).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Resolved {
     pub plan: PlanOptions,
     pub input: InputOptions,
-    pub notes: Vec<(PathBuf, String)>,
+    pub notes: Vec<(Option<PathBuf>, String)>,
 }
 
 impl OptionValues {
@@ -144,6 +179,10 @@ impl OptionValues {
         if let Some(w) = self.min_width {
             check_min_width(w, &fmt_num(w)).map_err(option)?;
         }
+        let time_limit = match self.time_limit {
+            None => None,
+            Some(s) => Some(check_time_limit(s, &fmt_num(s)).map_err(option)?),
+        };
         let at_least_one = |name: &str, n: i64| {
             usize::try_from(n)
                 .ok()
@@ -151,13 +190,23 @@ impl OptionValues {
                 .ok_or_else(|| option(format!("--{name} {n} must be at least 1")))
         };
         let top_k = at_least_one("top", self.top)?.get();
-        let threads = match self.threads {
+        let requested = match self.threads {
             None => None,
             Some(n) => Some(at_least_one("threads", n)?),
         };
         let torsion = check_torsion(self.torsion).map_err(option)?;
-        let mut notes = Vec::new();
-        let gripper = resolve_gripper(&self.gripper, self.gripper_file.as_deref(), &mut notes)?;
+        let mut file_notes = Vec::new();
+        let gripper =
+            resolve_gripper(&self.gripper, self.gripper_file.as_deref(), &mut file_notes)?;
+        let mut notes: Vec<(Option<PathBuf>, String)> = file_notes
+            .into_iter()
+            .map(|(path, note)| (Some(path), note))
+            .collect();
+        let threads = requested.map(|n| {
+            let (n, note) = clamp_threads(n, cores());
+            notes.extend(note.map(|note| (None, note)));
+            n
+        });
         let plan = PlanOptions {
             top_k,
             kinds: self.kind,
@@ -172,6 +221,7 @@ impl OptionValues {
             torsion,
             threads,
             min_width: self.min_width,
+            time_limit,
         };
         let input = InputOptions {
             friction: self.friction,
@@ -279,6 +329,26 @@ mod tests {
     }
 
     #[test]
+    fn threads_are_clamped_to_the_cores_with_a_note() {
+        let n = |k: usize| NonZeroUsize::new(k).unwrap();
+        assert_eq!(clamp_threads(n(4), n(4)), (n(4), None));
+        let (clamped, note) = clamp_threads(n(4000), n(2));
+        assert_eq!(clamped, n(2));
+        assert_eq!(
+            note.as_deref(),
+            Some("--threads 4000 is more than the 2 cores of this machine; using 2")
+        );
+        let many = OptionValues {
+            threads: Some(i64::from(u32::MAX)),
+            ..OptionValues::default()
+        };
+        let r = many.resolve().unwrap();
+        assert_eq!(r.plan.threads, Some(cores()));
+        assert_eq!(r.notes.len(), usize::from(cores().get() < u32::MAX as usize));
+        assert!(r.notes.iter().all(|(path, _)| path.is_none()));
+    }
+
+    #[test]
     fn friction_range() {
         assert_eq!(check_friction(1e6, "1e6"), Ok(1e6));
         assert!(check_friction(f64::NAN, "NaN").is_err());
@@ -316,6 +386,21 @@ mod tests {
                 ..OptionValues::default()
             }),
             "--torsion -1 must be finite and non-negative"
+        );
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(err(OptionValues {
+                time_limit: Some(bad),
+                ..OptionValues::default()
+            })
+            .starts_with("--time-limit "));
+        }
+        let limited = OptionValues {
+            time_limit: Some(2.5),
+            ..OptionValues::default()
+        };
+        assert_eq!(
+            limited.resolve().unwrap().plan.time_limit,
+            Some(Duration::from_millis(2500))
         );
         assert_eq!(
             parse_choice("rank", "best", &RANK_NAMES).unwrap_err(),

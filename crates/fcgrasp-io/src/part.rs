@@ -329,4 +329,13 @@ impl PartPlan<'_> {
             PartPlan::Mesh { plan, .. } => plan.stats.rejected_by_verification,
         }
     }
+
+    /// Whether the search ran to the end: false when [`PlanOptions::time_limit`] stopped it
+    /// (the grasps are the best found by then).
+    pub fn complete(&self) -> bool {
+        match self {
+            PartPlan::Polygon { plan, .. } => plan.stats.complete,
+            PartPlan::Mesh { plan, .. } => plan.stats.complete,
+        }
+    }
 }

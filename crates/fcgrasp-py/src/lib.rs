@@ -38,7 +38,7 @@ impl Options {
     #[pyo3(signature = (
         *, friction=None, top=10, kind="all", rank="width", exhaustive=false, threads=None,
         max_aperture=None, min_aperture=None, finger_radius=None, gripper=None,
-        reachable_only=false, min_width=None, allow_open=false, torsion=None
+        reachable_only=false, min_width=None, time_limit=None, allow_open=false, torsion=None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -54,6 +54,7 @@ impl Options {
         gripper: Option<PathBuf>,
         reachable_only: bool,
         min_width: Option<f64>,
+        time_limit: Option<f64>,
         allow_open: bool,
         torsion: Option<f64>,
     ) -> PyResult<Options> {
@@ -73,6 +74,7 @@ impl Options {
             gripper_file: gripper,
             reachable_only,
             min_width,
+            time_limit,
             allow_open,
             torsion,
         };
@@ -86,7 +88,10 @@ impl Options {
         self.resolved
             .notes
             .iter()
-            .map(|(path, note)| format!("{}: {note}", path.display()))
+            .map(|(path, note)| match path {
+                Some(path) => format!("{}: {note}", path.display()),
+                None => note.clone(),
+            })
             .collect()
     }
 

@@ -159,6 +159,7 @@ OPTION_SETS = [
     ({"top": 3, "kind": "squeeze", "rank": "epsilon"}, ["--top", "3", "--kind", "squeeze", "--rank", "epsilon"]),
     ({"friction": 0.3, "max_aperture": 3.5, "finger_radius": 0.1}, ["--friction", "0.3", "--max-aperture", "3.5", "--finger-radius", "0.1"]),
     ({"exhaustive": True, "rank": "mu", "threads": 1}, ["--exhaustive", "--rank", "mu", "--threads", "1"]),
+    ({"time_limit": 3600}, ["--time-limit", "3600"]),
 ]
 
 
@@ -189,6 +190,13 @@ def test_mesh_only_options_match_the_cli():
             assert untimed(doc) == untimed(cli_json(path, *flags))
 
 
+def test_time_limit_marks_the_stats_and_threads_are_clamped():
+    p = fcgrasp.plan(DATA / "plate_hole.json", time_limit=3600)
+    assert p.stats["complete"] is True
+    many = fcgrasp.Options(threads=2**31)
+    assert len(many.notes) == 1 and "cores of this machine" in many.notes[0]
+
+
 # Errors ------------------------------------------------------------------------------------
 
 BAD_OPTIONS = [
@@ -198,6 +206,7 @@ BAD_OPTIONS = [
     ({"min_aperture": 6, "max_aperture": 5}, ["--min-aperture", "6", "--max-aperture", "5"]),
     ({"finger_radius": float("nan")}, ["--finger-radius", "NaN"]),
     ({"min_width": -1}, ["--min-width", "-1"]),
+    ({"time_limit": 0}, ["--time-limit", "0"]),
 ]
 
 

@@ -183,3 +183,33 @@ fn k_zero_and_tiny_polygons() {
         .is_empty());
     check_all(&tri, &[1, 5]);
 }
+
+#[test]
+fn a_time_limit_that_has_passed_returns_an_incomplete_plan() {
+    let blob = fcgrasp::planar::shapes::NoisyBlob::new(500, 4)
+        .generate()
+        .unwrap()
+        .to_polygon(0.5)
+        .unwrap();
+    for method in [SearchMethod::Exhaustive, SearchMethod::Pruned] {
+        let with = |time_limit| {
+            plan(
+                &blob,
+                &PlanOptions {
+                    method,
+                    time_limit,
+                    ..PlanOptions::default()
+                },
+            )
+        };
+        let stopped = with(Some(std::time::Duration::ZERO));
+        assert!(!stopped.stats.complete, "{method:?}");
+        if method == SearchMethod::Pruned {
+            assert_eq!(stopped.stats.pairs_evaluated, 0);
+        }
+        assert!(stopped.grasps.is_empty(), "{method:?}");
+        let (full, unlimited) = (with(Some(std::time::Duration::from_secs(3600))), with(None));
+        assert!(full.stats.complete && unlimited.stats.complete);
+        assert_eq!(full.grasps, unlimited.grasps);
+    }
+}

@@ -6,7 +6,7 @@
 //!              "unique": false, "reachable": true, "obstacle": null,
 //!              "contacts": [{"ring": 0, "edge": 0, "region": [[0.25, 0], [0.75, 0]],
 //!                            "point": [0.5, 0], "width": 0.5, "friction": 0.5}, …]}, …],
-//!  "stats": {"edges": 4, "edge_pairs": 6, "pairs_evaluated": 6, "elapsed_ms": 0.01},
+//!  "stats": {"edges": 4, "edge_pairs": 6, "pairs_evaluated": 6, "elapsed_ms": 0.01, "complete": true},
 //!  "notes": ["ring 0 was reversed so that the material lies on the left of its edges"]}
 //! ```
 //!
@@ -80,6 +80,8 @@ pub struct StatsJson {
     pub edge_pairs: u64,
     pub pairs_evaluated: u64,
     pub elapsed_ms: f64,
+    /// False when a time limit stopped the search (the grasps are the best found by then).
+    pub complete: bool,
 }
 
 fn xy(p: DVec2) -> [f64; 2] {
@@ -118,6 +120,7 @@ pub fn plan_json(plan: &Plan, notes: &[PolygonNote]) -> PolygonPlanJson {
         edge_pairs: s.edge_pairs,
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
+        complete: s.complete,
     };
     document(&plan.grasps, stats, notes)
 }

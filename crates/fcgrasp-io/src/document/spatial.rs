@@ -9,7 +9,7 @@
 //!                            "region": [[0, 0.25, 0.5], [0, 0.75, 0.5]], "point": [0, 0.5, 0.5],
 //!                            "normal": [-1, 0, 0], "width": 0.5, "friction": 0.5}, …]}, …],
 //!  "stats": {"triangles": 12, "shells": 1, "faces": 6, "pieces": 6, "piece_pairs": 15,
-//!            "pairs_evaluated": 3, "elapsed_ms": 0.05},
+//!            "pairs_evaluated": 3, "elapsed_ms": 0.05, "complete": true},
 //!  "notes": ["welded 36 vertices into 8"]}
 //! ```
 //!
@@ -85,6 +85,8 @@ pub struct MeshStatsJson {
     pub piece_pairs: u64,
     pub pairs_evaluated: u64,
     pub elapsed_ms: f64,
+    /// False when a time limit stopped the search (the grasps are the best found by then).
+    pub complete: bool,
 }
 
 fn xyz(p: DVec3) -> [f64; 3] {
@@ -128,6 +130,7 @@ pub fn mesh_plan_json(plan: &Plan, triangles: usize, notes: &[MeshNote]) -> Mesh
         piece_pairs: s.piece_pairs,
         pairs_evaluated: s.pairs_evaluated,
         elapsed_ms: millis(s.elapsed),
+        complete: s.complete,
     };
     document(&plan.grasps, stats, notes)
 }

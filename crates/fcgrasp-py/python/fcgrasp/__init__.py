@@ -20,7 +20,8 @@ Options are the command line's, with underscores: ``friction``, ``top``, ``kind`
 (``"all"``, ``"squeeze"``, ``"expand"``), ``rank`` (``"width"``, ``"epsilon"``, ``"mu"``,
 ``"offset"``), ``exhaustive``, ``threads``, ``max_aperture``, ``min_aperture``,
 ``finger_radius``, ``gripper`` (a gripper JSON file), ``reachable_only``, ``min_width``,
-``allow_open`` and ``torsion`` (meshes only; ignored for polygons). A bad value raises
+``time_limit`` (seconds: the best grasps found by then, with ``stats["complete"]`` false if it
+stopped the search), ``allow_open`` and ``torsion`` (meshes only; ignored for polygons). A bad value raises
 ``ValueError`` with the message ``fcgrasp plan`` prints (naming the option as its flag,
 e.g. ``--max-aperture -1 must be finite and non-negative``); a bad object raises
 ``ValueError`` naming the file and the ring, vertex, line, triangle or face; a file that

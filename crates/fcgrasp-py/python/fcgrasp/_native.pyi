@@ -34,6 +34,7 @@ class Options:
         gripper: Optional[Union[str, os.PathLike]] = None,
         reachable_only: bool = False,
         min_width: Optional[float] = None,
+        time_limit: Optional[float] = None,
         allow_open: bool = False,
         torsion: Optional[float] = None,
     ) -> None: ...

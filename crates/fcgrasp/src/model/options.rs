@@ -4,6 +4,9 @@ use std::num::NonZeroUsize;
 
 use thiserror::Error;
 
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::time::{Duration, Instant};
+
 use crate::model::{Gripper, KindFilter, Ranking};
 
 /// Regions narrower than this fraction of the object's scale are not reported: such a grasp
@@ -119,6 +122,45 @@ pub struct PlanOptions {
     /// counted in the search's stats (`narrow`). `None`: [`MIN_WIDTH_REL`] × the object's
     /// scale. A negative or NaN value counts as 0.
     pub min_width: Option<f64>,
+    /// Stop the search after this long (measured from the start of the plan) and return the
+    /// best grasps found so far, with the plan's `stats.complete` false; `None`: no limit.
+    /// With a limit that is hit, the result depends on the machine's speed and the thread
+    /// count; without, never.
+    pub time_limit: Option<Duration>,
+}
+
+/// When a search must stop: the deadline of [`PlanOptions::time_limit`], and whether it has
+/// been seen to pass (by any worker).
+#[derive(Debug)]
+pub(crate) struct Deadline {
+    at: Option<Instant>,
+    passed: AtomicBool,
+}
+
+impl Deadline {
+    pub fn new(start: Instant, limit: Option<Duration>) -> Deadline {
+        Deadline {
+            at: limit.and_then(|d| start.checked_add(d)),
+            passed: AtomicBool::new(false),
+        }
+    }
+
+    /// Whether the deadline has passed (checked against the clock; once true, always true).
+    pub fn passed(&self) -> bool {
+        if self.passed.load(AtomicOrdering::Relaxed) {
+            return true;
+        }
+        let now_passed = self.at.is_some_and(|at| Instant::now() >= at);
+        if now_passed {
+            self.passed.store(true, AtomicOrdering::Relaxed);
+        }
+        now_passed
+    }
+
+    /// Whether the search ran to the end (the deadline was never seen to pass).
+    pub fn complete(&self) -> bool {
+        !self.passed.load(AtomicOrdering::Relaxed)
+    }
 }
 
 impl Default for PlanOptions {
@@ -133,6 +175,7 @@ impl Default for PlanOptions {
             torsion: Torsion::DEFAULT,
             threads: None,
             min_width: None,
+            time_limit: None,
         }
     }
 }

@@ -186,7 +186,7 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, NarrowGr
                 _ => break,
             }
         }
-        if block.is_empty() {
+        if block.is_empty() || ctx.deadline.passed() {
             break;
         }
         let kth = if bounded { top.kth().copied() } else { None };
@@ -197,6 +197,9 @@ pub(crate) fn search(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, NarrowGr
             .map(|(pos, &a)| {
                 let mut local = TopK::new(k);
                 let mut count = 0u64;
+                if ctx.deadline.passed() {
+                    return (local, count);
+                }
                 // Returns false once the bound loses: partners come in visiting order (longer
                 // first, then lower index), along which the bound key (dₐ, d_b, min, max) only
                 // gets worse, so the rest of the bucket loses too.

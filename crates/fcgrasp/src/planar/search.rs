@@ -9,7 +9,7 @@ use crate::model::trim_factor_2d;
 use crate::model::GraspQuality;
 use crate::model::Gripper;
 use crate::model::{
-    resolve_min_width, KindFilter, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
+    resolve_min_width, Deadline, KindFilter, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
     SearchMethod, TopK,
 };
 use crate::planar::quality::grasp_quality;
@@ -38,6 +38,9 @@ pub struct SearchStats {
     pub narrow: NarrowGrasps,
     /// Wall-clock time of the search.
     pub elapsed: Duration,
+    /// False when [`PlanOptions::time_limit`] stopped the search: the grasps are the best of
+    /// the pairs solved by then, not necessarily the best of all.
+    pub complete: bool,
 }
 
 /// The result of [`plan`].
@@ -77,6 +80,8 @@ pub(crate) struct SearchContext<'a> {
     /// The edges' hierarchy for the reach checks of `reachable_only`, which may run on every
     /// pair (O(log n) each instead of O(n)).
     pub reach_index: Option<Obstacles>,
+    /// When the search must stop.
+    pub deadline: Deadline,
 }
 
 impl SearchContext<'_> {
@@ -110,6 +115,7 @@ fn plan_in_current_pool(polygon: &Polygon, options: &PlanOptions) -> Plan {
         gripper: options.gripper,
         reachable_only: options.reachable_only,
         reach_index: options.reachable_only.then(|| edge_index(polygon)),
+        deadline: Deadline::new(start, options.time_limit),
     };
     let (top, narrow, evaluated) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx, options.top_k),
@@ -138,6 +144,7 @@ fn plan_in_current_pool(polygon: &Polygon, options: &PlanOptions) -> Plan {
             min_width: ctx.min_width,
             narrow,
             elapsed: start.elapsed(),
+            complete: ctx.deadline.complete(),
         },
     }
 }
@@ -227,8 +234,10 @@ fn exhaustive(ctx: &SearchContext, k: usize) -> (Vec<Candidate>, NarrowGrasps, u
         .fold(
             || TopK::new(k),
             |mut top, i| {
-                for j in i + 1..n {
-                    evaluate(ctx, i, j, &mut top);
+                if !ctx.deadline.passed() {
+                    for j in i + 1..n {
+                        evaluate(ctx, i, j, &mut top);
+                    }
                 }
                 top
             },

@@ -59,7 +59,7 @@ use rayon::prelude::*;
 
 use crate::model::GraspQuality;
 use crate::model::{
-    resolve_min_width, GraspKind, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
+    resolve_min_width, Deadline, GraspKind, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
     SearchMethod, TopK,
 };
 use crate::model::{scale_about_centre, trim_factor};
@@ -100,6 +100,9 @@ pub struct SearchStats {
     /// pair and kind).
     pub narrow: NarrowGrasps,
     pub elapsed: Duration,
+    /// False when [`PlanOptions::time_limit`] stopped the search: the grasps are the best of
+    /// the pairs solved by then, not necessarily the best of all.
+    pub complete: bool,
 }
 
 /// The result of a spatial search.
@@ -169,6 +172,8 @@ impl Tally {
 struct SearchContext<'a> {
     faces: &'a FaceSet,
     options: &'a PlanOptions,
+    /// When the search must stop.
+    deadline: Deadline,
 }
 
 impl SearchContext<'_> {
@@ -339,7 +344,11 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
         .iter()
         .map(|s| (s.len() as u64) * (s.len() as u64).saturating_sub(1) / 2)
         .sum();
-    let ctx = SearchContext { faces, options };
+    let ctx = SearchContext {
+        faces,
+        options,
+        deadline: Deadline::new(start, options.time_limit),
+    };
     let (top, tally) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx),
         SearchMethod::Pruned => pruned(&ctx),
@@ -370,6 +379,7 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
             min_width: resolve_min_width(options.min_width, faces.scale),
             narrow,
             elapsed: start.elapsed(),
+            complete: ctx.deadline.complete(),
         },
     }
 }
@@ -394,6 +404,9 @@ fn exhaustive(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
             || (TopK::new(options.top_k), Tally::default()),
             |(mut top, mut tally), a| {
                 let pa = &faces.pieces[a];
+                if ctx.deadline.passed() {
+                    return (top, tally);
+                }
                 for b in a + 1..n {
                     let pb = &faces.pieces[b];
                     if pb.shell == pa.shell && pb.face != pa.face {
@@ -494,7 +507,7 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
     };
     let visit = |(mut top, mut tally): (TopK<Candidate>, Tally), &a: &usize| {
         let pa = &faces.pieces[a];
-        if pa.diameter < threshold(&top) || offset_cut(&top, a) {
+        if pa.diameter < threshold(&top) || offset_cut(&top, a) || ctx.deadline.passed() {
             return (top, tally);
         }
         let mut radius = phi[a] + phi_max;
