@@ -372,8 +372,9 @@ fn json_report_of_a_square() {
     assert_eq!(keys(&doc), ["grasps", "notes", "stats"]);
     assert_eq!(
         keys(&doc["stats"]),
-        ["edge_pairs", "edges", "elapsed_ms", "pairs_evaluated"]
+        ["complete", "edge_pairs", "edges", "elapsed_ms", "pairs_evaluated"]
     );
+    assert_eq!(doc["stats"]["complete"], true);
     assert_eq!(doc["stats"]["edges"], 4);
     assert_eq!(doc["stats"]["edge_pairs"], 6);
     assert!(doc["stats"]["elapsed_ms"].as_f64().unwrap() >= 0.0);
