@@ -4,13 +4,13 @@
 mod support;
 
 use fcgrasp::Region;
-use support::mesh::{faces_of, random_hull};
+use support::mesh::{c_prism, faces_of, random_hull};
 
 use fcgrasp::spatial::is_force_closure;
-use fcgrasp::spatial::shapes::{cuboid, extrude, RawMesh};
+use fcgrasp::spatial::shapes::cuboid;
 use fcgrasp::spatial::{self, FaceSet, Grasp, MeshFriction, Plan, PlanOptions};
 use fcgrasp::{Gripper, KindFilter, Ranking, SearchMethod};
-use glam::{DVec2, DVec3};
+use glam::DVec3;
 
 fn plan(faces: &FaceSet, options: PlanOptions) -> Plan {
     let p = spatial::plan(faces, &options);
@@ -108,27 +108,11 @@ fn thin_bar_loses_the_end_to_end_grasp_below_its_length() {
     assert!(none.grasps.is_empty());
 }
 
-/// A C-shaped prism (slot of width 1 between two arms), for expand grasps and blocked fingers.
-fn c_prism() -> RawMesh {
-    let ring = [
-        (0.0, 0.0),
-        (4.0, 0.0),
-        (4.0, 1.0),
-        (1.0, 1.0),
-        (1.0, 2.0),
-        (4.0, 2.0),
-        (4.0, 3.0),
-        (0.0, 3.0),
-    ]
-    .map(|(x, y)| DVec2::new(x, y));
-    extrude(&ring, 1.5)
-}
-
 fn meshes() -> Vec<(String, FaceSet)> {
     let mut out = vec![
         (
             "c-prism".to_string(),
-            faces_of(&c_prism(), MeshFriction::Uniform(0.6)),
+            faces_of(&c_prism(1.5), MeshFriction::Uniform(0.6)),
         ),
         (
             "bar".to_string(),

@@ -75,6 +75,10 @@ use crate::spatial::{solve_piece_pair, PairCounters, PieceGrasp};
 use crate::spatial::{ContactRegion, Grasp};
 use crate::spatial::{FaceOptions, FaceSet};
 
+/// Slack of the pruned search's normal windows, in radians: above the resolution of an angle
+/// near 0 measured by a dot product of unit vectors (√(2ε) ≈ 2·10⁻⁸).
+const ANGLE_SLACK: f64 = 1e-7;
+
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
 pub const DISTANCE_REL: f64 = 1e-9;
 
@@ -514,7 +518,11 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
         if let Some(mu_k) = mu_bound(&top) {
             radius = radius.min(2.0 * mu_k.atan());
         }
-        let radius = radius + 1e-9;
+        // Slack above the resolution of angles near 0 taken from dot products of unit vectors
+        // (a rounding of ε in the cosine is an angle of √(2ε) ≈ 2·10⁻⁸ rad): a window of a few
+        // 10⁻⁹ rad, as the μ bound of nearly parallel faces gives, must not round to nothing
+        // (found by the planner fuzzer).
+        let radius = radius + ANGLE_SLACK;
         let cos_r = radius.min(std::f64::consts::PI).cos();
         for bucket in index.buckets_near_sorted(-normals[a], radius) {
             // Entries are in visiting order; start after a.
@@ -526,8 +534,9 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
                     break;
                 }
                 // Under the μ order the window narrows as the K-th best μ falls (re-read here).
-                let cos_r = mu_bound(&top)
-                    .map_or(cos_r, |mu_k| cos_r.max((2.0 * mu_k.atan() + 1e-9).cos()));
+                let cos_r = mu_bound(&top).map_or(cos_r, |mu_k| {
+                    cos_r.max((2.0 * mu_k.atan() + ANGLE_SLACK).cos())
+                });
                 if pb.shell != pa.shell
                     || pb.face == pa.face
                     || -normals[a].dot(normals[b]) < cos_r

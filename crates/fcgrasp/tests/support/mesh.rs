@@ -1,8 +1,8 @@
-//! Mesh fixtures of the spatial tests: faces of a raw mesh, random convex hulls.
+//! Mesh fixtures of the spatial tests: faces of a raw mesh, random convex hulls, the C prism.
 
-use fcgrasp::spatial::shapes::{convex_hull, RawMesh};
+use fcgrasp::spatial::shapes::{convex_hull, extrude, RawMesh};
 use fcgrasp::spatial::{FaceOptions, FaceSet, MeshFriction, MeshOptions, TriangleMesh};
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 /// The planar faces of a closed raw mesh with the given friction.
 pub fn faces_of(raw: &RawMesh, friction: MeshFriction) -> FaceSet {
@@ -28,4 +28,22 @@ pub fn random_hull(seed: u64, n: usize) -> (RawMesh, Vec<f64>) {
     let raw = convex_hull(&pts).unwrap();
     let friction = (0..raw.1.len()).map(|_| 0.2 + 0.8 * rnd()).collect();
     (raw, friction)
+}
+
+/// The prism of height `h` over a C: [0, 4] × [0, 3] less the slot [1, 4] × [1, 2] (width 1,
+/// open towards +x), for expand grasps and blocked fingers (the CLI's
+/// `tests/data/c_prism.obj` has h = 1.5).
+pub fn c_prism(h: f64) -> RawMesh {
+    let ring = [
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 2.0),
+        (4.0, 2.0),
+        (4.0, 3.0),
+        (0.0, 3.0),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    extrude(&ring, h)
 }

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod closure;
+pub mod fuzz;
 pub mod lp;
 pub mod mesh;
 pub mod plans;
