@@ -372,7 +372,13 @@ fn json_report_of_a_square() {
     assert_eq!(keys(&doc), ["grasps", "notes", "stats"]);
     assert_eq!(
         keys(&doc["stats"]),
-        ["complete", "edge_pairs", "edges", "elapsed_ms", "pairs_evaluated"]
+        [
+            "complete",
+            "edge_pairs",
+            "edges",
+            "elapsed_ms",
+            "pairs_evaluated"
+        ]
     );
     assert_eq!(doc["stats"]["complete"], true);
     assert_eq!(doc["stats"]["edges"], 4);

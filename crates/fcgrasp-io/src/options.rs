@@ -85,7 +85,10 @@ pub fn check_time_limit(seconds: f64, text: &str) -> Result<Duration, String> {
 
 /// `requested` threads, at most the machine's `cores`; a larger request is clamped, with the
 /// note that says so.
-pub fn clamp_threads(requested: NonZeroUsize, cores: NonZeroUsize) -> (NonZeroUsize, Option<String>) {
+pub fn clamp_threads(
+    requested: NonZeroUsize,
+    cores: NonZeroUsize,
+) -> (NonZeroUsize, Option<String>) {
     if requested > cores {
         let note = format!(
             "--threads {requested} is more than the {cores} cores of this machine; using {cores}"
@@ -344,7 +347,10 @@ mod tests {
         };
         let r = many.resolve().unwrap();
         assert_eq!(r.plan.threads, Some(cores()));
-        assert_eq!(r.notes.len(), usize::from(cores().get() < u32::MAX as usize));
+        assert_eq!(
+            r.notes.len(),
+            usize::from(cores().get() < u32::MAX as usize)
+        );
         assert!(r.notes.iter().all(|(path, _)| path.is_none()));
     }
 

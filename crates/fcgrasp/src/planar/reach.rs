@@ -92,7 +92,7 @@ pub fn grasp_sweeps(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Vec<
 /// Checks every sweep of [`grasp_sweeps`] against every edge of the polygon, in one pass over
 /// the edges with bounding-box rejection. Reports the obstacle met first along the first blocked
 /// sweep (in the order of [`grasp_sweeps`]; ties by edge index). O(n) per call; a search that
-/// checks many candidates uses [`edge_index`] instead (the same verdict, O(log n + nearby
+/// checks many candidates uses `edge_index` instead (the same verdict, O(log n + nearby
 /// edges)).
 pub fn check_reach(polygon: &Polygon, gripper: &Gripper, grasp: &Grasp) -> Reach {
     check_reach_indexed(polygon, None, gripper, grasp)
