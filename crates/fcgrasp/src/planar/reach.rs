@@ -197,20 +197,14 @@ mod tests {
         use crate::planar::shapes::NoisyBlob;
         let mut blocked = 0;
         for seed in 0..6 {
-            let shape = NoisyBlob::new(300, seed)
-                .with_holes(2, 24)
-                .generate()
-                .unwrap();
-            let polygon = shape.to_polygon(0.6).unwrap();
+            let blob = NoisyBlob::new(300, seed).with_holes(2, 24);
+            let polygon = blob.generate().unwrap().to_polygon(0.6).unwrap();
             let index = edge_index(&polygon);
-            let grasps = plan(
-                &polygon,
-                &PlanOptions {
-                    top_k: 200,
-                    ..PlanOptions::default()
-                },
-            )
-            .grasps;
+            let options = PlanOptions {
+                top_k: 200,
+                ..Default::default()
+            };
+            let grasps = plan(&polygon, &options).grasps;
             for r in [0.0, 1e-3, 0.01, 0.05] {
                 let gripper = Gripper::try_with_finger_radius(r).unwrap();
                 for g in &grasps {
