@@ -59,7 +59,7 @@ use rayon::prelude::*;
 
 use crate::model::GraspQuality;
 use crate::model::{
-    resolve_min_width, GraspKind, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
+    resolve_min_width, Deadline, GraspKind, NarrowGrasps, PlanOptions, RankKey, Ranked, Ranking,
     SearchMethod, TopK,
 };
 use crate::model::{scale_about_centre, trim_factor};
@@ -74,6 +74,10 @@ use crate::spatial::{check_reach, Reach};
 use crate::spatial::{solve_piece_pair, PairCounters, PieceGrasp};
 use crate::spatial::{ContactRegion, Grasp};
 use crate::spatial::{FaceOptions, FaceSet};
+
+/// Slack of the pruned search's normal windows, in radians: above the resolution of an angle
+/// near 0 measured by a dot product of unit vectors (√(2ε) ≈ 2·10⁻⁸).
+const ANGLE_SLACK: f64 = 1e-7;
 
 /// Distance tolerance of the face-pair criteria, relative to the mesh scale.
 pub const DISTANCE_REL: f64 = 1e-9;
@@ -100,6 +104,9 @@ pub struct SearchStats {
     /// pair and kind).
     pub narrow: NarrowGrasps,
     pub elapsed: Duration,
+    /// False when [`PlanOptions::time_limit`] stopped the search: the grasps are the best of
+    /// the pairs solved by then, not necessarily the best of all.
+    pub complete: bool,
 }
 
 /// The result of a spatial search.
@@ -169,6 +176,8 @@ impl Tally {
 struct SearchContext<'a> {
     faces: &'a FaceSet,
     options: &'a PlanOptions,
+    /// When the search must stop.
+    deadline: Deadline,
 }
 
 impl SearchContext<'_> {
@@ -339,7 +348,11 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
         .iter()
         .map(|s| (s.len() as u64) * (s.len() as u64).saturating_sub(1) / 2)
         .sum();
-    let ctx = SearchContext { faces, options };
+    let ctx = SearchContext {
+        faces,
+        options,
+        deadline: Deadline::new(start, options.time_limit),
+    };
     let (top, tally) = match options.method {
         SearchMethod::Exhaustive => exhaustive(&ctx),
         SearchMethod::Pruned => pruned(&ctx),
@@ -370,6 +383,7 @@ fn plan_in_current_pool(faces: &FaceSet, options: &PlanOptions) -> Plan {
             min_width: resolve_min_width(options.min_width, faces.scale),
             narrow,
             elapsed: start.elapsed(),
+            complete: ctx.deadline.complete(),
         },
     }
 }
@@ -394,6 +408,9 @@ fn exhaustive(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
             || (TopK::new(options.top_k), Tally::default()),
             |(mut top, mut tally), a| {
                 let pa = &faces.pieces[a];
+                if ctx.deadline.passed() {
+                    return (top, tally);
+                }
                 for b in a + 1..n {
                     let pb = &faces.pieces[b];
                     if pb.shell == pa.shell && pb.face != pa.face {
@@ -494,14 +511,18 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
     };
     let visit = |(mut top, mut tally): (TopK<Candidate>, Tally), &a: &usize| {
         let pa = &faces.pieces[a];
-        if pa.diameter < threshold(&top) || offset_cut(&top, a) {
+        if pa.diameter < threshold(&top) || offset_cut(&top, a) || ctx.deadline.passed() {
             return (top, tally);
         }
         let mut radius = phi[a] + phi_max;
         if let Some(mu_k) = mu_bound(&top) {
             radius = radius.min(2.0 * mu_k.atan());
         }
-        let radius = radius + 1e-9;
+        // Slack above the resolution of angles near 0 taken from dot products of unit vectors
+        // (a rounding of ε in the cosine is an angle of √(2ε) ≈ 2·10⁻⁸ rad): a window of a few
+        // 10⁻⁹ rad, as the μ bound of nearly parallel faces gives, must not round to nothing
+        // (found by the planner fuzzer).
+        let radius = radius + ANGLE_SLACK;
         let cos_r = radius.min(std::f64::consts::PI).cos();
         for bucket in index.buckets_near_sorted(-normals[a], radius) {
             // Entries are in visiting order; start after a.
@@ -513,8 +534,9 @@ fn pruned(ctx: &SearchContext) -> (TopK<Candidate>, Tally) {
                     break;
                 }
                 // Under the μ order the window narrows as the K-th best μ falls (re-read here).
-                let cos_r = mu_bound(&top)
-                    .map_or(cos_r, |mu_k| cos_r.max((2.0 * mu_k.atan() + 1e-9).cos()));
+                let cos_r = mu_bound(&top).map_or(cos_r, |mu_k| {
+                    cos_r.max((2.0 * mu_k.atan() + ANGLE_SLACK).cos())
+                });
                 if pb.shell != pa.shell
                     || pb.face == pa.face
                     || -normals[a].dot(normals[b]) < cos_r
